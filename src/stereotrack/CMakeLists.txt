@@ -1,0 +1,7 @@
+# Modules in layer order (DESIGN.md): each may only link the ones above it in this list.
+add_subdirectory(util)
+add_subdirectory(core)
+add_subdirectory(detect)
+add_subdirectory(calib)
+add_subdirectory(io)
+add_subdirectory(viz)

@@ -1,0 +1,7 @@
+stereotrack_add_library(util
+  SRCS error.cc logging.cc natural_sort.cc parse.cc progress_bar.cc
+  DEPS fmt::fmt spdlog::spdlog)
+
+stereotrack_add_test(util_test
+  SRCS error_test.cc natural_sort_test.cc parse_test.cc
+  DEPS stereotrack::util)
