@@ -1,0 +1,27 @@
+#include "stereotrack/core/rigid3.h"
+
+namespace stereotrack {
+
+Rigid3d::Rigid3d(const Eigen::Quaterniond& rotation, const Eigen::Vector3d& translation)
+    : rotation(rotation.normalized()), translation(translation) {}
+
+Rigid3d::Rigid3d(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation)
+    : rotation(Eigen::Quaterniond(rotation).normalized()), translation(translation) {}
+
+Rigid3d Rigid3d::Inverse() const {
+  const Eigen::Quaterniond inverse = rotation.conjugate();
+  return Rigid3d(inverse, -(inverse * translation));
+}
+
+Eigen::Matrix<double, 3, 4> Rigid3d::ToMatrix() const {
+  Eigen::Matrix<double, 3, 4> matrix;
+  matrix.leftCols<3>() = rotation.toRotationMatrix();
+  matrix.col(3) = translation;
+  return matrix;
+}
+
+Rigid3d operator*(const Rigid3d& a_from_b, const Rigid3d& b_from_c) {
+  return Rigid3d(a_from_b.rotation * b_from_c.rotation, a_from_b * b_from_c.translation);
+}
+
+}  // namespace stereotrack
