@@ -1,0 +1,8 @@
+stereotrack_add_library(calib
+  SRCS board.cc board_detector.cc board_render.cc calibration.cc coverage.cc
+       stereo_calibration.cc
+  DEPS stereotrack::core stereotrack::detect opencv_calib3d)
+
+stereotrack_add_test(calib_test
+  SRCS board_test.cc calibration_test.cc coverage_test.cc
+  DEPS stereotrack::calib opencv_imgcodecs)

@@ -1,0 +1,49 @@
+#pragma once
+
+// Finds a board's corners in an image, to subpixel precision.
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "stereotrack/calib/board.h"
+
+namespace stereotrack {
+
+class CharucoBoard;
+
+struct BoardDetectorOptions {
+  /// cornerSubPix winSize for chessboards, as OpenCV's samples pass it: the half side, so the
+  /// search window is (2N+1) x (2N+1) pixels. OpenCV's samples use 11, its calibration test 5.
+  int subpix_window = 11;
+
+  // Throws Error unless subpix_window >= 1.
+  void Check() const;
+};
+
+struct BoardObservation {
+  /// True if enough corners were found to use the view (a whole chessboard; >= 6 ChArUco corners).
+  bool found = false;
+  /// Corner ids (indices into BoardSpec::CornerPositions()) and their pixels.
+  std::vector<int> ids;
+  std::vector<cv::Point2f> pixels;
+};
+
+class BoardDetector {
+ public:
+  BoardDetector(const BoardSpec& spec, const BoardDetectorOptions& options = {});
+  ~BoardDetector();
+
+  // Detects the board in an image (grey or BGR).
+  BoardObservation Detect(const cv::Mat& image) const;
+  const BoardSpec& spec() const { return spec_; }
+  // Fewest corners a ChArUco view must show to be used.
+  static constexpr int kMinCharucoCorners = 6;
+
+ private:
+  BoardSpec spec_;
+  BoardDetectorOptions options_;
+  std::unique_ptr<CharucoBoard> charuco_;
+};
+
+}  // namespace stereotrack
