@@ -1,0 +1,21 @@
+#pragma once
+
+// Output files are written to a temporary beside the target and renamed over it at the end,
+// so an existing file is never left half written and a failed write loses nothing.
+
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace stereotrack {
+
+// A temporary path beside `path` with the same extension (so OpenCV picks the same format).
+std::string TemporaryPathFor(const std::string& path);
+// Renames `temporary` to `path`; throws Error naming `path` if that fails.
+void CommitTemporary(const std::string& temporary, const std::string& path);
+// Writes `text` to `path` through a temporary.
+void WriteTextFile(const std::string& path, const std::string& text);
+// Encodes `image` by the extension of `path` (PNG, JPEG, ...) and writes it through a
+// temporary.
+void WriteImageFile(const std::string& path, const cv::Mat& image);
+
+}  // namespace stereotrack

@@ -1,0 +1,121 @@
+#include "stereotrack/io/file_storage_reader.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "stereotrack/util/error.h"
+
+namespace stereotrack {
+
+FileStorageReader::FileStorageReader(const std::string& path) : path_(path) {
+  namespace fs = std::filesystem;
+  THROW_CHECK(fs::exists(path), "{}: no such file", path);
+  THROW_CHECK(fs::is_regular_file(path), "{}: not a file", path);
+  std::ifstream file(path, std::ios::binary);
+  THROW_CHECK(file.good(), "{}: cannot be read", path);
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  std::string text = buffer.str();
+  THROW_CHECK(
+      !text.empty(), "{}: the file is empty; expected OpenCV FileStorage YAML or XML", path);
+  const size_t first = text.find_first_not_of(" \t\r\n");
+  const bool is_opencv = first != std::string::npos && (text.compare(first, 5, "%YAML") == 0 ||
+                                                        text.compare(first, 5, "<?xml") == 0);
+  if (!is_opencv) text = "%YAML:1.0\n---\n" + text;
+  try {
+    storage_.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+  } catch (const cv::Exception& e) {
+    ThrowError("{}: not valid YAML/XML (it may be truncated): {}", path, e.err);
+  }
+  THROW_CHECK(storage_.isOpened(), "{}: not valid OpenCV FileStorage YAML or XML", path);
+}
+
+bool FileStorageReader::Has(const std::string& key) const {
+  return !storage_[key].empty() && !storage_[key].isNone();
+}
+
+void FileStorageReader::Fail(const std::string& key, const std::string& problem) const {
+  ThrowError("{}: key '{}' {}", path_, key, problem);
+}
+
+cv::Mat FileStorageReader::AnyMatrix(const std::string& key, const std::string& expected) const {
+  const cv::FileNode node = storage_[key];
+  if (node.empty() || node.isNone()) Fail(key, "is missing; expected " + expected);
+  cv::Mat matrix;
+  try {
+    if (node.isMap() && !node["dt"].empty()) {
+      node >> matrix;                                   // !!opencv-matrix
+    } else if (node.isMap() && node["data"].isSeq()) {  // ROS: {rows, cols, data}
+      const int rows = static_cast<int>(node["rows"]);
+      const int cols = static_cast<int>(node["cols"]);
+      std::vector<double> data;
+      node["data"] >> data;
+      if (rows <= 0 || cols <= 0 || static_cast<int>(data.size()) != rows * cols) {
+        Fail(key, "has rows/cols that do not match its data; expected " + expected);
+      }
+      matrix = cv::Mat(data, true).reshape(1, rows);
+    } else if (node.isSeq()) {
+      std::vector<double> data;
+      node >> data;
+      matrix = cv::Mat(data, true).reshape(1, 1);
+    } else if (node.isReal() || node.isInt()) {
+      matrix = cv::Mat(1, 1, CV_64F, cv::Scalar(static_cast<double>(node)));
+    }
+  } catch (const cv::Exception& e) {
+    Fail(key, "cannot be read as a matrix (" + e.err + "); expected " + expected);
+  }
+  if (matrix.empty()) Fail(key, "is not a matrix; expected " + expected);
+  matrix.convertTo(matrix, CV_64F);
+  if (!cv::checkRange(matrix)) Fail(key, "has values that are not finite numbers");
+  return matrix;
+}
+
+cv::Mat FileStorageReader::Matrix(const std::string& key, int rows, int cols) const {
+  const std::string expected = std::to_string(rows) + "x" + std::to_string(cols) + " matrix";
+  cv::Mat matrix = AnyMatrix(key, "a " + expected);
+  if (matrix.rows * matrix.cols == rows * cols && (matrix.rows == 1 || matrix.cols == 1) &&
+      (rows == 1 || cols == 1)) {
+    return matrix.reshape(1, rows);  // vectors may be stored as rows or columns
+  }
+  if (matrix.rows == 1 && matrix.cols == rows * cols) return matrix.reshape(1, rows);
+  if (matrix.rows != rows || matrix.cols != cols) {
+    Fail(key,
+         "is a " + std::to_string(matrix.rows) + "x" + std::to_string(matrix.cols) +
+             " matrix; expected a " + expected);
+  }
+  return matrix;
+}
+
+cv::Mat FileStorageReader::Vector(const std::string& key) const {
+  cv::Mat matrix = AnyMatrix(key, "a vector");
+  if (matrix.rows != 1 && matrix.cols != 1) {
+    Fail(key,
+         "is a " + std::to_string(matrix.rows) + "x" + std::to_string(matrix.cols) +
+             " matrix; expected a vector");
+  }
+  return matrix.reshape(1, 1);
+}
+
+int FileStorageReader::Int(const std::string& key) const {
+  const cv::FileNode node = storage_[key];
+  if (node.empty() || node.isNone()) Fail(key, "is missing; expected an integer");
+  if (!node.isInt()) Fail(key, "is not an integer");
+  return static_cast<int>(node);
+}
+
+double FileStorageReader::Real(const std::string& key) const {
+  const cv::FileNode node = storage_[key];
+  if (node.empty() || node.isNone()) Fail(key, "is missing; expected a number");
+  if (!node.isInt() && !node.isReal()) Fail(key, "is not a number");
+  return static_cast<double>(node);
+}
+
+std::string FileStorageReader::String(const std::string& key) const {
+  const cv::FileNode node = storage_[key];
+  if (node.empty() || node.isNone()) Fail(key, "is missing; expected a string");
+  if (!node.isString()) Fail(key, "is not a string");
+  return static_cast<std::string>(node);
+}
+
+}  // namespace stereotrack

@@ -1,0 +1,224 @@
+#include "stereotrack/io/stereo_source.h"
+
+#include <spdlog/spdlog.h>
+
+#include <map>
+
+#include "stereotrack/io/image_files_source.h"
+#include "stereotrack/io/image_list.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/natural_sort.h"
+#include "stereotrack/util/parse.h"
+
+namespace stereotrack {
+namespace {
+
+std::optional<std::map<long long, std::string>> ByNumber(const std::vector<std::string>& files) {
+  std::map<long long, std::string> numbered;
+  for (const std::string& file : files) {
+    const std::optional<long long> number = NumberInFileName(file);
+    if (!number || !numbered.emplace(*number, file).second) return std::nullopt;
+  }
+  return numbered;
+}
+
+class PairedFilesSource : public StereoSource {
+ public:
+  PairedFilesSource(FilePairing pairing, std::string description, const FrameSourceOptions& options)
+      : pairs_(std::move(pairing.pairs)), description_(std::move(description)), options_(options) {
+    options_.Check();
+    unpaired_ = std::move(pairing.unpaired);
+  }
+
+  bool Read(StereoFrame* frame) override {
+    if (next_ >= pairs_.size()) return false;
+    frame->index = static_cast<int>(next_);
+    frame->time_s = static_cast<double>(next_) / options_.fps;
+    frame->left_name = pairs_[next_].first;
+    frame->right_name = pairs_[next_].second;
+    frame->left = ReadImage(frame->left_name, options_.grayscale);
+    frame->right = ReadImage(frame->right_name, options_.grayscale);
+    ++next_;
+    CheckSameSize(*frame);
+    return true;
+  }
+  std::string Describe() const override { return description_; }
+  std::optional<int> NumFrames() const override { return static_cast<int>(pairs_.size()); }
+
+ private:
+  std::vector<std::pair<std::string, std::string>> pairs_;
+  std::string description_;
+  FrameSourceOptions options_;
+  size_t next_ = 0;
+};
+
+class TwoStreamsSource : public StereoSource {
+ public:
+  TwoStreamsSource(std::unique_ptr<FrameSource> left, std::unique_ptr<FrameSource> right)
+      : left_(std::move(left)), right_(std::move(right)) {}
+
+  bool Read(StereoFrame* frame) override {
+    if (ended_) return false;
+    Frame left;
+    Frame right;
+    const bool has_left = left_->Read(&left);
+    const bool has_right = right_->Read(&right);
+    if (!has_left || !has_right) {
+      ended_ = true;
+      if (has_left != has_right) {
+        const std::string side = has_left ? "left" : "right";
+        const std::string other = has_left ? "right" : "left";
+        unpaired_.push_back(fmt::format("{} frames from {} on ({} ended first)",
+                                        side,
+                                        has_left ? left.index : right.index,
+                                        other));
+        spdlog::warn(
+            "stereo source: the {} stream ended after {} frames while the {} goes on; "
+            "stopping there",
+            other,
+            has_left ? left.index : right.index,
+            side);
+      }
+      return false;
+    }
+    frame->index = left.index;
+    frame->time_s = left.time_s;
+    frame->left = std::move(left.image);
+    frame->right = std::move(right.image);
+    frame->left_name = std::move(left.name);
+    frame->right_name = std::move(right.name);
+    CheckSameSize(*frame);
+    return true;
+  }
+  std::string Describe() const override { return left_->Describe() + " + " + right_->Describe(); }
+  std::optional<int> NumFrames() const override {
+    const std::optional<int> l = left_->NumFrames();
+    const std::optional<int> r = right_->NumFrames();
+    if (!l || !r) return std::nullopt;
+    return std::min(*l, *r);
+  }
+
+ private:
+  std::unique_ptr<FrameSource> left_;
+  std::unique_ptr<FrameSource> right_;
+  bool ended_ = false;
+};
+
+class SideBySideSource : public StereoSource {
+ public:
+  explicit SideBySideSource(std::unique_ptr<FrameSource> source) : source_(std::move(source)) {}
+
+  bool Read(StereoFrame* frame) override {
+    Frame whole;
+    if (!source_->Read(&whole)) return false;
+    THROW_CHECK(whole.image.cols % 2 == 0,
+                "{}: side-by-side frame {} is {} pixels wide; expected an even width",
+                source_->Describe(),
+                whole.index,
+                whole.image.cols);
+    const int half = whole.image.cols / 2;
+    frame->index = whole.index;
+    frame->time_s = whole.time_s;
+    // Copies, so that each half is continuous in memory for the kernels downstream.
+    frame->left = whole.image.colRange(0, half).clone();
+    frame->right = whole.image.colRange(half, whole.image.cols).clone();
+    frame->left_name = whole.name + " (left half)";
+    frame->right_name = whole.name + " (right half)";
+    return true;
+  }
+  std::string Describe() const override { return "side-by-side " + source_->Describe(); }
+  std::optional<int> NumFrames() const override { return source_->NumFrames(); }
+
+ private:
+  std::unique_ptr<FrameSource> source_;
+};
+
+}  // namespace
+
+void CheckSameSize(const StereoFrame& frame) {
+  THROW_CHECK(frame.left.size() == frame.right.size(),
+              "stereo frame {}: left {} is {}x{} but right {} is {}x{}; both sides must be of "
+              "one size",
+              frame.index,
+              frame.left_name,
+              frame.left.cols,
+              frame.left.rows,
+              frame.right_name,
+              frame.right.cols,
+              frame.right.rows);
+}
+
+FilePairing PairByNumber(const std::vector<std::string>& left,
+                         const std::vector<std::string>& right) {
+  FilePairing pairing;
+  const auto left_numbers = ByNumber(left);
+  const auto right_numbers = ByNumber(right);
+  if (!left_numbers || !right_numbers) {
+    THROW_CHECK(left.size() == right.size(),
+                "stereo images: the names carry no unique frame numbers, so left and right pair "
+                "by position, but there are {} left and {} right images",
+                left.size(),
+                right.size());
+    for (size_t i = 0; i < left.size(); ++i) pairing.pairs.emplace_back(left[i], right[i]);
+    return pairing;
+  }
+  for (const auto& [number, file] : *left_numbers) {
+    const auto partner = right_numbers->find(number);
+    if (partner == right_numbers->end()) {
+      pairing.unpaired.push_back(file);
+    } else {
+      pairing.pairs.emplace_back(file, partner->second);
+    }
+  }
+  for (const auto& [number, file] : *right_numbers) {
+    if (!left_numbers->count(number)) pairing.unpaired.push_back(file);
+  }
+  return pairing;
+}
+
+std::unique_ptr<StereoSource> OpenStereoSource(const std::string& left,
+                                               const std::string& right,
+                                               const FrameSourceOptions& options) {
+  if (right.empty()) {
+    if (StartsWith(left, "sbs:")) {
+      return std::make_unique<SideBySideSource>(OpenFrameSource(left.substr(4), options));
+    }
+    std::optional<std::vector<std::string>> files;
+    if (HasImageListExtension(left)) files = ListImageFiles(left);
+    THROW_CHECK(files && files->size() >= 2 && files->size() % 2 == 0,
+                "{}: a stereo source needs a right source too, unless it is sbs:SRC or an image "
+                "list with left and right images alternating (an even number of entries)",
+                left);
+    FilePairing pairing;
+    for (size_t i = 0; i + 1 < files->size(); i += 2) {
+      pairing.pairs.emplace_back((*files)[i], (*files)[i + 1]);
+    }
+    const std::string description = fmt::format("{} ({} pairs)", left, pairing.pairs.size());
+    return std::make_unique<PairedFilesSource>(std::move(pairing), description, options);
+  }
+  THROW_CHECK(!StartsWith(left, "sbs:") && !StartsWith(right, "sbs:"),
+              "sbs: is a side-by-side stereo source on its own; give it as the left source with "
+              "no right source");
+  std::optional<std::vector<std::string>> left_files = ListImageFiles(left);
+  std::optional<std::vector<std::string>> right_files = ListImageFiles(right);
+  if (left_files && right_files) {
+    FilePairing pairing = PairByNumber(*left_files, *right_files);
+    if (!pairing.unpaired.empty()) {
+      spdlog::warn("stereo images: {} file(s) have no partner and are skipped: {}",
+                   pairing.unpaired.size(),
+                   fmt::join(pairing.unpaired, ", "));
+    }
+    THROW_CHECK(!pairing.pairs.empty(),
+                "stereo images: no left image in {} has a right partner "
+                "with the same number in {}",
+                left,
+                right);
+    const std::string description =
+        fmt::format("{} + {} ({} pairs)", left, right, pairing.pairs.size());
+    return std::make_unique<PairedFilesSource>(std::move(pairing), description, options);
+  }
+  return std::make_unique<TwoStreamsSource>(OpenFrameSource(left, options),
+                                            OpenFrameSource(right, options));
+}
+
+}  // namespace stereotrack

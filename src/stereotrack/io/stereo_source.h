@@ -1,0 +1,52 @@
+#pragma once
+
+// Stereo frame sources: two sources read in step, two image sets paired by the number in the
+// file names, one image list alternating left/right, or one side-by-side stream split in
+// halves (`sbs:SRC`, as a ZED camera delivers it). Every pair is checked to be of one size.
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "stereotrack/io/frame_source.h"
+
+namespace stereotrack {
+
+class StereoSource {
+ public:
+  virtual ~StereoSource() = default;
+  // Reads the next pair; false at the end. Throws Error if the two sides differ in size.
+  virtual bool Read(StereoFrame* frame) = 0;
+  virtual std::string Describe() const = 0;
+  virtual std::optional<int> NumFrames() const = 0;
+  // Frames that have no partner on the other side: files known at opening, or the tail of a
+  // stream whose other side ended first (known once reading gets there).
+  const std::vector<std::string>& unpaired() const { return unpaired_; }
+
+ protected:
+  std::vector<std::string> unpaired_;
+};
+
+// Opens a stereo source. With `right` empty, `left` must be `sbs:SRC` or an image list holding
+// left/right alternately (OpenCV's stereo_calib.xml). With both, two image sets are paired by
+// the number in their names (left07.jpg with right07.jpg), and anything else is read in step.
+std::unique_ptr<StereoSource> OpenStereoSource(const std::string& left,
+                                               const std::string& right,
+                                               const FrameSourceOptions& options = {});
+
+struct FilePairing {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  /// Files with no partner on the other side.
+  std::vector<std::string> unpaired;
+};
+
+// Pairs files by the last number in their names; where a side has names without numbers, or
+// a number twice, pairs by position instead (then both sides must be of one length).
+FilePairing PairByNumber(const std::vector<std::string>& left,
+                         const std::vector<std::string>& right);
+
+// Throws Error unless both images of the pair have one size (naming the frames).
+void CheckSameSize(const StereoFrame& frame);
+
+}  // namespace stereotrack

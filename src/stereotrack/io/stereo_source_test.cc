@@ -1,0 +1,106 @@
+#include "stereotrack/io/stereo_source.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "stereotrack/io/test_folder.h"
+#include "stereotrack/util/error.h"
+
+namespace stereotrack {
+namespace {
+
+const std::string kData = STEREOTRACK_DATA_DIR;
+
+TEST(PairByNumber, PairsByTheNumberNotThePosition) {
+  // OpenCV's sample has no pair 10; here the right side also lacks 12 and has an extra 15.
+  const FilePairing pairing = PairByNumber({"l/left09.jpg", "l/left11.jpg", "l/left12.jpg"},
+                                           {"r/right09.jpg", "r/right11.jpg", "r/right15.jpg"});
+  ASSERT_EQ(pairing.pairs.size(), 2u);
+  EXPECT_EQ(pairing.pairs[1],
+            std::make_pair(std::string("l/left11.jpg"), std::string("r/right11.jpg")));
+  EXPECT_EQ(pairing.unpaired, (std::vector<std::string>{"l/left12.jpg", "r/right15.jpg"}));
+}
+
+TEST(PairByNumber, FallsBackToPositionWithoutNumbers) {
+  const FilePairing pairing = PairByNumber({"a.png", "b.png"}, {"c.png", "d.png"});
+  EXPECT_EQ(pairing.pairs.size(), 2u);
+  EXPECT_THROW(PairByNumber({"a.png"}, {"c.png", "d.png"}), Error);
+}
+
+TEST(StereoSource, OpenCvsStereoListAndGlobsGiveTheSamePairs) {
+  if (!std::filesystem::exists(kData + "/opencv_stereo_chessboard")) GTEST_SKIP() << "no data";
+  const std::string folder = kData + "/opencv_stereo_chessboard/";
+  auto list = OpenStereoSource(folder + "stereo_calib.xml", "");
+  auto globs = OpenStereoSource(folder + "left*.jpg", folder + "right*.jpg");
+  EXPECT_EQ(list->NumFrames(), 13);
+  EXPECT_EQ(globs->NumFrames(), 13);
+  StereoFrame a;
+  StereoFrame b;
+  int n = 0;
+  while (list->Read(&a)) {
+    ASSERT_TRUE(globs->Read(&b));
+    EXPECT_EQ(std::filesystem::path(a.left_name).filename(),
+              std::filesystem::path(b.left_name).filename());
+    EXPECT_EQ(std::filesystem::path(a.right_name).filename(),
+              std::filesystem::path(b.right_name).filename());
+    ++n;
+  }
+  EXPECT_EQ(n, 13);
+  EXPECT_TRUE(globs->unpaired().empty());
+  EXPECT_EQ(std::filesystem::path(a.left_name).filename(), "left14.jpg");
+}
+
+TEST(StereoSource, ReportsUnpairedFilesAndSizeMismatch) {
+  TestFolder folder;
+  std::filesystem::create_directories(folder / "l");
+  std::filesystem::create_directories(folder / "r");
+  cv::imwrite(folder / "l/left1.png", cv::Mat(48, 64, CV_8UC1, cv::Scalar(1)));
+  cv::imwrite(folder / "l/left2.png", cv::Mat(48, 64, CV_8UC1, cv::Scalar(2)));
+  cv::imwrite(folder / "r/right2.png", cv::Mat(60, 80, CV_8UC1, cv::Scalar(2)));
+  auto source = OpenStereoSource(folder / "l", folder / "r");
+  EXPECT_EQ(source->unpaired(), (std::vector<std::string>{folder / "l/left1.png"}));
+  StereoFrame frame;
+  EXPECT_THROW(source->Read(&frame), Error);
+  EXPECT_THROW(OpenStereoSource(folder / "l", ""), Error);  // a folder alone is not stereo
+}
+
+TEST(StereoSource, SideBySideAndTwoVideos) {
+  TestFolder folder;
+  cv::VideoWriter wide(
+      folder / "sbs.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, {128, 48});
+  cv::VideoWriter left(
+      folder / "left.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, {64, 48});
+  cv::VideoWriter right(
+      folder / "right.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, {64, 48});
+  for (int i = 0; i < 4; ++i) {
+    cv::Mat frame(48, 128, CV_8UC3, cv::Scalar(40, 40, 40));
+    frame.colRange(64, 128).setTo(cv::Scalar(200, 200, 200));
+    wide.write(frame);
+    left.write(frame.colRange(0, 64).clone());
+    if (i < 3) right.write(frame.colRange(64, 128).clone());  // one frame short
+  }
+  wide.release();
+  left.release();
+  right.release();
+  auto sbs = OpenStereoSource("sbs:" + (folder / "sbs.avi"), "");
+  StereoFrame frame;
+  int n = 0;
+  while (sbs->Read(&frame)) {
+    EXPECT_EQ(frame.left.size(), cv::Size(64, 48));
+    EXPECT_LT(frame.left.at<cv::Vec3b>(24, 32)[0], 100);
+    EXPECT_GT(frame.right.at<cv::Vec3b>(24, 32)[0], 150);
+    ++n;
+  }
+  EXPECT_EQ(n, 4);
+  auto pair = OpenStereoSource(folder / "left.avi", folder / "right.avi");
+  n = 0;
+  while (pair->Read(&frame)) ++n;
+  EXPECT_EQ(n, 3);
+  ASSERT_EQ(pair->unpaired().size(), 1u);
+  EXPECT_NE(pair->unpaired()[0].find("right ended first"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace stereotrack
