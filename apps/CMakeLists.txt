@@ -1,0 +1,14 @@
+add_executable(stereotrack
+  stereotrack.cc
+  board_command.cc
+  calibrate_command.cc
+  calibration_job.cc
+  demo_command.cc
+  rig_command.cc)
+target_link_libraries(stereotrack PRIVATE
+  stereotrack::calib stereotrack::io stereotrack::viz
+  CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_compile_options(stereotrack PRIVATE ${STEREOTRACK_WARNINGS})
+target_compile_definitions(stereotrack PRIVATE STEREOTRACK_DATA_DIR="${STEREOTRACK_DATA_DIR}")
+# The binary sits at build/stereotrack, as README says.
+set_target_properties(stereotrack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

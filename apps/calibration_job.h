@@ -1,0 +1,43 @@
+#pragma once
+
+// The work of `stereotrack calibrate` (and of the demo): read the images, find the board,
+// calibrate, write the rig/camera file and the coverage picture, and summarise as JSON.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "stereotrack/calib/board.h"
+#include "stereotrack/calib/stereo_calibration.h"
+
+namespace stereotrack::apps {
+
+struct CalibrationJob {
+  /// Mono: one source of images (folder, glob, list).
+  std::string images;
+  /// Stereo: the two sides, or `list` alone (OpenCV's stereo image list).
+  std::string left;
+  std::string right;
+  std::string list;
+  /// The board string (board.h).
+  std::string board = "chessboard:9x6:25";
+  /// cornerSubPix half window (OpenCV's samples: 11).
+  int subpix_window = 11;
+  /// Calibration model and rejection.
+  StereoCalibrationOptions calibration;
+  /// Rig or camera file to write (empty: none).
+  std::string out;
+  /// Coverage PNG to write (empty: beside `out` as <stem>_coverage.png, or none).
+  std::string coverage;
+
+  bool IsStereo() const { return images.empty(); }
+  // Throws UsageError for a contradictory or incomplete set of sources.
+  void Check() const;
+};
+
+// Runs the job; returns the JSON summary. Throws Error for bad input.
+nlohmann::json RunCalibration(const CalibrationJob& job);
+
+// A few lines for a person, from the summary.
+std::string DescribeCalibration(const nlohmann::json& summary);
+
+}  // namespace stereotrack::apps

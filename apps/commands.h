@@ -1,0 +1,16 @@
+#pragma once
+
+// The subcommand table of the stereotrack binary: each command lives in its own file and
+// registers itself on the top-level CLI11 app. A command's callback does the work; it throws
+// stereotrack::Error for bad input (exit 1) and UsageError for bad flags (exit 2).
+
+#include <CLI/CLI.hpp>
+
+namespace stereotrack::apps {
+
+void AddBoardCommand(CLI::App& app);
+void AddCalibrateCommand(CLI::App& app);
+void AddDemoCommand(CLI::App& app);
+void AddRigCommand(CLI::App& app);
+
+}  // namespace stereotrack::apps

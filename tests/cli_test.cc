@@ -1,0 +1,230 @@
+// End-to-end: the stereotrack binary on OpenCV's real sample data and on bad input. Each bad
+// input must give a clear message (naming the file or flag) and a non-zero exit code.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "stereotrack/io/test_folder.h"
+
+namespace stereotrack {
+namespace {
+
+const std::string kData = STEREOTRACK_DATA_DIR;
+const std::string kSample = kData + "/opencv_stereo_chessboard";
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+RunResult RunStereotrack(const std::string& args) {
+  const std::string err_path = std::filesystem::temp_directory_path() /
+                               ("stereotrack_cli_err_" + std::to_string(::getpid()));
+  const std::string command = std::string(STEREOTRACK_BINARY) + " " + args + " 2>" + err_path;
+  RunResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_path);
+  result.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
+  std::filesystem::remove(err_path);
+  return result;
+}
+
+#define REQUIRE_SAMPLE() \
+  if (!std::filesystem::exists(kSample)) GTEST_SKIP() << "no data at " << kSample
+
+TEST(Cli, MonoCalibrationOfTheSampleMatchesOpenCvsTest) {
+  REQUIRE_SAMPLE();
+  TestFolder folder;
+  const RunResult r = RunStereotrack("calibrate --images '" + kSample +
+                                     "/left*.jpg' --board chessboard:9x6:1 "
+                                     "--subpix-window 5 --json --out " +
+                                     (folder / "left.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(summary["rms_px"].get<double>(), 0.1963, 0.01);
+  EXPECT_NEAR(summary["camera"]["fx"].get<double>(), 532.81, 1.0);
+  EXPECT_NEAR(summary["camera"]["fy"].get<double>(), 532.93, 1.0);
+  EXPECT_NEAR(summary["camera"]["cx"].get<double>(), 342.50, 1.0);
+  EXPECT_NEAR(summary["camera"]["cy"].get<double>(), 233.89, 1.0);
+  EXPECT_EQ(summary["camera"]["views"].size(), 13u);
+  // The camera file carries OpenCV's keys and is readable by cv::FileStorage.
+  cv::FileStorage fs(folder / "left.yaml", cv::FileStorage::READ);
+  EXPECT_NEAR(
+      static_cast<double>(fs["avg_reprojection_error"]), summary["rms_px"].get<double>(), 1e-9);
+  EXPECT_FALSE(fs["camera_matrix"].empty());
+  EXPECT_TRUE(std::filesystem::exists(folder / "left_coverage.png"));
+}
+
+void ExpectStereoSummary(const nlohmann::json& summary) {
+  EXPECT_EQ(summary["pairs"].get<int>(), 13);
+  // Per image, at OpenCV's default 11 px window: about 0.45 px RMS and 0.15 px epipolar.
+  EXPECT_LT(summary["rms_px"].get<double>(), 0.6);
+  EXPECT_GT(summary["rms_px"].get<double>(), 0.2);
+  EXPECT_LT(summary["epipolar_px"].get<double>(), 0.3);
+  EXPECT_NEAR(summary["baseline_mm"].get<double>(), 3.34 * 25, 1.5);
+}
+
+TEST(Cli, StereoCalibrationFromTheListAndFromGlobsAgree) {
+  REQUIRE_SAMPLE();
+  TestFolder folder;
+  const RunResult list = RunStereotrack("calibrate --list " + kSample +
+                                        "/stereo_calib.xml --json --out " + (folder / "rig.yaml"));
+  ASSERT_EQ(list.exit_code, 0) << list.err;
+  const nlohmann::json a = nlohmann::json::parse(list.out);
+  ExpectStereoSummary(a);
+  const RunResult globs = RunStereotrack("calibrate --left '" + kSample + "/left*.jpg' --right '" +
+                                         kSample + "/right*.jpg' --json");
+  ASSERT_EQ(globs.exit_code, 0) << globs.err;
+  const nlohmann::json b = nlohmann::json::parse(globs.out);
+  EXPECT_NEAR(a["rms_px"].get<double>(), b["rms_px"].get<double>(), 1e-9);
+  // The rig file is plain OpenCV FileStorage.
+  cv::FileStorage fs(folder / "rig.yaml", cv::FileStorage::READ);
+  ASSERT_TRUE(fs.isOpened());
+  EXPECT_NEAR(static_cast<double>(fs["rms"]), a["rms_px"].get<double>(), 1e-9);
+  cv::Mat p2;
+  fs["P2"] >> p2;
+  EXPECT_EQ(p2.size(), cv::Size(4, 3));
+  // And `stereotrack rig` reads it back and converts it to ROS and back.
+  const RunResult rig = RunStereotrack("rig " + (folder / "rig.yaml") + " --json --to ros --out " +
+                                       (folder / "ros.yaml"));
+  ASSERT_EQ(rig.exit_code, 0) << rig.err;
+  EXPECT_NEAR(nlohmann::json::parse(rig.out)["baseline_mm"].get<double>(),
+              a["baseline_mm"].get<double>(),
+              1e-9);
+  const RunResult ros = RunStereotrack("rig " + (folder / "ros_left.yaml") + " --right " +
+                                       (folder / "ros_right.yaml") + " --json");
+  ASSERT_EQ(ros.exit_code, 0) << ros.err;
+  EXPECT_NEAR(nlohmann::json::parse(ros.out)["baseline_mm"].get<double>(),
+              a["baseline_mm"].get<double>(),
+              1e-6);
+}
+
+TEST(Cli, PairsByNumberWhenPositionsDiffer) {
+  REQUIRE_SAMPLE();
+  TestFolder folder;
+  std::filesystem::create_directories(folder / "l");
+  std::filesystem::create_directories(folder / "r");
+  // Drop right03 and add a right image with no left partner: pairing by position would
+  // shift every later pair.
+  for (const auto& entry : std::filesystem::directory_iterator(kSample)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("left", 0) == 0) std::filesystem::copy(entry.path(), folder / ("l/" + name));
+    if (name.rfind("right", 0) == 0 && name != "right03.jpg") {
+      std::filesystem::copy(entry.path(), folder / ("r/" + name));
+    }
+  }
+  std::filesystem::copy(kSample + "/right05.jpg", folder / "r/right99.jpg");
+  const RunResult r = RunStereotrack("calibrate --left " + (folder / "l") + " --right " +
+                                     (folder / "r") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["pairs"].get<int>(), 12);
+  EXPECT_EQ(summary["unpaired"].size(), 2u);
+  EXPECT_NE(r.err.find("left03.jpg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("right99.jpg"), std::string::npos) << r.err;
+  EXPECT_LT(summary["epipolar_px"].get<double>(), 0.3);
+}
+
+TEST(Cli, CharucoCalibration) {
+  if (!std::filesystem::exists(kData + "/opencv_aruco_charuco")) GTEST_SKIP() << "no data";
+  const RunResult r = RunStereotrack("calibrate --images '" + kData +
+                                     "/opencv_aruco_charuco/img_0*.jpg' "
+                                     "--board charuco:5x7:40:20:DICT_6X6_250 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(summary["camera"]["fx"].get<double>(), 452.51, 0.01 * 452.51);
+  EXPECT_NEAR(summary["camera"]["fy"].get<double>(), 456.77, 0.01 * 456.77);
+}
+
+TEST(Cli, BoardWritesPngAndSvgAtTrueSize) {
+  TestFolder folder;
+  const RunResult r =
+      RunStereotrack("board charuco:5x7:40:20:DICT_6X6_250 --dpi 127 --margin-mm 10 --out " +
+                     (folder / "charuco"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const cv::Mat png = cv::imread(folder / "charuco.png", cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(png.cols, (200 + 20) * 5);  // 127 DPI = 5 px/mm
+  EXPECT_EQ(png.rows, (280 + 20) * 5);
+  std::ifstream svg(folder / "charuco.svg");
+  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("width=\"220mm\" height=\"300mm\""), std::string::npos);
+}
+
+// Bad input: a clear message that names the culprit, and a non-zero exit.
+void ExpectFailure(const std::string& args, int code, const std::vector<std::string>& words) {
+  const RunResult r = RunStereotrack(args);
+  EXPECT_EQ(r.exit_code, code) << args << "\n" << r.err;
+  for (const std::string& word : words) {
+    EXPECT_NE(r.err.find(word), std::string::npos) << args << "\nstderr: " << r.err;
+  }
+  EXPECT_EQ(r.err.find("terminate called"), std::string::npos) << r.err;
+}
+
+TEST(Cli, BadInputIsAnsweredClearly) {
+  TestFolder folder;
+  ExpectFailure(
+      "calibrate --images " + (folder / "nowhere"), 1, {"nowhere", "no such file or folder"});
+  std::ofstream(folder / "notimage.jpg") << "plain text";
+  ExpectFailure(
+      "calibrate --images " + (folder / "notimage.jpg"), 1, {"notimage.jpg", "not an image"});
+  ExpectFailure("calibrate --images x --board chessboard:9x6:-25", 2, {"--board", "positive"});
+  ExpectFailure(
+      "calibrate --images x --board chesboard:9x6:25", 2, {"--board", "unknown board type"});
+  ExpectFailure("calibrate --images x --left y", 2, {"exactly one of"});
+  ExpectFailure("calibrate --images x --subpix-window 0", 2, {"--subpix-window"});
+  ExpectFailure("rig " + (folder / "missing.yaml"), 1, {"missing.yaml", "no such file"});
+  ExpectFailure("rig x.yaml --to json --out y", 2, {"--to"});
+  ExpectFailure("nosuchcommand", 2, {});
+}
+
+TEST(Cli, BadImageSetsAreAnsweredClearly) {
+  REQUIRE_SAMPLE();
+  TestFolder folder;
+  // A board that is not in the images (the sample board has 9x6 inner corners).
+  ExpectFailure("calibrate --images '" + kSample + "/left0*.jpg' --board chessboard:7x5:25",
+                1,
+                {"no board", "chessboard:7x5:25"});
+  // Fewer valid views than needed.
+  ExpectFailure("calibrate --images '" + kSample + "/left0[12].jpg' --board chessboard:9x6:25",
+                1,
+                {"2 usable view(s)", "at least 3"});
+  // Left and right of different sizes.
+  std::filesystem::create_directories(folder / "l");
+  std::filesystem::create_directories(folder / "r");
+  for (const char* n : {"01", "02", "03"}) {
+    std::filesystem::copy(kSample + "/left" + n + ".jpg",
+                          folder / ("l/left" + std::string(n) + ".jpg"));
+    cv::Mat right = cv::imread(kSample + "/right" + n + ".jpg");
+    cv::imwrite(folder / ("r/right" + std::string(n) + ".png"), right(cv::Rect(0, 0, 600, 400)));
+  }
+  ExpectFailure("calibrate --left " + (folder / "l") + " --right " + (folder / "r"),
+                1,
+                {"left01.jpg", "right01.png", "600x400"});
+}
+
+TEST(Cli, TruncatedRigFileIsAnsweredClearly) {
+  REQUIRE_SAMPLE();
+  TestFolder folder;
+  std::ifstream in(kSample + "/left_intrinsics.yml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(folder / "cut.yml") << text.substr(0, 500);
+  ExpectFailure("rig " + (folder / "cut.yml"), 1, {"cut.yml", "truncated"});
+}
+
+}  // namespace
+}  // namespace stereotrack
