@@ -8,7 +8,6 @@
 
 #include "stereotrack/calib/board_detector.h"
 #include "stereotrack/calib/coverage.h"
-#include "stereotrack/core/rectification.h"
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/frame_source.h"
 #include "stereotrack/io/rig_file.h"
@@ -16,6 +15,7 @@
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/progress_bar.h"
 #include "stereotrack/viz/coverage_image.h"
+#include "summary_json.h"
 
 namespace stereotrack::apps {
 namespace {
@@ -85,6 +85,17 @@ void RequireBoard(const Detections& detections,
               num_images);
 }
 
+json ViewsJson(const std::vector<ViewReport>& reports) {
+  json views = json::array();
+  for (const ViewReport& view : reports) {
+    views.push_back({{"name", view.name},
+                     {"rms_px", view.rms_px},
+                     {"points", view.num_points},
+                     {"rejected", view.rejected}});
+  }
+  return views;
+}
+
 json CameraJson(const MonoCalibration& calibration,
                 const std::vector<CalibrationView>& views,
                 cv::Size size) {
@@ -93,13 +104,6 @@ json CameraJson(const MonoCalibration& calibration,
   std::vector<double> distortion(d.begin<double>(), d.end<double>());
   std::vector<double> distortion_std(calibration.std_dev.begin() + 4,
                                      calibration.std_dev.begin() + 4 + distortion.size());
-  json views_json = json::array();
-  for (const ViewReport& view : calibration.views) {
-    views_json.push_back({{"name", view.name},
-                          {"rms_px", view.rms_px},
-                          {"points", view.num_points},
-                          {"rejected", view.rejected}});
-  }
   return {{"fx", camera.fx()},
           {"fy", camera.fy()},
           {"cx", camera.cx()},
@@ -114,7 +118,7 @@ json CameraJson(const MonoCalibration& calibration,
           {"rms_px", calibration.rms_px},
           {"views_used", calibration.NumKeptViews()},
           {"coverage", CornerCoverage(views, calibration.views, size).Fraction()},
-          {"views", views_json}};
+          {"views", ViewsJson(calibration.views)}};
 }
 
 std::string CoveragePath(const CalibrationJob& job) {
@@ -197,14 +201,6 @@ json RunStereo(const CalibrationJob& job, const BoardDetector& detector) {
                                                    detections.stereo,
                                                    size.size(),
                                                    job.calibration);
-  const Rectification rect = Rectify(result.rig);
-  json views = json::array();
-  for (const ViewReport& view : result.views) {
-    views.push_back({{"name", view.name},
-                     {"rms_px", view.rms_px},
-                     {"points", view.num_points},
-                     {"rejected", view.rejected}});
-  }
   std::vector<std::string> not_found = detections.left.not_found;
   not_found.insert(
       not_found.end(), detections.right.not_found.begin(), detections.right.not_found.end());
@@ -218,11 +214,8 @@ json RunStereo(const CalibrationJob& job, const BoardDetector& detector) {
                   {"rms_px", result.rms_px},
                   {"epipolar_px", result.epipolar_px},
                   {"baseline_mm", result.rig.BaselineMm()},
-                  {"rectification",
-                   {{"left_rotation_deg", rect.LeftRotationDeg()},
-                    {"right_rotation_deg", rect.RightRotationDeg()},
-                    {"valid_area_fraction", rect.ValidAreaFraction()}}},
-                  {"views", views},
+                  {"rectification", RectificationJson(result.rig)},
+                  {"views", ViewsJson(result.views)},
                   {"left", CameraJson(result.left, detections.left.views, size.size())},
                   {"right", CameraJson(result.right, detections.right.views, size.size())}};
   if (!job.out.empty()) {

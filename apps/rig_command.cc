@@ -6,11 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "stereotrack/core/rectification.h"
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/ros_camera_info.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/parse.h"
+#include "summary_json.h"
 
 namespace stereotrack::apps {
 namespace {
@@ -48,7 +48,6 @@ json Summary(const CalibrationFile& file, const std::string& path) {
     return summary;
   }
   const StereoRig& rig = *file.rig;
-  const Rectification rect = Rectify(rig);
   const Eigen::AngleAxisd rotation(rig.left_from_right().rotation);
   summary["kind"] = "rig";
   summary["left"] = CameraSummary(rig.left());
@@ -57,10 +56,7 @@ json Summary(const CalibrationFile& file, const std::string& path) {
   summary["left_from_right_rotation_deg"] = rotation.angle() * 180 / M_PI;
   const Eigen::Vector3d t = rig.left_from_right().translation;
   summary["left_from_right_translation_mm"] = {t.x(), t.y(), t.z()};
-  summary["rectification"] = {{"left_rotation_deg", rect.LeftRotationDeg()},
-                              {"right_rotation_deg", rect.RightRotationDeg()},
-                              {"rectified_focal_px", rect.p1(0, 0)},
-                              {"valid_area_fraction", rect.ValidAreaFraction()}};
+  summary["rectification"] = RectificationJson(rig);
   return summary;
 }
 
@@ -90,13 +86,14 @@ std::string Describe(const json& s) {
     const json& r = s["rectification"];
     text += fmt::format(
         "  baseline {:.3f} mm, cameras {:.3f} deg apart\n  rectification: turns left {:.3f} deg, "
-        "right {:.3f} deg; rectified focal {:.2f} px; {:.0f}% of the image valid at alpha 0\n",
+        "right {:.3f} deg; rectified focal {:.2f} px; {:.0f}% of the rectified image valid when "
+        "keeping all pixels (alpha 1)\n",
         s["baseline_mm"].get<double>(),
         s["left_from_right_rotation_deg"].get<double>(),
         r["left_rotation_deg"].get<double>(),
         r["right_rotation_deg"].get<double>(),
         r["rectified_focal_px"].get<double>(),
-        100 * r["valid_area_fraction"].get<double>());
+        100 * r["valid_area_fraction_alpha1"].get<double>());
   }
   if (s.contains("rms_px"))
     text += fmt::format("  stored RMS {:.4f} px\n", s["rms_px"].get<double>());

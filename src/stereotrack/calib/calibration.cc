@@ -37,6 +37,14 @@ CalibrationView MakeView(const std::string& name,
   return view;
 }
 
+cv::Mat DistortionForModel(const Camera& camera, bool rational_model) {
+  const cv::Mat d = camera.DistortionCoeffs();
+  if (!rational_model || d.cols == 8) return d;
+  cv::Mat padded = cv::Mat::zeros(1, 8, CV_64F);
+  d.copyTo(padded.colRange(0, d.cols));
+  return padded;
+}
+
 void MonoCalibrationOptions::Check() const {
   THROW_CHECK(max_view_error_px >= 0,
               "calibration: the maximum view error must be >= 0, got {}",
@@ -107,12 +115,7 @@ MonoCalibration CalibrateMono(const std::vector<CalibrationView>& views,
         }
         if (options.initial_guess) {
           camera_matrix = cv::Mat(options.initial_guess->CameraMatrix()).clone();
-          distortion = options.initial_guess->DistortionCoeffs();
-          if (options.rational_model && distortion.cols < 8) {
-            cv::Mat padded = cv::Mat::zeros(1, 8, CV_64F);
-            distortion.copyTo(padded.colRange(0, distortion.cols));
-            distortion = padded;
-          }
+          distortion = DistortionForModel(*options.initial_guess, options.rational_model);
         } else {
           camera_matrix = cv::Mat::eye(3, 3, CV_64F);
           distortion = cv::Mat();

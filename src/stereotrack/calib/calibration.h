@@ -77,6 +77,10 @@ struct MonoCalibration {
   int NumKeptViews() const;
 };
 
+// The camera's distortion vector at the length OpenCV's solver keeps for the model: 1x8 for
+// the rational model (zero-padded), else 1x5.
+cv::Mat DistortionForModel(const Camera& camera, bool rational_model);
+
 // Calibrates one camera. Throws Error if fewer than options.min_views views have enough
 // points (naming how many were usable), or if OpenCV's solver fails.
 MonoCalibration CalibrateMono(const std::vector<CalibrationView>& views,

@@ -85,16 +85,9 @@ StereoCalibration CalibrateStereo(const std::vector<CalibrationView>& left_views
 
   cv::Mat k1(result.left.camera.CameraMatrix());
   cv::Mat k2(result.right.camera.CameraMatrix());
-  cv::Mat d1 = result.left.camera.DistortionCoeffs();
-  cv::Mat d2 = result.right.camera.DistortionCoeffs();
-  if (options.mono.rational_model) {
-    // Both vectors at the rational length, so OpenCV keeps k4..k6 in the joint refinement.
-    for (cv::Mat* d : {&d1, &d2}) {
-      cv::Mat padded = cv::Mat::zeros(1, 8, CV_64F);
-      d->copyTo(padded.colRange(0, d->cols));
-      *d = padded;
-    }
-  }
+  // Both vectors at the model's length, so OpenCV keeps k4..k6 in a joint refinement.
+  const cv::Mat d1 = DistortionForModel(result.left.camera, options.mono.rational_model);
+  const cv::Mat d2 = DistortionForModel(result.right.camera, options.mono.rational_model);
   cv::Mat r;
   cv::Mat t;
   int flags = options.refine_intrinsics

@@ -52,6 +52,18 @@ Rectification Rectify(const StereoRig& rig, const RectifyOptions& options) {
   return result;
 }
 
+RectificationQuality AssessRectification(const StereoRig& rig) {
+  const Rectification tight = Rectify(rig);
+  RectifyOptions keep_all;
+  keep_all.alpha = 1.0;
+  RectificationQuality quality;
+  quality.left_rotation_deg = tight.LeftRotationDeg();
+  quality.right_rotation_deg = tight.RightRotationDeg();
+  quality.rectified_focal_px = tight.p1(0, 0);
+  quality.valid_area_fraction = Rectify(rig, keep_all).ValidAreaFraction();
+  return quality;
+}
+
 RectifyMaps MakeRectifyMaps(const StereoRig& rig, const Rectification& rectification) {
   RectifyMaps maps;
   cv::initUndistortRectifyMap(rig.left().CameraMatrix(),

@@ -37,6 +37,17 @@ struct Rectification {
 // Rectifies with CALIB_ZERO_DISPARITY, as OpenCV's stereo_calib sample does.
 Rectification Rectify(const StereoRig& rig, const RectifyOptions& options = {});
 
+// What rectifying a rig costs, for summaries: how far each camera is turned, the rectified
+// focal length (alpha 0), and the share of the rectified image that is valid when every source
+// pixel is kept (alpha 1) — low when the cameras are far from parallel or strongly distorting.
+struct RectificationQuality {
+  double left_rotation_deg = 0;
+  double right_rotation_deg = 0;
+  double rectified_focal_px = 0;
+  double valid_area_fraction = 0;
+};
+RectificationQuality AssessRectification(const StereoRig& rig);
+
 // Fixed-point maps for cv::remap (CV_16SC2 + CV_16UC1), the fastest form OpenCV remaps from.
 struct RectifyMaps {
   cv::Mat left_map1;
