@@ -12,5 +12,6 @@ void AddBoardCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddRigCommand(CLI::App& app);
+void AddSimulateCommand(CLI::App& app);
 
 }  // namespace stereotrack::apps

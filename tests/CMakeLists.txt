@@ -1,5 +1,10 @@
-# End-to-end tests: the binary on real data and on bad input.
+# End-to-end tests: the binary on real data, on simulated data and on bad input.
 stereotrack_add_test(cli_test
   SRCS cli_test.cc
   DEPS stereotrack::io stereotrack::util nlohmann_json::nlohmann_json)
 add_dependencies(cli_test stereotrack)
+
+stereotrack_add_test(simulate_test
+  SRCS simulate_test.cc
+  DEPS stereotrack::io stereotrack::sim nlohmann_json::nlohmann_json opencv_calib3d)
+add_dependencies(simulate_test stereotrack)

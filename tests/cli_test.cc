@@ -2,16 +2,14 @@
 // input must give a clear message (naming the file or flag) and a non-zero exit code.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "run_binary.h"
 #include "stereotrack/io/test_folder.h"
 
 namespace stereotrack {
@@ -19,30 +17,6 @@ namespace {
 
 const std::string kData = STEREOTRACK_DATA_DIR;
 const std::string kSample = kData + "/opencv_stereo_chessboard";
-
-struct RunResult {
-  int exit_code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-RunResult RunStereotrack(const std::string& args) {
-  const std::string err_path = std::filesystem::temp_directory_path() /
-                               ("stereotrack_cli_err_" + std::to_string(::getpid()));
-  const std::string command = std::string(STEREOTRACK_BINARY) + " " + args + " 2>" + err_path;
-  RunResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  result.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
-  std::filesystem::remove(err_path);
-  return result;
-}
 
 #define REQUIRE_SAMPLE() \
   if (!std::filesystem::exists(kSample)) GTEST_SKIP() << "no data at " << kSample

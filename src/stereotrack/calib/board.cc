@@ -28,6 +28,10 @@ cv::Size2d BoardSpec::SizeMm() const {
   return {Squares().width * square_mm, Squares().height * square_mm};
 }
 
+cv::Point2d BoardSpec::OriginInPatternMm() const {
+  return type == Type::kChessboard ? cv::Point2d(square_mm, square_mm) : cv::Point2d(0, 0);
+}
+
 std::vector<cv::Point3f> BoardSpec::CornerPositions() const {
   if (type == Type::kCharuco) {
     return CharucoBoard(cols, rows, square_mm, marker_mm, dictionary).CornerPositions();

@@ -28,6 +28,10 @@ struct BoardSpec {
   cv::Size Squares() const;
   // Size of the pattern, without margin (mm).
   cv::Size2d SizeMm() const;
+  // Where the board frame's origin (corner id 0's frame, see CornerPositions) sits on the
+  // pattern, measured from the pattern's top-left (mm): one square in for a chessboard (its
+  // first inner corner), the top-left itself for ChArUco (OpenCV's convention).
+  cv::Point2d OriginInPatternMm() const;
   // Board-frame positions (mm, z = 0) of every corner a detection can report, by corner id.
   std::vector<cv::Point3f> CornerPositions() const;
   // The string this spec parses from.

@@ -82,9 +82,9 @@ TEST(BoardRender, RenderedBoardsAreDetectedWithEveryCorner) {
     const std::vector<cv::Point3f> corners = spec.CornerPositions();
     for (size_t i = 0; i < found.ids.size(); ++i) {
       const cv::Point3f& c = corners[found.ids[i]];
-      const double offset = spec.type == BoardSpec::Type::kChessboard ? spec.square_mm : 0.0;
-      const cv::Point2d expected((c.x + offset + options.margin_mm) * px_per_mm - 0.5,
-                                 (c.y + offset + options.margin_mm) * px_per_mm - 0.5);
+      const cv::Point2d offset = spec.OriginInPatternMm();
+      const cv::Point2d expected((c.x + offset.x + options.margin_mm) * px_per_mm - 0.5,
+                                 (c.y + offset.y + options.margin_mm) * px_per_mm - 0.5);
       EXPECT_LT(cv::norm(cv::Point2d(found.pixels[i]) - expected), 0.05)
           << text << " corner " << i << " at " << found.pixels[i] << " expected " << expected;
     }

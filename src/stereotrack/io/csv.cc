@@ -1,0 +1,88 @@
+#include "stereotrack/io/csv.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/parse.h"
+
+namespace stereotrack {
+
+CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns)
+    : path_(path), columns_(std::move(columns)), file_(path) {
+  THROW_CHECK(file_.good(), "{}: cannot be written (does the folder exist?)", path);
+  std::string header;
+  for (size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
+  file_ << header << '\n';
+}
+
+void CsvWriter::Row(const std::vector<double>& values) {
+  CHECK(
+      values.size() == columns_.size(), "{} values for {} columns", values.size(), columns_.size());
+  std::string line;
+  for (size_t i = 0; i < values.size(); ++i)
+    line += fmt::format("{}{:.10g}", i ? "," : "", values[i]);
+  line += '\n';
+  file_ << line;
+  file_.flush();
+  THROW_CHECK(file_.good(), "{}: writing failed (disk full?)", path_);
+}
+
+void CsvWriter::Close() {
+  file_.close();
+  THROW_CHECK(!file_.fail(), "{}: closing failed", path_);
+}
+
+CsvTable CsvTable::Read(const std::string& path) {
+  THROW_CHECK(std::filesystem::is_regular_file(path), "{}: no such file", path);
+  std::ifstream file(path);
+  THROW_CHECK(file.good(), "{}: cannot be read", path);
+  CsvTable table;
+  table.path_ = path;
+  std::string line;
+  THROW_CHECK(static_cast<bool>(std::getline(file, line)) && !line.empty(),
+              "{}: empty; expected a header line such as frame,time_s,...",
+              path);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  table.columns_ = Split(line, ',');
+  int number = 1;
+  while (std::getline(file, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> cells = Split(line, ',');
+    THROW_CHECK(cells.size() == table.columns_.size(),
+                "{}: line {} has {} cells but the header has {} columns",
+                path,
+                number,
+                cells.size(),
+                table.columns_.size());
+    table.rows_.push_back(std::move(cells));
+  }
+  return table;
+}
+
+std::optional<int> CsvTable::Index(const std::string& column) const {
+  for (size_t i = 0; i < columns_.size(); ++i) {
+    if (columns_[i] == column) return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+int CsvTable::RequireIndex(const std::string& column) const {
+  const std::optional<int> index = Index(column);
+  THROW_CHECK(index.has_value(), "{}: no column '{}'", path_, column);
+  return *index;
+}
+
+double CsvTable::Number(int row, const std::string& column) const {
+  const std::string& cell = rows_.at(row)[RequireIndex(column)];
+  return ParseDouble(cell, fmt::format("{}: row {} column '{}'", path_, row + 2, column));
+}
+
+const std::string& CsvTable::Text(int row, const std::string& column) const {
+  return rows_.at(row)[RequireIndex(column)];
+}
+
+}  // namespace stereotrack

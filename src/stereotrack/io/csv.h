@@ -1,0 +1,55 @@
+#pragma once
+
+// Trajectory CSV files (DESIGN.md): a header line, then one row per frame, `frame,time_s,`
+// then the pipeline's columns. A simulated scene's truth.csv and a pipeline's output use the
+// same column names, so `eval` can compare them directly.
+
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace stereotrack {
+
+// Writes rows as they come; each row is flushed whole, so a file cut short by a crash or a
+// signal still parses up to its last row.
+class CsvWriter {
+ public:
+  // Creates (or replaces) `path` and writes the header; throws Error if it cannot.
+  CsvWriter(const std::string& path, std::vector<std::string> columns);
+  // Writes one row of numbers (%.10g); as many values as columns.
+  void Row(const std::vector<double>& values);
+  // Flushes and closes; throws Error if the data did not reach the file.
+  void Close();
+
+ private:
+  std::string path_;
+  std::vector<std::string> columns_;
+  std::ofstream file_;
+};
+
+// A whole CSV file read into memory: named columns of text cells.
+class CsvTable {
+ public:
+  // Reads `path`; throws Error for a missing file, an empty one, or a row whose number of
+  // cells differs from the header (naming the line).
+  static CsvTable Read(const std::string& path);
+
+  const std::string& path() const { return path_; }
+  const std::vector<std::string>& columns() const { return columns_; }
+  int NumRows() const { return static_cast<int>(rows_.size()); }
+  bool Has(const std::string& column) const { return Index(column).has_value(); }
+  // The cell as a number; throws Error naming the file, line and column if it is not one.
+  double Number(int row, const std::string& column) const;
+  const std::string& Text(int row, const std::string& column) const;
+
+ private:
+  std::optional<int> Index(const std::string& column) const;
+  int RequireIndex(const std::string& column) const;
+
+  std::string path_;
+  std::vector<std::string> columns_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+}  // namespace stereotrack

@@ -1,0 +1,19 @@
+#include "stereotrack/sim/default_rig.h"
+
+#include <cmath>
+
+namespace stereotrack::sim {
+
+StereoRig DefaultStereoRig() {
+  const Camera left(
+      1280, 720, {910.0, 908.0, 641.5, 358.2, -0.085, 0.021, 0.0004, -0.0002, 0.0, 0, 0, 0});
+  const Camera right(
+      1280, 720, {905.0, 904.0, 636.8, 362.9, -0.078, 0.017, -0.0003, 0.0001, 0.0, 0, 0, 0});
+  const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(-1.5 * M_PI / 180, Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(0.3 * M_PI / 180, Eigen::Vector3d::UnitX()))
+                                       .toRotationMatrix();
+  const Rigid3d right_from_left(rotation, Eigen::Vector3d(-100.0, 0.6, 1.1));
+  return StereoRig(left, right, right_from_left.Inverse());
+}
+
+}  // namespace stereotrack::sim

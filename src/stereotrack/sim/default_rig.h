@@ -1,0 +1,13 @@
+#pragma once
+
+// The simulated stereo rig the scenes use unless told otherwise: like the pen reference, two
+// 1280x720 cameras 100 mm apart, about 70 degrees of horizontal view, mild distortion, the
+// right camera turned 1.5 degrees inwards. The cameras differ a little, as real ones do.
+
+#include "stereotrack/core/stereo_rig.h"
+
+namespace stereotrack::sim {
+
+StereoRig DefaultStereoRig();
+
+}  // namespace stereotrack::sim

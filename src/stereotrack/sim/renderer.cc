@@ -1,0 +1,155 @@
+#include "stereotrack/sim/renderer.h"
+
+#include <cmath>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "stereotrack/util/error.h"
+
+namespace stereotrack::sim {
+
+void RenderOptions::Check() const {
+  THROW_CHECK(supersampling >= 1 && supersampling <= 8,
+              "render: supersampling must be 1..8, got {}",
+              supersampling);
+  THROW_CHECK(exposure_s >= 0, "render: exposure must be >= 0 s, got {}", exposure_s);
+  THROW_CHECK(motion_samples >= 1 && motion_samples <= 32,
+              "render: motion samples must be 1..32, got {}",
+              motion_samples);
+  THROW_CHECK(gain_dn > 0, "render: gain must be positive, got {}", gain_dn);
+  THROW_CHECK(read_noise_dn >= 0 && read_noise_dn <= 10,
+              "render: read noise must be 0..10 DN, got {}",
+              read_noise_dn);
+  THROW_CHECK(
+      shot_noise >= 0 && shot_noise <= 1, "render: shot noise must be 0..1, got {}", shot_noise);
+  THROW_CHECK(
+      vignetting >= 0 && vignetting < 1, "render: vignetting must be 0..1, got {}", vignetting);
+  THROW_CHECK(defocus_sigma_px >= 0 && defocus_sigma_px <= 20,
+              "render: defocus sigma must be 0..20 px, got {}",
+              defocus_sigma_px);
+  THROW_CHECK(jpeg_quality >= 0 && jpeg_quality <= 100,
+              "render: JPEG quality must be 0..100, got {}",
+              jpeg_quality);
+}
+
+Renderer::Renderer(const Camera& camera, const RenderOptions& options)
+    : camera_(camera), options_(options) {
+  options_.Check();
+  const int s = options_.supersampling;
+  const int width = camera_.width();
+  const int height = camera_.height();
+  rays_.resize(static_cast<size_t>(width) * height * s * s * 3);
+  cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      for (int x = 0; x < width; ++x) {
+        for (int k = 0; k < s * s; ++k) {
+          const Eigen::Vector3d ray = camera_.Unproject(SamplePosition(x, y, k));
+          float* out = &rays_[((static_cast<size_t>(y) * width + x) * s * s + k) * 3];
+          out[0] = static_cast<float>(ray.x());
+          out[1] = static_cast<float>(ray.y());
+          out[2] = static_cast<float>(ray.z());
+        }
+      }
+    }
+  });
+  // Vignetting: 1 at the principal point, 1 - v at the farthest image corner.
+  vignetting_.create(height, width, CV_32FC1);
+  const double corner = std::max({std::hypot(camera_.cx(), camera_.cy()),
+                                  std::hypot(width - 1 - camera_.cx(), camera_.cy()),
+                                  std::hypot(camera_.cx(), height - 1 - camera_.cy()),
+                                  std::hypot(width - 1 - camera_.cx(), height - 1 - camera_.cy())});
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const double r = std::hypot(x - camera_.cx(), y - camera_.cy()) / corner;
+      vignetting_.at<float>(y, x) = static_cast<float>(1.0 - options_.vignetting * r * r);
+    }
+  }
+}
+
+Eigen::Vector2d Renderer::SamplePosition(int x, int y, int sample) const {
+  const int s = options_.supersampling;
+  return {x + ((sample % s) + 0.5) / s - 0.5, y + ((sample / s) + 0.5) / s - 0.5};
+}
+
+Eigen::Vector3d Renderer::SampleRay(int x, int y, int sample) const {
+  const int s = options_.supersampling;
+  const float* r = &rays_[((static_cast<size_t>(y) * camera_.width() + x) * s * s + sample) * 3];
+  return Eigen::Vector3d(r[0], r[1], r[2]).normalized();
+}
+
+cv::Mat Renderer::RenderRadiance(const Scene& scene, const Rigid3d& world_from_camera) const {
+  const int width = camera_.width();
+  const int samples = options_.supersampling * options_.supersampling;
+  const Eigen::Matrix3d rotation = world_from_camera.rotation.toRotationMatrix();
+  cv::Mat radiance(camera_.height(), width, CV_32FC3);
+  cv::parallel_for_(cv::Range(0, camera_.height()), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      cv::Vec3f* out = radiance.ptr<cv::Vec3f>(y);
+      const float* ray = &rays_[static_cast<size_t>(y) * width * samples * 3];
+      for (int x = 0; x < width; ++x) {
+        Colour sum = Colour::Zero();
+        for (int k = 0; k < samples; ++k, ray += 3) {
+          const Eigen::Vector3d direction(ray[0], ray[1], ray[2]);
+          sum += scene.Trace({world_from_camera.translation, rotation * direction});
+        }
+        sum /= static_cast<float>(samples);
+        out[x] = cv::Vec3f(sum.x(), sum.y(), sum.z());
+      }
+    }
+  });
+  return radiance;
+}
+
+cv::Mat Renderer::Render(const SceneAt& scene_at,
+                         double time_s,
+                         const Rigid3d& world_from_camera,
+                         uint64_t noise_seed) const {
+  cv::Mat radiance;
+  const int steps = options_.exposure_s > 0 ? options_.motion_samples : 1;
+  for (int i = 0; i < steps; ++i) {
+    const double t = time_s + options_.exposure_s * (i + 0.5) / steps;
+    const cv::Mat instant = RenderRadiance(scene_at(steps == 1 ? time_s : t), world_from_camera);
+    if (radiance.empty()) {
+      radiance = instant;
+    } else {
+      radiance += instant;
+    }
+  }
+  if (steps > 1) radiance /= static_cast<double>(steps);
+  return ApplySensor(radiance, noise_seed);
+}
+
+cv::Mat Renderer::ApplySensor(const cv::Mat& radiance, uint64_t noise_seed) const {
+  cv::Mat signal;
+  cv::Mat vignetting3;
+  cv::merge(std::vector<cv::Mat>{vignetting_, vignetting_, vignetting_}, vignetting3);
+  cv::multiply(radiance, vignetting3, signal, options_.gain_dn);
+  if (options_.defocus_sigma_px > 0) {
+    cv::GaussianBlur(signal, signal, cv::Size(), options_.defocus_sigma_px);
+  }
+  if (options_.read_noise_dn > 0 || options_.shot_noise > 0) {
+    // Variance = read^2 + shot * signal; cv::RNG's sequence is fixed by its seed.
+    cv::RNG rng(noise_seed);
+    cv::Mat noise(signal.size(), CV_32FC3);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+    cv::Mat variance;
+    cv::max(signal, 0.0, variance);
+    // convertTo scales and offsets every channel (a MatExpr "+ scalar" would touch only the
+    // first of three).
+    variance.convertTo(
+        variance, -1, options_.shot_noise, options_.read_noise_dn * options_.read_noise_dn);
+    cv::sqrt(variance, variance);
+    signal += noise.mul(variance);
+  }
+  cv::Mat image;
+  signal.convertTo(image, CV_8UC3);  // rounds and saturates
+  if (options_.jpeg_quality > 0) {
+    std::vector<uchar> bytes;
+    cv::imencode(".jpg", image, bytes, {cv::IMWRITE_JPEG_QUALITY, options_.jpeg_quality});
+    image = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  }
+  return image;
+}
+
+}  // namespace stereotrack::sim

@@ -1,0 +1,81 @@
+#pragma once
+
+// Per-pixel ray casting through the real camera model: every sample position of every pixel
+// is undistorted once (Newton, core/camera.h) into its viewing ray, so the lens distortion of
+// the images is exact rather than a warp. Then each frame is: trace every sample, average
+// (supersampling, and time samples for motion blur), and add what a camera adds: vignetting,
+// defocus, shot and read noise, 8-bit quantisation, JPEG.
+
+#include <cstdint>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "stereotrack/core/camera.h"
+#include "stereotrack/sim/scene.h"
+
+namespace stereotrack::sim {
+
+struct RenderOptions {
+  /// Samples per pixel side (anti-aliasing): 1 = none, 2 = 2x2 (range 1..8).
+  int supersampling = 2;
+  /// Exposure time for motion blur (s); 0 renders one instant.
+  double exposure_s = 0.0;
+  /// Time samples within the exposure (range 1..32; used when exposure_s > 0).
+  int motion_samples = 4;
+  /// Digital numbers per unit radiance (255 maps a white surface fully lit to full scale).
+  double gain_dn = 235.0;
+  /// Gaussian read noise, standard deviation in DN (range 0..10).
+  double read_noise_dn = 1.0;
+  /// Shot noise: variance in DN^2 per DN of signal (0 off; 0.05 is a small sensor).
+  double shot_noise = 0.02;
+  /// Light lost in the image corners relative to the centre (0 none, 0.3 strong), falling
+  /// off with the square of the distance from the principal point.
+  double vignetting = 0.15;
+  /// Defocus blur, Gaussian sigma in pixels (0 sharp).
+  double defocus_sigma_px = 0.0;
+  /// JPEG quality of a lossy round trip (0 off, else 1..100).
+  int jpeg_quality = 0;
+
+  // Throws Error for values outside their ranges, naming the field.
+  void Check() const;
+};
+
+using SceneAt = std::function<Scene(double time_s)>;
+
+class Renderer {
+ public:
+  // Precomputes the rays of every sample (the costly undistortion, done once per camera).
+  Renderer(const Camera& camera, const RenderOptions& options);
+
+  const Camera& camera() const { return camera_; }
+  const RenderOptions& options() const { return options_; }
+
+  // Linear radiance (CV_32FC3, BGR, before gain) of one instant: the mean of each pixel's
+  // samples.
+  cv::Mat RenderRadiance(const Scene& scene, const Rigid3d& world_from_camera) const;
+
+  // The 8-bit BGR camera image of the exposure that starts at time_s. Noise is drawn from
+  // `noise_seed` alone, so the same seed gives the same bytes.
+  cv::Mat Render(const SceneAt& scene_at,
+                 double time_s,
+                 const Rigid3d& world_from_camera,
+                 uint64_t noise_seed) const;
+
+  // The camera-frame unit ray of one sample (0..supersampling^2 - 1) of pixel (x, y).
+  Eigen::Vector3d SampleRay(int x, int y, int sample) const;
+  // Where that sample sits in the image (pixel centres at integer coordinates).
+  Eigen::Vector2d SamplePosition(int x, int y, int sample) const;
+
+ private:
+  cv::Mat ApplySensor(const cv::Mat& radiance, uint64_t noise_seed) const;
+
+  Camera camera_;
+  RenderOptions options_;
+  /// Per pixel, per sample: the unit ray (x, y, z), row-major.
+  std::vector<float> rays_;
+  /// Vignetting factor per pixel.
+  cv::Mat vignetting_;
+};
+
+}  // namespace stereotrack::sim

@@ -1,0 +1,170 @@
+#include "stereotrack/sim/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "stereotrack/sim/calibration_scene.h"
+#include "stereotrack/sim/default_rig.h"
+#include "stereotrack/util/error.h"
+
+namespace stereotrack::sim {
+namespace {
+
+TEST(Renderer, SampleRaysProjectBackOntoTheirSamplesIncludingTheCorners) {
+  const Camera camera = DefaultStereoRig().left();
+  RenderOptions options;
+  options.supersampling = 2;
+  const Renderer renderer(camera, options);
+  double worst = 0;
+  for (int y : {0, 1, 180, 359, 540, 718, 719}) {
+    for (int x : {0, 1, 320, 640, 960, 1278, 1279}) {
+      for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector3d point = renderer.SampleRay(x, y, k) * 1234.5;
+        std::vector<cv::Point2d> projected;
+        cv::projectPoints(std::vector<cv::Point3d>{{point.x(), point.y(), point.z()}},
+                          cv::Vec3d::zeros(),
+                          cv::Vec3d::zeros(),
+                          camera.CameraMatrix(),
+                          camera.DistortionCoeffs(),
+                          projected);
+        const Eigen::Vector2d sample = renderer.SamplePosition(x, y, k);
+        worst =
+            std::max(worst, std::hypot(projected[0].x - sample.x(), projected[0].y - sample.y()));
+      }
+    }
+  }
+  EXPECT_LT(worst, 0.02);
+}
+
+// The rendered board's corners, found by OpenCV alone, sit where cv::projectPoints puts the
+// true corners: the images are right independently of our own projection code.
+TEST(Renderer, RenderedChessboardCornersMatchProjectedTruth) {
+  const StereoRig rig = DefaultStereoRig();
+  CalibrationSceneOptions scene_options;
+  scene_options.frames = 3;
+  scene_options.seed = 5;
+  const CalibrationScene scene(rig, scene_options);
+  RenderOptions options;
+  options.read_noise_dn = 0;
+  options.shot_noise = 0;
+  options.supersampling = 4;
+  const Renderer renderer(rig.left(), options);
+  const std::vector<cv::Point3f> corners = scene.board().CornerPositions();
+  for (int frame = 0; frame < scene.NumFrames(); ++frame) {
+    const cv::Mat image =
+        renderer.Render([&](double) { return scene.SceneOf(frame); }, 0.0, Rigid3d(), 1);
+    cv::Mat gray;
+    cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+    std::vector<cv::Point2f> found;
+    ASSERT_TRUE(cv::findChessboardCorners(gray, scene.board().InnerCorners(), found)) << frame;
+    cv::cornerSubPix(gray,
+                     found,
+                     {5, 5},
+                     {-1, -1},
+                     cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-4));
+    const Rigid3d& pose = scene.RigFromBoard(frame);
+    std::vector<cv::Point3d> in_camera;
+    for (const cv::Point3f& c : corners) {
+      const Eigen::Vector3d p = pose * Eigen::Vector3d(c.x, c.y, c.z);
+      in_camera.emplace_back(p.x(), p.y(), p.z());
+    }
+    std::vector<cv::Point2d> truth;
+    cv::projectPoints(in_camera,
+                      cv::Vec3d::zeros(),
+                      cv::Vec3d::zeros(),
+                      rig.left().CameraMatrix(),
+                      rig.left().DistortionCoeffs(),
+                      truth);
+    // OpenCV may number the corners from either end; compare in the order that fits.
+    double forward = 0, backward = 0;
+    for (size_t i = 0; i < truth.size(); ++i) {
+      forward += cv::norm(cv::Point2d(found[i]) - truth[i]);
+      backward += cv::norm(cv::Point2d(found[truth.size() - 1 - i]) - truth[i]);
+    }
+    const double mean_error = std::min(forward, backward) / truth.size();
+    cv::Point2d bias(0, 0);
+    for (size_t i = 0; i < truth.size(); ++i) {
+      bias += cv::Point2d(found[forward <= backward ? i : truth.size() - 1 - i]) - truth[i];
+    }
+    bias /= static_cast<double>(truth.size());
+    // Measured at 4x4 supersampling: 0.054 px mean error (0.07..0.09 at 2x2, where the
+    // bias reaches 0.02 px), bias under 0.004 px: the corners scatter around the truth.
+    EXPECT_LT(mean_error, 0.07) << "frame " << frame;
+    EXPECT_LT(cv::norm(bias), 0.01) << "frame " << frame;
+  }
+}
+
+TEST(Renderer, SameSeedSameBytes) {
+  const StereoRig rig = DefaultStereoRig();
+  CalibrationSceneOptions scene_options;
+  scene_options.frames = 1;
+  const CalibrationScene scene(rig, scene_options);
+  RenderOptions options;
+  options.supersampling = 1;
+  const Renderer renderer(rig.left(), options);
+  const SceneAt scene_at = [&](double) { return scene.SceneOf(0); };
+  const cv::Mat a = renderer.Render(scene_at, 0, Rigid3d(), 11);
+  const cv::Mat b = renderer.Render(scene_at, 0, Rigid3d(), 11);
+  const cv::Mat c = renderer.Render(scene_at, 0, Rigid3d(), 12);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a, c, cv::NORM_INF), 0.0);
+}
+
+TEST(Renderer, SensorEffectsDoWhatTheySay) {
+  const Camera camera(200, 100, {150, 150, 99.5, 49.5, 0, 0, 0, 0, 0, 0, 0, 0});
+  Scene scene;
+  scene.background = Colour(0.5f, 0.5f, 0.5f);
+  RenderOptions options;
+  options.supersampling = 1;
+  options.read_noise_dn = 0;
+  options.shot_noise = 0;
+  options.vignetting = 0.2;
+  const cv::Mat flat = Renderer(camera, options).Render([&](double) { return scene; }, 0, {}, 1);
+  // The centre keeps its level, the corners lose 20 %.
+  EXPECT_NEAR(flat.at<cv::Vec3b>(50, 100)[0], 0.5 * 235, 1.0);
+  EXPECT_NEAR(flat.at<cv::Vec3b>(0, 0)[0], 0.8 * 0.5 * 235, 1.5);
+  options.vignetting = 0;
+  options.read_noise_dn = 2.0;
+  const cv::Mat noisy = Renderer(camera, options).Render([&](double) { return scene; }, 0, {}, 1);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(noisy, mean, stddev);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(stddev[c], 2.0, 0.15) << "channel " << c;
+    EXPECT_NEAR(mean[c], 0.5 * 235, 0.2) << "channel " << c;
+  }
+  options.exposure_s = -1;
+  EXPECT_THROW(Renderer(camera, options), Error);
+}
+
+TEST(Renderer, MotionBlurAveragesTheExposure) {
+  // A white bar sweeping across a dark background during the exposure becomes a grey smear.
+  const Camera camera(100, 20, {100, 100, 49.5, 9.5, 0, 0, 0, 0, 0, 0, 0, 0});
+  RenderOptions options;
+  options.supersampling = 1;
+  options.read_noise_dn = 0;
+  options.shot_noise = 0;
+  options.vignetting = 0;
+  options.exposure_s = 1.0;
+  options.motion_samples = 10;
+  const SceneAt scene_at = [](double t) {
+    Scene scene;
+    scene.background = Colour::Zero();
+    scene.lighting.ambient = 1.0f;
+    scene.lighting.diffuse = 0.0f;
+    // A 2 mm wide bar at 100 mm, moving 20 mm during the second.
+    scene.Add({"bar",
+               Rectangle{Eigen::Vector2d(2, 50)},
+               Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-10 + 20 * t, -25, 100)),
+               Uniform(Colour(1, 1, 1))});
+    return scene;
+  };
+  const cv::Mat image = Renderer(camera, options).Render(scene_at, 0, {}, 1);
+  // Pixels inside the sweep get about 2 / 20 of the light, the ones outside none.
+  EXPECT_NEAR(image.at<cv::Vec3b>(10, 50)[0], 0.1 * 235, 6);
+  EXPECT_EQ(image.at<cv::Vec3b>(10, 5)[0], 0);
+}
+
+}  // namespace
+}  // namespace stereotrack::sim

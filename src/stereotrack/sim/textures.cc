@@ -1,0 +1,72 @@
+#include "stereotrack/sim/textures.h"
+
+#include <cmath>
+#include <memory>
+
+#include "stereotrack/calib/board_render.h"
+#include "stereotrack/util/random.h"
+
+namespace stereotrack::sim {
+namespace {
+
+// Hash of a lattice point to [0, 1).
+float LatticeValue(int64_t x, int64_t y, uint64_t seed) {
+  const uint64_t h = Random::Mix(
+      seed, static_cast<uint64_t>(x) * 73856093ULL ^ static_cast<uint64_t>(y) * 19349663ULL);
+  return static_cast<float>(h >> 40) / static_cast<float>(1ULL << 24);
+}
+
+float ValueNoise(double u, double v, uint64_t seed) {
+  const double fu = std::floor(u);
+  const double fv = std::floor(v);
+  const auto x = static_cast<int64_t>(fu);
+  const auto y = static_cast<int64_t>(fv);
+  // Smoothstep weights for C1 continuity.
+  const float a = static_cast<float>(u - fu);
+  const float b = static_cast<float>(v - fv);
+  const float wa = a * a * (3 - 2 * a);
+  const float wb = b * b * (3 - 2 * b);
+  const float top = LatticeValue(x, y, seed) * (1 - wa) + LatticeValue(x + 1, y, seed) * wa;
+  const float bottom =
+      LatticeValue(x, y + 1, seed) * (1 - wa) + LatticeValue(x + 1, y + 1, seed) * wa;
+  return top * (1 - wb) + bottom * wb;
+}
+
+}  // namespace
+
+Texture BoardTexture(const BoardSpec& board, double margin_mm, double px_per_mm) {
+  BoardRenderOptions options;
+  options.dpi = px_per_mm * 25.4;
+  options.margin_mm = margin_mm;
+  auto bitmap = std::make_shared<cv::Mat>(RenderBoardImage(board, options));
+  return [bitmap, px_per_mm](const LocalHit& hit) {
+    // Bitmap pixel i covers [i, i + 1) / px_per_mm mm; its centre is at (i + 0.5) / px_per_mm.
+    const double x = hit.uv.x() * px_per_mm - 0.5;
+    const double y = hit.uv.y() * px_per_mm - 0.5;
+    const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, bitmap->cols - 1);
+    const int y0 = std::clamp(static_cast<int>(std::floor(y)), 0, bitmap->rows - 1);
+    const int x1 = std::min(x0 + 1, bitmap->cols - 1);
+    const int y1 = std::min(y0 + 1, bitmap->rows - 1);
+    const float a = static_cast<float>(std::clamp(x - x0, 0.0, 1.0));
+    const float b = static_cast<float>(std::clamp(y - y0, 0.0, 1.0));
+    const float value =
+        ((bitmap->at<uchar>(y0, x0) * (1 - a) + bitmap->at<uchar>(y0, x1) * a) * (1 - b) +
+         (bitmap->at<uchar>(y1, x0) * (1 - a) + bitmap->at<uchar>(y1, x1) * a) * b) /
+        255.0f;
+    const float reflectance = kInkBlack + (kPaperWhite - kInkBlack) * value;
+    return Colour(reflectance, reflectance, reflectance);
+  };
+}
+
+Texture NoiseTexture(const Colour& base, double feature_mm, float contrast, uint64_t seed) {
+  return [=](const LocalHit& hit) {
+    const double u = hit.uv.x() / feature_mm;
+    const double v = hit.uv.y() / feature_mm;
+    // Two octaves, centred on zero.
+    const float n = 0.65f * (ValueNoise(u, v, seed) - 0.5f) +
+                    0.35f * (ValueNoise(3.1 * u, 3.1 * v, seed + 1) - 0.5f);
+    return Colour((base * (1.0f + contrast * 2.0f * n)).cwiseMax(0.0f).cwiseMin(1.0f));
+  };
+}
+
+}  // namespace stereotrack::sim

@@ -1,0 +1,132 @@
+// `stereotrack simulate calibration` then calibration on its images recovers the simulated
+// rig: through `stereotrack calibrate`, and through OpenCV's own functions alone, so the
+// images are right independently of our calibration code.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "run_binary.h"
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/rig_file.h"
+#include "stereotrack/sim/default_rig.h"
+
+namespace stereotrack {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SimulatedCalibration : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    folder_ =
+        (fs::temp_directory_path() / ("stereotrack_simcal_" + std::to_string(::getpid()))).string();
+    fs::remove_all(folder_);
+    const RunResult r =
+        RunStereotrack("simulate calibration --frames 30 --seed 3 --out " + folder_);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  static void TearDownTestSuite() { fs::remove_all(folder_); }
+
+  static void ExpectCamera(
+      double fx, double fy, double cx, double cy, double k1, const Camera& truth) {
+    EXPECT_NEAR(fx, truth.fx(), 0.002 * truth.fx());
+    EXPECT_NEAR(fy, truth.fy(), 0.002 * truth.fy());
+    EXPECT_NEAR(cx, truth.cx(), 1.0);
+    EXPECT_NEAR(cy, truth.cy(), 1.0);
+    EXPECT_NEAR(k1, truth.params()[4], 0.01);
+  }
+
+  static std::string folder_;
+};
+
+std::string SimulatedCalibration::folder_;
+
+TEST_F(SimulatedCalibration, FolderHoldsEverythingAPipelineNeeds) {
+  for (const char* name :
+       {"rig.yaml", "truth.csv", "scene.yaml", "left/000000.png", "right/000029.png"}) {
+    EXPECT_TRUE(fs::exists(fs::path(folder_) / name)) << name;
+  }
+  const CsvTable truth = CsvTable::Read(folder_ + "/truth.csv");
+  EXPECT_EQ(truth.NumRows(), 30);
+  EXPECT_DOUBLE_EQ(truth.Number(3, "time_s"), 3.0 / 30);
+  const StereoRig rig = ReadRig(folder_ + "/rig.yaml");
+  EXPECT_NEAR(rig.BaselineMm(), sim::DefaultStereoRig().BaselineMm(), 1e-9);
+}
+
+TEST_F(SimulatedCalibration, OurCalibratorRecoversTheRig) {
+  const RunResult r =
+      RunStereotrack("calibrate --left " + folder_ + "/left --right " + folder_ + "/right --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(r.out);
+  const StereoRig truth = sim::DefaultStereoRig();
+  for (const auto& [side, camera] : {std::pair{"left", truth.left()}, {"right", truth.right()}}) {
+    SCOPED_TRACE(side);
+    const nlohmann::json& c = s[side];
+    ExpectCamera(c["fx"], c["fy"], c["cx"], c["cy"], c["distortion"][0], camera);
+  }
+  EXPECT_NEAR(s["baseline_mm"].get<double>(), truth.BaselineMm(), 0.005 * truth.BaselineMm());
+  EXPECT_LT(s["epipolar_px"].get<double>(), 0.1);
+}
+
+TEST_F(SimulatedCalibration, OpenCvAloneRecoversTheLeftCamera) {
+  const cv::Size pattern(9, 6);
+  std::vector<cv::Point3f> board;
+  for (int r = 0; r < pattern.height; ++r) {
+    for (int c = 0; c < pattern.width; ++c) board.emplace_back(c * 25.0f, r * 25.0f, 0.0f);
+  }
+  std::vector<std::vector<cv::Point3f>> object_points;
+  std::vector<std::vector<cv::Point2f>> image_points;
+  for (int frame = 0; frame < 30; ++frame) {
+    const cv::Mat gray =
+        cv::imread(folder_ + "/left/" + cv::format("%06d.png", frame), cv::IMREAD_GRAYSCALE);
+    std::vector<cv::Point2f> corners;
+    ASSERT_TRUE(cv::findChessboardCorners(gray, pattern, corners)) << frame;
+    cv::cornerSubPix(gray,
+                     corners,
+                     {11, 11},
+                     {-1, -1},
+                     cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01));
+    object_points.push_back(board);
+    image_points.push_back(corners);
+  }
+  cv::Mat k;
+  cv::Mat d;
+  std::vector<cv::Mat> rvecs;
+  std::vector<cv::Mat> tvecs;
+  const double rms =
+      cv::calibrateCamera(object_points, image_points, {1280, 720}, k, d, rvecs, tvecs);
+  EXPECT_LT(rms, 0.15);
+  ExpectCamera(k.at<double>(0, 0),
+               k.at<double>(1, 1),
+               k.at<double>(0, 2),
+               k.at<double>(1, 2),
+               d.at<double>(0),
+               sim::DefaultStereoRig().left());
+}
+
+TEST(Simulate, SameSeedSameBytes) {
+  const std::string base =
+      (fs::temp_directory_path() / ("stereotrack_seed_" + std::to_string(::getpid()))).string();
+  for (const char* run : {"a", "b", "c"}) {
+    const std::string seed = std::string(run) == "c" ? "4" : "3";
+    const RunResult r = RunStereotrack("simulate calibration --frames 2 --supersampling 1 --seed " +
+                                       seed + " --out " + base + run);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  for (const char* name : {"left/000000.png", "right/000001.png"}) {
+    const cv::Mat a = cv::imread(base + "a/" + name, cv::IMREAD_UNCHANGED);
+    const cv::Mat b = cv::imread(base + "b/" + name, cv::IMREAD_UNCHANGED);
+    const cv::Mat c = cv::imread(base + "c/" + name, cv::IMREAD_UNCHANGED);
+    EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << name;
+    EXPECT_GT(cv::norm(a, c, cv::NORM_INF), 0.0) << name;
+  }
+  for (const char* run : {"a", "b", "c"}) fs::remove_all(base + run);
+}
+
+}  // namespace
+}  // namespace stereotrack
