@@ -22,7 +22,7 @@ void CsvWriter::Row(const std::vector<double>& values) {
       values.size() == columns_.size(), "{} values for {} columns", values.size(), columns_.size());
   std::string line;
   for (size_t i = 0; i < values.size(); ++i)
-    line += fmt::format("{}{:.10g}", i ? "," : "", values[i]);
+    line += fmt::format("{}{}", i ? "," : "", values[i]);  // shortest exact round trip
   line += '\n';
   file_ << line;
   file_.flush();
