@@ -4,10 +4,11 @@ add_executable(stereotrack
   calibrate_command.cc
   calibration_job.cc
   demo_command.cc
+  eval_command.cc
   rig_command.cc
   simulate_command.cc)
 target_link_libraries(stereotrack PRIVATE
-  stereotrack::calib stereotrack::io stereotrack::sim stereotrack::viz
+  stereotrack::calib stereotrack::eval stereotrack::io stereotrack::sim stereotrack::viz
   CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(stereotrack PRIVATE ${STEREOTRACK_WARNINGS})
 target_compile_definitions(stereotrack PRIVATE STEREOTRACK_DATA_DIR="${STEREOTRACK_DATA_DIR}")

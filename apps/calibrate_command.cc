@@ -32,6 +32,9 @@ void AddCalibrateCommand(CLI::App& app) {
                    "cornerSubPix half window N (window 2N+1 px), as OpenCV's samples")
       ->capture_default_str();
   command->add_option("--out", job->out, "Rig (stereo) or camera (mono) file to write");
+  command->add_option("--poses",
+                      job->poses,
+                      "Board pose per view in the (left) camera, as CSV for `stereotrack eval`");
   command->add_option(
       "--coverage", job->coverage, "Corner coverage PNG (default: <out stem>_coverage.png)");
   command

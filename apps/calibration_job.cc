@@ -9,6 +9,7 @@
 #include "stereotrack/calib/board_detector.h"
 #include "stereotrack/calib/coverage.h"
 #include "stereotrack/io/atomic_file.h"
+#include "stereotrack/io/csv.h"
 #include "stereotrack/io/frame_source.h"
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/stereo_source.h"
@@ -26,6 +27,8 @@ using nlohmann::json;
 struct Detections {
   std::vector<CalibrationView> views;
   std::vector<BoardObservation> observations;
+  /// Frame index and time of each view.
+  std::vector<std::pair<int, double>> frames;
   std::vector<std::string> not_found;
 };
 
@@ -63,6 +66,8 @@ class ImageSizeCheck {
 void Add(const BoardDetector& detector,
          const cv::Mat& image,
          const std::string& name,
+         int frame,
+         double time_s,
          Detections* detections) {
   BoardObservation found = detector.Detect(image);
   if (!found.found) {
@@ -71,6 +76,32 @@ void Add(const BoardDetector& detector,
   }
   detections->views.push_back(MakeView(name, detector.spec(), found));
   detections->observations.push_back(std::move(found));
+  detections->frames.emplace_back(frame, time_s);
+}
+
+// The board pose of every kept view in the (left) camera, as a trajectory CSV that
+// `stereotrack eval` compares with a simulated scene's truth.
+void WritePoses(const std::string& path,
+                const Detections& detections,
+                const MonoCalibration& calibration) {
+  CsvWriter poses(path,
+                  {"frame", "time_s", "x_mm", "y_mm", "z_mm", "qw", "qx", "qy", "qz", "found"});
+  size_t k = 0;
+  for (size_t v = 0; v < calibration.views.size(); ++v) {
+    if (calibration.views[v].rejected) continue;
+    const Rigid3d& pose = calibration.cam_from_board.at(k++);
+    poses.Row({double(detections.frames[v].first),
+               detections.frames[v].second,
+               pose.translation.x(),
+               pose.translation.y(),
+               pose.translation.z(),
+               pose.rotation.w(),
+               pose.rotation.x(),
+               pose.rotation.y(),
+               pose.rotation.z(),
+               1.0});
+  }
+  poses.Close();
 }
 
 void RequireBoard(const Detections& detections,
@@ -139,7 +170,7 @@ json RunMono(const CalibrationJob& job, const BoardDetector& detector) {
   Frame frame;
   while (source->Read(&frame)) {
     size.Check(frame.image, frame.name);
-    Add(detector, frame.image, frame.name, &detections);
+    Add(detector, frame.image, frame.name, frame.index, frame.time_s, &detections);
     ++num_images;
     progress.Step();
   }
@@ -157,6 +188,10 @@ json RunMono(const CalibrationJob& job, const BoardDetector& detector) {
   if (!job.out.empty()) {
     WriteCamera(job.out, result.camera, result.rms_px);
     summary["output"] = job.out;
+  }
+  if (!job.poses.empty()) {
+    WritePoses(job.poses, detections, result);
+    summary["poses"] = job.poses;
   }
   if (const std::string coverage = CoveragePath(job); !coverage.empty()) {
     WriteImageFile(coverage, DrawCoverage(detections.views, result.views, size.size(), "camera"));
@@ -181,8 +216,8 @@ json RunStereo(const CalibrationJob& job, const BoardDetector& detector) {
     size.Check(frame.right, frame.right_name);
     const size_t left_before = detections.left.views.size();
     const size_t right_before = detections.right.views.size();
-    Add(detector, frame.left, frame.left_name, &detections.left);
-    Add(detector, frame.right, frame.right_name, &detections.right);
+    Add(detector, frame.left, frame.left_name, frame.index, frame.time_s, &detections.left);
+    Add(detector, frame.right, frame.right_name, frame.index, frame.time_s, &detections.right);
     if (detections.left.views.size() > left_before &&
         detections.right.views.size() > right_before) {
       detections.stereo.push_back(MakeStereoView(frame.left_name + " + " + frame.right_name,
@@ -221,6 +256,10 @@ json RunStereo(const CalibrationJob& job, const BoardDetector& detector) {
   if (!job.out.empty()) {
     WriteRig(job.out, result.rig, result.rms_px);
     summary["output"] = job.out;
+  }
+  if (!job.poses.empty()) {
+    WritePoses(job.poses, detections.left, result.left);
+    summary["poses"] = job.poses;
   }
   if (const std::string coverage = CoveragePath(job); !coverage.empty()) {
     cv::Mat picture;

@@ -26,6 +26,8 @@ struct CalibrationJob {
   StereoCalibrationOptions calibration;
   /// Rig or camera file to write (empty: none).
   std::string out;
+  /// Board poses in the (left) camera as a trajectory CSV (empty: none).
+  std::string poses;
   /// Coverage PNG to write (empty: beside `out` as <stem>_coverage.png, or none).
   std::string coverage;
 

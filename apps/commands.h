@@ -11,6 +11,7 @@ namespace stereotrack::apps {
 void AddBoardCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
+void AddEvalCommand(CLI::App& app);
 void AddRigCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 

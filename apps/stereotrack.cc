@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   stereotrack::apps::AddBoardCommand(app);
   stereotrack::apps::AddCalibrateCommand(app);
   stereotrack::apps::AddDemoCommand(app);
+  stereotrack::apps::AddEvalCommand(app);
   stereotrack::apps::AddRigCommand(app);
   stereotrack::apps::AddSimulateCommand(app);
 

@@ -1,3 +1,7 @@
 add_executable(camera_bench camera_bench.cc)
 target_link_libraries(camera_bench PRIVATE stereotrack::core benchmark::benchmark)
 target_compile_options(camera_bench PRIVATE ${STEREOTRACK_WARNINGS})
+
+add_executable(render_bench render_bench.cc)
+target_link_libraries(render_bench PRIVATE stereotrack::sim benchmark::benchmark)
+target_compile_options(render_bench PRIVATE ${STEREOTRACK_WARNINGS})

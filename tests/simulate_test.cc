@@ -73,6 +73,24 @@ TEST_F(SimulatedCalibration, OurCalibratorRecoversTheRig) {
   EXPECT_LT(s["epipolar_px"].get<double>(), 0.1);
 }
 
+TEST_F(SimulatedCalibration, EvalScoresTheCalibratedBoardPosesAgainstTheTruth) {
+  const std::string poses = folder_ + "/poses.csv";
+  ASSERT_EQ(RunStereotrack("calibrate --images " + folder_ + "/left --poses " + poses).exit_code,
+            0);
+  const RunResult r = RunStereotrack("eval --json --truth " + folder_ + "/truth.csv --estimate " +
+                                     poses + " --plot " + folder_ + "/eval.png");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(r.out);
+  EXPECT_EQ(s["truth_frames"].get<int>(), 30);
+  EXPECT_GE(s["detection_rate"].get<double>(), 28.0 / 30);  // a view or two may be rejected
+  EXPECT_EQ(s["false_detections"].get<int>(), 0);
+  // The board origin follows the calibrated intrinsics: about half a pixel of principal
+  // point error at 250..600 mm is a few tenths of a millimetre.
+  EXPECT_LT(s["position_mm"]["rms"].get<double>(), 1.5);
+  EXPECT_LT(s["rotation_deg"]["rms"].get<double>(), 0.2);
+  EXPECT_TRUE(fs::exists(folder_ + "/eval.png"));
+}
+
 TEST_F(SimulatedCalibration, OpenCvAloneRecoversTheLeftCamera) {
   const cv::Size pattern(9, 6);
   std::vector<cv::Point3f> board;

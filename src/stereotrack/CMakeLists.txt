@@ -6,3 +6,5 @@ add_subdirectory(calib)
 add_subdirectory(io)
 add_subdirectory(sim)
 add_subdirectory(viz)
+# Scoring against truth joins io's tables, beside where the pipelines will sit.
+add_subdirectory(eval)

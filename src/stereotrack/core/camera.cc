@@ -43,7 +43,7 @@ bool OpenCvCameraModel::Undistort(
     Distort(params, px, py, rx, ry);
     *rx -= x_distorted;
     *ry -= y_distorted;
-    return std::hypot(*rx, *ry);
+    return std::sqrt(*rx * *rx + *ry * *ry);  // no overflow here; hypot is 5x slower
   };
   double px = x_distorted;
   double py = y_distorted;

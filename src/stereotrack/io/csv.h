@@ -17,7 +17,8 @@ class CsvWriter {
  public:
   // Creates (or replaces) `path` and writes the header; throws Error if it cannot.
   CsvWriter(const std::string& path, std::vector<std::string> columns);
-  // Writes one row of numbers (the shortest text that reads back exactly); as many values as columns.
+  // Writes one row of numbers (the shortest text that reads back exactly); as many values as
+  // columns.
   void Row(const std::vector<double>& values);
   // Flushes and closes; throws Error if the data did not reach the file.
   void Close();

@@ -1,5 +1,6 @@
 #include "stereotrack/sim/renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -40,6 +41,7 @@ Renderer::Renderer(const Camera& camera, const RenderOptions& options)
   const int width = camera_.width();
   const int height = camera_.height();
   rays_.resize(static_cast<size_t>(width) * height * s * s * 3);
+  centre_rays_.resize(static_cast<size_t>(width) * height * 3);
   cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
       for (int x = 0; x < width; ++x) {
@@ -50,6 +52,11 @@ Renderer::Renderer(const Camera& camera, const RenderOptions& options)
           out[1] = static_cast<float>(ray.y());
           out[2] = static_cast<float>(ray.z());
         }
+        const Eigen::Vector3d centre = camera_.Unproject(Eigen::Vector2d(x, y));
+        float* out = &centre_rays_[(static_cast<size_t>(y) * width + x) * 3];
+        out[0] = static_cast<float>(centre.x());
+        out[1] = static_cast<float>(centre.y());
+        out[2] = static_cast<float>(centre.z());
       }
     }
   });
@@ -78,23 +85,77 @@ Eigen::Vector3d Renderer::SampleRay(int x, int y, int sample) const {
   return Eigen::Vector3d(r[0], r[1], r[2]).normalized();
 }
 
+Colour Renderer::Supersample(const Scene& scene,
+                             const Rigid3d& world_from_camera,
+                             const Eigen::Matrix3d& rotation,
+                             int x,
+                             int y) const {
+  const int samples = options_.supersampling * options_.supersampling;
+  const float* ray = &rays_[(static_cast<size_t>(y) * camera_.width() + x) * samples * 3];
+  Colour sum = Colour::Zero();
+  for (int k = 0; k < samples; ++k, ray += 3) {
+    const Eigen::Vector3d direction(ray[0], ray[1], ray[2]);
+    sum += scene.Trace({world_from_camera.translation, rotation * direction});
+  }
+  return sum / static_cast<float>(samples);
+}
+
 cv::Mat Renderer::RenderRadiance(const Scene& scene, const Rigid3d& world_from_camera) const {
   const int width = camera_.width();
-  const int samples = options_.supersampling * options_.supersampling;
+  const int height = camera_.height();
   const Eigen::Matrix3d rotation = world_from_camera.rotation.toRotationMatrix();
-  cv::Mat radiance(camera_.height(), width, CV_32FC3);
-  cv::parallel_for_(cv::Range(0, camera_.height()), [&](const cv::Range& rows) {
-    for (int y = rows.start; y < rows.end; ++y) {
-      cv::Vec3f* out = radiance.ptr<cv::Vec3f>(y);
-      const float* ray = &rays_[static_cast<size_t>(y) * width * samples * 3];
-      for (int x = 0; x < width; ++x) {
-        Colour sum = Colour::Zero();
-        for (int k = 0; k < samples; ++k, ray += 3) {
-          const Eigen::Vector3d direction(ray[0], ray[1], ray[2]);
-          sum += scene.Trace({world_from_camera.translation, rotation * direction});
+  cv::Mat radiance(height, width, CV_32FC3);
+  if (!options_.adaptive || options_.supersampling == 1) {
+    cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
+      for (int y = rows.start; y < rows.end; ++y) {
+        cv::Vec3f* out = radiance.ptr<cv::Vec3f>(y);
+        for (int x = 0; x < width; ++x) {
+          const Colour c = Supersample(scene, world_from_camera, rotation, x, y);
+          out[x] = cv::Vec3f(c.x(), c.y(), c.z());
         }
-        sum /= static_cast<float>(samples);
-        out[x] = cv::Vec3f(sum.x(), sum.y(), sum.z());
+      }
+    });
+    return radiance;
+  }
+  // Pass 1: one sample at each pixel centre, with the object it hit.
+  cv::Mat centre(height, width, CV_32FC3);
+  cv::Mat object(height, width, CV_32SC1);
+  cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      cv::Vec3f* out = centre.ptr<cv::Vec3f>(y);
+      int* id = object.ptr<int>(y);
+      const float* ray = &centre_rays_[static_cast<size_t>(y) * width * 3];
+      for (int x = 0; x < width; ++x, ray += 3) {
+        const Eigen::Vector3d direction(ray[0], ray[1], ray[2]);
+        const Colour c = scene.Trace({world_from_camera.translation, rotation * direction}, &id[x]);
+        out[x] = cv::Vec3f(c.x(), c.y(), c.z());
+      }
+    }
+  });
+  // Pass 2: all samples where a 3x3 neighbour hit another object or differs in radiance:
+  // the spread (max - min) over the neighbourhood, by morphology on whole images.
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  cv::Mat high;
+  cv::Mat low;
+  cv::dilate(centre, high, kernel, {-1, -1}, 1, cv::BORDER_REPLICATE);
+  cv::erode(centre, low, kernel, {-1, -1}, 1, cv::BORDER_REPLICATE);
+  cv::Mat spread = cv::Mat(high - low).reshape(1, height * width);
+  cv::reduce(spread, spread, 1, cv::REDUCE_MAX);
+  cv::Mat edge = spread.reshape(1, height) > options_.adaptive_contrast;
+  cv::Mat ids;
+  object.convertTo(ids, CV_32F);
+  cv::dilate(ids, high, kernel, {-1, -1}, 1, cv::BORDER_REPLICATE);
+  cv::erode(ids, low, kernel, {-1, -1}, 1, cv::BORDER_REPLICATE);
+  edge |= high != low;
+  centre.copyTo(radiance);
+  cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const uchar* is_edge = edge.ptr<uchar>(y);
+      cv::Vec3f* out = radiance.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < width; ++x) {
+        if (!is_edge[x]) continue;
+        const Colour c = Supersample(scene, world_from_camera, rotation, x, y);
+        out[x] = cv::Vec3f(c.x(), c.y(), c.z());
       }
     }
   });

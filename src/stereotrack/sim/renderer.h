@@ -19,6 +19,13 @@ namespace stereotrack::sim {
 struct RenderOptions {
   /// Samples per pixel side (anti-aliasing): 1 = none, 2 = 2x2 (range 1..8).
   int supersampling = 2;
+  /// Supersample only where it matters: pixels beside an object boundary or a contrast above
+  /// adaptive_contrast get all samples, the rest one sample at the pixel centre. false
+  /// supersamples every pixel (slower; smooth textures come out the same to within noise).
+  bool adaptive = true;
+  /// Radiance difference to a neighbour (any channel) that makes a pixel an edge pixel: a
+  /// step such as a printed edge, not the gentle gradient of a texture.
+  float adaptive_contrast = 0.08f;
   /// Exposure time for motion blur (s); 0 renders one instant.
   double exposure_s = 0.0;
   /// Time samples within the exposure (range 1..32; used when exposure_s > 0).
@@ -69,11 +76,19 @@ class Renderer {
 
  private:
   cv::Mat ApplySensor(const cv::Mat& radiance, uint64_t noise_seed) const;
+  // The mean of all samples of pixel (x, y).
+  Colour Supersample(const Scene& scene,
+                     const Rigid3d& world_from_camera,
+                     const Eigen::Matrix3d& rotation,
+                     int x,
+                     int y) const;
 
   Camera camera_;
   RenderOptions options_;
   /// Per pixel, per sample: the unit ray (x, y, z), row-major.
   std::vector<float> rays_;
+  /// Per pixel: the ray through its centre (adaptive supersampling).
+  std::vector<float> centre_rays_;
   /// Vignetting factor per pixel.
   cv::Mat vignetting_;
 };

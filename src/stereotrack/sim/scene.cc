@@ -49,8 +49,9 @@ int Scene::FirstHit(const Ray& world_ray, double* t) const {
   return closest.object;
 }
 
-Colour Scene::Trace(const Ray& world_ray) const {
+Colour Scene::Trace(const Ray& world_ray, int* object_index) const {
   const Closest closest = FindClosest(world_ray);
+  if (object_index) *object_index = closest.object;
   if (closest.object < 0) return background;
   const Object& object = objects_[closest.object];
   const Eigen::Vector3d normal = object.world_from_object.rotation * closest.hit.normal;

@@ -48,8 +48,9 @@ class Scene {
   /// Radiance where a ray hits nothing.
   Colour background = Colour(0.45f, 0.45f, 0.45f);
 
-  // The shaded colour seen along a world ray (linear, 0..1 before exposure).
-  Colour Trace(const Ray& world_ray) const;
+  // The shaded colour seen along a world ray (linear, 0..1 before exposure); *object gets
+  // the index of the object hit (-1 for the background) when given.
+  Colour Trace(const Ray& world_ray, int* object = nullptr) const;
   // The closest object hit and its world distance (index -1 if none).
   int FirstHit(const Ray& world_ray, double* t) const;
 

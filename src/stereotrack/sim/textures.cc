@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "stereotrack/calib/board_render.h"
 #include "stereotrack/util/random.h"
@@ -10,13 +11,16 @@ namespace stereotrack::sim {
 namespace {
 
 // Hash of a lattice point to [0, 1).
-float LatticeValue(int64_t x, int64_t y, uint64_t seed) {
+float LatticeValue(int64_t x, int64_t y, uint64_t seed, int64_t period) {
+  x = ((x % period) + period) % period;
+  y = ((y % period) + period) % period;
   const uint64_t h = Random::Mix(
       seed, static_cast<uint64_t>(x) * 73856093ULL ^ static_cast<uint64_t>(y) * 19349663ULL);
   return static_cast<float>(h >> 40) / static_cast<float>(1ULL << 24);
 }
 
-float ValueNoise(double u, double v, uint64_t seed) {
+// Value noise on a lattice that repeats every `period` cells.
+float ValueNoise(double u, double v, uint64_t seed, int64_t period) {
   const double fu = std::floor(u);
   const double fv = std::floor(v);
   const auto x = static_cast<int64_t>(fu);
@@ -26,9 +30,10 @@ float ValueNoise(double u, double v, uint64_t seed) {
   const float b = static_cast<float>(v - fv);
   const float wa = a * a * (3 - 2 * a);
   const float wb = b * b * (3 - 2 * b);
-  const float top = LatticeValue(x, y, seed) * (1 - wa) + LatticeValue(x + 1, y, seed) * wa;
-  const float bottom =
-      LatticeValue(x, y + 1, seed) * (1 - wa) + LatticeValue(x + 1, y + 1, seed) * wa;
+  const float top =
+      LatticeValue(x, y, seed, period) * (1 - wa) + LatticeValue(x + 1, y, seed, period) * wa;
+  const float bottom = LatticeValue(x, y + 1, seed, period) * (1 - wa) +
+                       LatticeValue(x + 1, y + 1, seed, period) * wa;
   return top * (1 - wb) + bottom * wb;
 }
 
@@ -59,12 +64,35 @@ Texture BoardTexture(const BoardSpec& board, double margin_mm, double px_per_mm)
 }
 
 Texture NoiseTexture(const Colour& base, double feature_mm, float contrast, uint64_t seed) {
+  // Tabulated once over a 64 x 64 feature tile (8 samples per feature) that repeats, then
+  // sampled bilinearly: hashing per ray would cost more than the rest of the trace.
+  constexpr int kFeatures = 64;
+  constexpr int kPerFeature = 8;
+  constexpr int kSize = kFeatures * kPerFeature;
+  auto table = std::make_shared<std::vector<float>>(kSize * kSize);
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      const double u = static_cast<double>(x) / kPerFeature;
+      const double v = static_cast<double>(y) / kPerFeature;
+      // Two octaves, centred on zero; the second one wraps at the tile too (3 x 64 lattice).
+      (*table)[y * kSize + x] = 0.65f * (ValueNoise(u, v, seed, kFeatures) - 0.5f) +
+                                0.35f * (ValueNoise(3 * u, 3 * v, seed + 1, 3 * kFeatures) - 0.5f);
+    }
+  }
   return [=](const LocalHit& hit) {
-    const double u = hit.uv.x() / feature_mm;
-    const double v = hit.uv.y() / feature_mm;
-    // Two octaves, centred on zero.
-    const float n = 0.65f * (ValueNoise(u, v, seed) - 0.5f) +
-                    0.35f * (ValueNoise(3.1 * u, 3.1 * v, seed + 1) - 0.5f);
+    const double u = hit.uv.x() / feature_mm * kPerFeature;
+    const double v = hit.uv.y() / feature_mm * kPerFeature;
+    const double fu = std::floor(u);
+    const double fv = std::floor(v);
+    const int x0 = static_cast<int>(static_cast<int64_t>(fu) & (kSize - 1));
+    const int y0 = static_cast<int>(static_cast<int64_t>(fv) & (kSize - 1));
+    const int x1 = (x0 + 1) & (kSize - 1);
+    const int y1 = (y0 + 1) & (kSize - 1);
+    const float a = static_cast<float>(u - fu);
+    const float b = static_cast<float>(v - fv);
+    const std::vector<float>& t = *table;
+    const float n = (t[y0 * kSize + x0] * (1 - a) + t[y0 * kSize + x1] * a) * (1 - b) +
+                    (t[y1 * kSize + x0] * (1 - a) + t[y1 * kSize + x1] * a) * b;
     return Colour((base * (1.0f + contrast * 2.0f * n)).cwiseMax(0.0f).cwiseMin(1.0f));
   };
 }

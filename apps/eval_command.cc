@@ -1,0 +1,96 @@
+// stereotrack eval: scores a pipeline's output CSV against a scene's truth.csv.
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "stereotrack/eval/evaluation.h"
+#include "stereotrack/io/atomic_file.h"
+#include "stereotrack/viz/trajectory_plot.h"
+
+namespace stereotrack::apps {
+namespace {
+
+using nlohmann::json;
+
+struct EvalArgs {
+  std::string truth;
+  std::string estimate;
+  std::string plot;
+  bool json = false;
+};
+
+json StatsJson(const ErrorStats& s) {
+  return {{"count", s.count}, {"rms", s.rms}, {"median", s.median}, {"p95", s.p95}, {"max", s.max}};
+}
+
+std::string StatsText(const std::string& name, const std::string& unit, const ErrorStats& s) {
+  return fmt::format(
+      "  {:<16} RMS {:.4f} {u}, median {:.4f} {u}, 95% {:.4f} {u}, max {:.4f} {u} ({} frames)\n",
+      name,
+      s.rms,
+      s.median,
+      s.p95,
+      s.max,
+      s.count,
+      fmt::arg("u", unit));
+}
+
+void RunEval(const EvalArgs& args) {
+  const CsvTable truth = CsvTable::Read(args.truth);
+  const CsvTable estimate = CsvTable::Read(args.estimate);
+  const Evaluation e = Evaluate(truth, estimate);
+  json summary = {{"truth", args.truth},
+                  {"estimate", args.estimate},
+                  {"truth_frames", e.truth_frames},
+                  {"detected", e.detected},
+                  {"detection_rate", e.DetectionRate()},
+                  {"false_detections", e.false_detections}};
+  if (e.position_mm.count > 0) summary["position_mm"] = StatsJson(e.position_mm);
+  if (e.rotation_deg.count > 0) summary["rotation_deg"] = StatsJson(e.rotation_deg);
+  for (const auto& [column, stats] : e.angles_deg) summary["angles"][column] = StatsJson(stats);
+  if (!args.plot.empty()) {
+    std::vector<TrajectoryPoint> points;
+    for (const Evaluation::Match& m : e.matches) {
+      points.push_back({m.time_s,
+                        Eigen::Vector3d(m.truth[0], m.truth[1], m.truth[2]),
+                        Eigen::Vector3d(m.estimate[0], m.estimate[1], m.estimate[2])});
+    }
+    WriteImageFile(args.plot, DrawTrajectoryPlot(points));
+    summary["plot"] = args.plot;
+  }
+  if (args.json) {
+    std::cout << summary.dump(2) << std::endl;
+    return;
+  }
+  std::string text =
+      fmt::format("{} against {}\n  detected {} of {} frames ({:.1f} %), {} false detections\n",
+                  args.estimate,
+                  args.truth,
+                  e.detected,
+                  e.truth_frames,
+                  100 * e.DetectionRate(),
+                  e.false_detections);
+  if (e.position_mm.count > 0) text += StatsText("3D position", "mm", e.position_mm);
+  if (e.rotation_deg.count > 0) text += StatsText("rotation", "deg", e.rotation_deg);
+  for (const auto& [column, stats] : e.angles_deg) text += StatsText(column, "deg", stats);
+  if (!args.plot.empty()) text += "wrote " + args.plot + "\n";
+  std::cout << text;
+}
+
+}  // namespace
+
+void AddEvalCommand(CLI::App& app) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* command = app.add_subcommand("eval", "Score a trajectory CSV against the truth");
+  command->add_option("--truth", args->truth, "truth.csv of a simulated scene")->required();
+  command->add_option("--estimate", args->estimate, "The pipeline's output CSV")->required();
+  command->add_option("--plot", args->plot, "PNG: top view and error over time");
+  command->add_flag("--json", args->json, "Print the figures as JSON");
+  command->callback([args] { RunEval(*args); });
+}
+
+}  // namespace stereotrack::apps

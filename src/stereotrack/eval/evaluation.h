@@ -1,0 +1,57 @@
+#pragma once
+
+// Scores a pipeline's trajectory CSV against a simulated scene's truth.csv (same column names,
+// DESIGN.md): rows matched by frame; 3D position error, angle errors for every *_deg column
+// both files have, rotation error where both carry a quaternion (qw qx qy qz), and detection
+// rate and false detections from the `found` columns.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "stereotrack/io/csv.h"
+
+namespace stereotrack {
+
+// Summary statistics of one error (mm or degrees).
+struct ErrorStats {
+  int count = 0;
+  double rms = 0;
+  double median = 0;
+  double p95 = 0;
+  double max = 0;
+};
+
+// Statistics of `errors` (empty: all zero, count 0).
+ErrorStats Summarise(std::vector<double> errors);
+
+struct Evaluation {
+  /// Truth rows with found = 1 (all rows where the truth has no found column).
+  int truth_frames = 0;
+  /// Of those, the frames the estimate found.
+  int detected = 0;
+  /// Estimate rows with found = 1 whose truth row is missing or says found = 0.
+  int false_detections = 0;
+  /// 3D distance between estimate and truth over detected frames (mm); count 0 if the files
+  /// have no x_mm,y_mm,z_mm.
+  ErrorStats position_mm;
+  /// Per *_deg column: absolute difference wrapped to [0, 180].
+  std::map<std::string, ErrorStats> angles_deg;
+  /// Angle of the rotation between estimate and truth quaternions (degrees).
+  ErrorStats rotation_deg;
+  /// Per detected frame, for plots: frame, time, truth and estimate positions.
+  struct Match {
+    int frame;
+    double time_s;
+    double truth[3];
+    double estimate[3];
+  };
+  std::vector<Match> matches;
+
+  double DetectionRate() const { return truth_frames ? double(detected) / truth_frames : 0.0; }
+};
+
+// Throws Error if either file lacks a frame column, or a cell is not a number.
+Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate);
+
+}  // namespace stereotrack

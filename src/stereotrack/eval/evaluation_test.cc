@@ -1,0 +1,61 @@
+#include "stereotrack/eval/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iomanip>
+
+#include "stereotrack/io/test_folder.h"
+#include "stereotrack/util/error.h"
+
+namespace stereotrack {
+namespace {
+
+TEST(Summarise, RmsMedianPercentileMax) {
+  const ErrorStats s = Summarise({3, 1, 2, 4});
+  EXPECT_EQ(s.count, 4);
+  EXPECT_DOUBLE_EQ(s.rms, std::sqrt((1 + 4 + 9 + 16) / 4.0));
+  EXPECT_DOUBLE_EQ(s.median, 2.5);
+  EXPECT_DOUBLE_EQ(s.p95, 3.85);
+  EXPECT_DOUBLE_EQ(s.max, 4);
+  EXPECT_EQ(Summarise({}).count, 0);
+}
+
+TEST(Evaluate, MatchesByFrameAndCountsDetections) {
+  TestFolder folder;
+  std::ofstream(folder / "truth.csv") << "frame,time_s,x_mm,y_mm,z_mm,tilt_deg,found\n"
+                                         "0,0,0,0,100,10,1\n1,0.1,0,0,100,179,1\n"
+                                         "2,0.2,0,0,100,0,1\n3,0.3,0,0,0,0,0\n";
+  // Rows out of order; frame 2 missed; frame 3 a false detection; 7 has no truth row.
+  std::ofstream(folder / "estimate.csv") << "frame,time_s,x_mm,y_mm,z_mm,tilt_deg,found\n"
+                                            "1,0.1,0,4,100,-179,1\n0,0,3,0,100,12,1\n"
+                                            "2,0.2,0,0,0,0,0\n3,0.3,5,5,5,0,1\n7,0.7,1,1,1,0,1\n";
+  const Evaluation e =
+      Evaluate(CsvTable::Read(folder / "truth.csv"), CsvTable::Read(folder / "estimate.csv"));
+  EXPECT_EQ(e.truth_frames, 3);
+  EXPECT_EQ(e.detected, 2);
+  EXPECT_EQ(e.false_detections, 2);
+  EXPECT_DOUBLE_EQ(e.DetectionRate(), 2.0 / 3.0);
+  EXPECT_EQ(e.position_mm.count, 2);
+  EXPECT_DOUBLE_EQ(e.position_mm.max, 4);
+  EXPECT_DOUBLE_EQ(e.position_mm.rms, std::sqrt((9 + 16) / 2.0));
+  // 179 vs -179 is 2 degrees apart, not 358.
+  EXPECT_NEAR(e.angles_deg.at("tilt_deg").max, 2.0, 1e-9);
+  EXPECT_EQ(e.matches.size(), 2u);
+}
+
+TEST(Evaluate, QuaternionsGiveTheRotationAngle) {
+  TestFolder folder;
+  std::ofstream(folder / "t.csv") << "frame,qw,qx,qy,qz\n0,1,0,0,0\n";
+  const double half = 5.0 * M_PI / 180.0;  // a 10 degree turn about z
+  std::ofstream(folder / "e.csv") << std::setprecision(17) << "frame,qw,qx,qy,qz\n0,"
+                                  << std::cos(half) << ",0,0," << std::sin(half) << "\n";
+  const Evaluation e = Evaluate(CsvTable::Read(folder / "t.csv"), CsvTable::Read(folder / "e.csv"));
+  EXPECT_NEAR(e.rotation_deg.max, 10.0, 1e-6);
+  std::ofstream(folder / "noframe.csv") << "x_mm\n1\n";
+  EXPECT_THROW(Evaluate(CsvTable::Read(folder / "noframe.csv"), CsvTable::Read(folder / "e.csv")),
+               Error);
+}
+
+}  // namespace
+}  // namespace stereotrack
