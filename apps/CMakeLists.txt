@@ -6,6 +6,7 @@ add_executable(stereotrack
   demo_command.cc
   eval_command.cc
   rig_command.cc
+  scene_recipes.cc
   simulate_command.cc)
 target_link_libraries(stereotrack PRIVATE
   stereotrack::calib stereotrack::eval stereotrack::io stereotrack::sim stereotrack::viz

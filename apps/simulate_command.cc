@@ -1,6 +1,6 @@
 // stereotrack simulate: renders a scene with exact ground truth into a folder that the
 // pipelines read with --input DIR (rig.yaml or camera.yaml, left/ right/ or cam/, truth.csv,
-// scene.yaml).
+// scene.yaml, and the scene's own files).
 
 #include <fmt/format.h>
 
@@ -11,10 +11,10 @@
 
 #include "board_validator.h"
 #include "commands.h"
+#include "scene_recipes.h"
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/rig_file.h"
-#include "stereotrack/sim/calibration_scene.h"
 #include "stereotrack/sim/default_rig.h"
 #include "stereotrack/sim/renderer.h"
 #include "stereotrack/util/error.h"
@@ -29,48 +29,37 @@ namespace fs = std::filesystem;
 struct SimulateArgs {
   std::string scene;
   std::string out;
-  int frames = 20;
+  int frames = 0;
   uint64_t seed = 1;
   double fps = 30;
-  sim::CalibrationSceneOptions calibration;
+  CalibrationSceneArgs calibration;
+  PenSceneArgs pen;
   sim::RenderOptions render;
 };
 
-void WriteSceneYaml(const std::string& path, const SimulateArgs& args, int frames) {
-  const std::string temporary = TemporaryPathFor(path);
-  cv::FileStorage fs(temporary, cv::FileStorage::WRITE);
-  THROW_CHECK(fs.isOpened(), "{}: cannot be written", path);
-  fs << "scene" << args.scene << "frames" << frames << "seed" << static_cast<int>(args.seed)
-     << "fps" << args.fps;
-  fs << "board" << args.calibration.board << "mono" << static_cast<int>(args.calibration.mono)
-     << "min_distance_mm" << args.calibration.min_distance_mm << "max_distance_mm"
-     << args.calibration.max_distance_mm << "max_tilt_deg" << args.calibration.max_tilt_deg
-     << "image_margin_px" << args.calibration.image_margin_px << "paper_margin_mm"
-     << args.calibration.paper_margin_mm;
-  const sim::RenderOptions& r = args.render;
+void WriteRenderOptions(cv::FileStorage& fs, const sim::RenderOptions& r) {
   fs << "render"
      << "{"
-     << "supersampling" << r.supersampling << "exposure_s" << r.exposure_s << "motion_samples"
-     << r.motion_samples << "gain_dn" << r.gain_dn << "read_noise_dn" << r.read_noise_dn
-     << "shot_noise" << r.shot_noise << "vignetting" << r.vignetting << "defocus_sigma_px"
-     << r.defocus_sigma_px << "jpeg_quality" << r.jpeg_quality << "}";
-  fs.release();
-  CommitTemporary(temporary, path);
+     << "supersampling" << r.supersampling << "adaptive" << static_cast<int>(r.adaptive)
+     << "adaptive_contrast" << r.adaptive_contrast << "exposure_s" << r.exposure_s
+     << "motion_samples" << r.motion_samples << "gain_dn" << r.gain_dn << "read_noise_dn"
+     << r.read_noise_dn << "shot_noise" << r.shot_noise << "vignetting" << r.vignetting
+     << "defocus_sigma_px" << r.defocus_sigma_px << "jpeg_quality" << r.jpeg_quality << "}";
 }
 
-void RunSimulate(SimulateArgs args) {
-  args.calibration.frames = args.frames;
-  args.calibration.seed = args.seed;
+void RunSimulate(const SimulateArgs& args) {
   THROW_CHECK(args.fps > 0, "--fps: expected a positive rate, got {}", args.fps);
   const StereoRig rig = sim::DefaultStereoRig();
-  const sim::CalibrationScene scene(rig, args.calibration);
-  const bool mono = args.calibration.mono;
-
-  fs::create_directories(args.out);
-  if (mono) {
-    WriteCamera((fs::path(args.out) / "camera.yaml").string(), rig.left());
+  const SceneRecipe recipe =
+      args.scene == "calibration"
+          ? CalibrationRecipe(rig, args.calibration, args.frames, args.fps, args.seed)
+          : PenRecipe(rig, args.pen, args.frames, args.fps, args.seed);
+  const fs::path out(args.out);
+  fs::create_directories(out);
+  if (recipe.mono) {
+    WriteCamera((out / "camera.yaml").string(), rig.left());
   } else {
-    WriteRig((fs::path(args.out) / "rig.yaml").string(), rig);
+    WriteRig((out / "rig.yaml").string(), rig);
   }
   struct View {
     std::string folder;
@@ -78,50 +67,49 @@ void RunSimulate(SimulateArgs args) {
     std::unique_ptr<sim::Renderer> renderer;
   };
   std::vector<View> views;
-  views.push_back(
-      {mono ? "cam" : "left", Rigid3d(), std::make_unique<sim::Renderer>(rig.left(), args.render)});
-  if (!mono) {
+  views.push_back({recipe.mono ? "cam" : "left",
+                   Rigid3d(),
+                   std::make_unique<sim::Renderer>(rig.left(), args.render)});
+  if (!recipe.mono) {
     views.push_back({"right",
                      rig.left_from_right(),
                      std::make_unique<sim::Renderer>(rig.right(), args.render)});
   }
-  for (const View& view : views) fs::create_directories(fs::path(args.out) / view.folder);
+  for (const View& view : views) fs::create_directories(out / view.folder);
 
-  CsvWriter truth((fs::path(args.out) / "truth.csv").string(),
-                  {"frame", "time_s", "x_mm", "y_mm", "z_mm", "qw", "qx", "qy", "qz", "found"});
-  ProgressBar progress("rendering", scene.NumFrames());
-  for (int frame = 0; frame < scene.NumFrames(); ++frame) {
-    const double time_s = frame / args.fps;
-    const sim::SceneAt scene_at = [&](double) { return scene.SceneOf(frame); };
+  CsvWriter truth((out / "truth.csv").string(), recipe.truth_columns);
+  ProgressBar progress("rendering", recipe.frames);
+  for (int frame = 0; frame < recipe.frames; ++frame) {
+    const double time_s = frame / recipe.fps;
+    const sim::SceneAt scene_at = [&](double t) { return recipe.scene_at(frame, t); };
     for (size_t v = 0; v < views.size(); ++v) {
       const cv::Mat image = views[v].renderer->Render(
           scene_at, time_s, views[v].world_from_camera, Random::Mix(args.seed, frame * 2 + v));
-      WriteImageFile(
-          (fs::path(args.out) / views[v].folder / fmt::format("{:06d}.png", frame)).string(),
-          image);
+      WriteImageFile((out / views[v].folder / fmt::format("{:06d}.png", frame)).string(), image);
     }
-    const Rigid3d& pose = scene.RigFromBoard(frame);
-    truth.Row({double(frame),
-               time_s,
-               pose.translation.x(),
-               pose.translation.y(),
-               pose.translation.z(),
-               pose.rotation.w(),
-               pose.rotation.x(),
-               pose.rotation.y(),
-               pose.rotation.z(),
-               1.0});
+    truth.Row(recipe.truth_row(frame, time_s));
     progress.Step();
   }
   truth.Close();
   progress.Finish();
-  WriteSceneYaml((fs::path(args.out) / "scene.yaml").string(), args, scene.NumFrames());
-  std::cout << fmt::format("{}: {} frames of the {} scene ({}), board {}\n",
+
+  const std::string scene_yaml = (out / "scene.yaml").string();
+  const std::string temporary = TemporaryPathFor(scene_yaml);
+  {
+    cv::FileStorage fs(temporary, cv::FileStorage::WRITE);
+    THROW_CHECK(fs.isOpened(), "{}: cannot be written", scene_yaml);
+    fs << "scene" << args.scene << "frames" << recipe.frames << "seed"
+       << static_cast<int>(args.seed) << "fps" << recipe.fps;
+    recipe.write_files(args.out, fs);
+    WriteRenderOptions(fs, args.render);
+  }
+  CommitTemporary(temporary, scene_yaml);
+  std::cout << fmt::format("{}: {} frames of the {} scene ({}), {}\n",
                            args.out,
-                           scene.NumFrames(),
+                           recipe.frames,
                            args.scene,
-                           mono ? "mono" : "stereo",
-                           scene.board().ToString());
+                           recipe.mono ? "mono" : "stereo",
+                           recipe.description);
 }
 
 }  // namespace
@@ -130,29 +118,40 @@ void AddSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* command =
       app.add_subcommand("simulate", "Render a synthetic scene with exact ground truth");
-  command->add_option("scene", args->scene, "Scene to render (so far: calibration)")
+  command->add_option("scene", args->scene, "Scene to render (so far: calibration, pen)")
       ->required()
-      ->check(CLI::IsMember({"calibration"}));
+      ->check(CLI::IsMember({"calibration", "pen"}));
   command->add_option("--out", args->out, "Output folder")->required();
-  command->add_option("--frames", args->frames, "Number of frames")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  command
+      ->add_option("--frames",
+                   args->frames,
+                   "Number of frames (default: calibration 20, pen the whole recording)")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--seed", args->seed, "Seed: the same seed gives the same bytes")
       ->capture_default_str();
   command->add_option("--fps", args->fps, "Frame rate of the timestamps")->capture_default_str();
   // calibration scene
-  command->add_option("--board", args->calibration.board, "Board (calibration scene)")
+  sim::CalibrationSceneOptions& c = args->calibration.options;
+  command->add_option("--board", c.board, "Board (calibration scene)")
       ->check(BoardValidator())
       ->capture_default_str();
-  command->add_flag("--mono", args->calibration.mono, "One camera (calibration scene)");
-  command
-      ->add_option("--min-distance-mm", args->calibration.min_distance_mm, "Nearest board distance")
+  command->add_flag("--mono", c.mono, "One camera (calibration scene)");
+  command->add_option("--min-distance-mm", c.min_distance_mm, "Nearest board (calibration)")
       ->capture_default_str();
-  command
-      ->add_option(
-          "--max-distance-mm", args->calibration.max_distance_mm, "Farthest board distance")
+  command->add_option("--max-distance-mm", c.max_distance_mm, "Farthest board (calibration)")
       ->capture_default_str();
-  command->add_option("--max-tilt-deg", args->calibration.max_tilt_deg, "Largest board tilt")
+  command->add_option("--max-tilt-deg", c.max_tilt_deg, "Largest board tilt (calibration)")
+      ->capture_default_str();
+  // pen scene
+  sim::PenSceneOptions& p = args->pen.options;
+  command->add_option("--trajectory",
+                      args->pen.trajectory,
+                      "Tablet recording (SVC) the pen writes (default: built-in loops)");
+  command->add_option("--distance-mm", p.distance_mm, "Camera to writing distance (pen)")
+      ->capture_default_str();
+  command->add_option("--elevation-deg", p.elevation_deg, "Rig's view below horizontal (pen)")
+      ->capture_default_str();
+  command->add_option("--hover-mm", p.hover_mm, "Tip height while the pen is up (pen)")
       ->capture_default_str();
   // camera effects
   sim::RenderOptions& r = args->render;
@@ -175,7 +174,8 @@ void AddSimulateCommand(CLI::App& app) {
   command->callback([args] {
     try {
       args->render.Check();
-      args->calibration.Check();
+      args->calibration.options.Check();
+      args->pen.options.Check();
     } catch (const Error& e) {
       throw UsageError(e.what());
     }

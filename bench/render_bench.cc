@@ -1,43 +1,71 @@
-// Rendering a 1280x720 stereo pair of the calibration scene (board and textured wall) at 2x2
-// supersampling on one core: adaptive supersampling (the default) against supersampling every
-// pixel (the baseline), on the same scene in one process. Run: build/bench/render_bench
-// The figure is <= 100 ms per pair of the pen scene on one core; until that scene
-// exists this scene stands in (two objects, like a desk and a pen's bounding volumes).
+// Rendering a 1280x720 stereo pair at 2x2 supersampling on one core (/1) and two (/2): adaptive
+// supersampling (the default) against supersampling every pixel (the baseline), on the same scene
+// in one process, for the pen scene (the figure: <= 100 ms per pair) and the calibration
+// scene. Run: build/bench/render_bench. Compare ratios within one run.
 
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <opencv2/core/utility.hpp>
 
 #include "stereotrack/sim/calibration_scene.h"
 #include "stereotrack/sim/default_rig.h"
+#include "stereotrack/sim/pen_scene.h"
 #include "stereotrack/sim/renderer.h"
 
 namespace stereotrack::sim {
 namespace {
 
-void RenderPair(benchmark::State& state, bool adaptive) {
-  cv::setNumThreads(1);
+void RenderPair(benchmark::State& state, const SceneAt& scene_at, bool adaptive) {
+  cv::setNumThreads(static_cast<int>(state.range(0)));
   const StereoRig rig = DefaultStereoRig();
-  CalibrationSceneOptions scene_options;
-  scene_options.frames = 1;
-  const CalibrationScene scene(rig, scene_options);
   RenderOptions options;
   options.supersampling = 2;
   options.adaptive = adaptive;
   const Renderer left(rig.left(), options);
   const Renderer right(rig.right(), options);
-  const SceneAt scene_at = [&](double) { return scene.SceneOf(0); };
   for (auto _ : state) {
-    benchmark::DoNotOptimize(left.Render(scene_at, 0, Rigid3d(), 1).data);
-    benchmark::DoNotOptimize(right.Render(scene_at, 0, rig.left_from_right(), 2).data);
+    benchmark::DoNotOptimize(left.Render(scene_at, 1.0, Rigid3d(), 1).data);
+    benchmark::DoNotOptimize(right.Render(scene_at, 1.0, rig.left_from_right(), 2).data);
   }
 }
 
-void BM_RenderPairAdaptive(benchmark::State& state) { RenderPair(state, true); }
-void BM_RenderPairFullSupersampling(benchmark::State& state) { RenderPair(state, false); }
+SceneAt PenSceneAt() {
+  auto scene =
+      std::make_shared<PenScene>(DefaultStereoRig(), BuiltInHandwriting(), PenSceneOptions());
+  return [scene](double t) { return scene->SceneAt(t); };
+}
 
-BENCHMARK(BM_RenderPairFullSupersampling)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_RenderPairAdaptive)->Unit(benchmark::kMillisecond)->UseRealTime();
+SceneAt CalibrationSceneAt() {
+  CalibrationSceneOptions options;
+  options.frames = 1;
+  auto scene = std::make_shared<CalibrationScene>(DefaultStereoRig(), options);
+  return [scene](double) { return scene->SceneOf(0); };
+}
+
+void BM_PenPairFullSupersampling(benchmark::State& state) {
+  RenderPair(state, PenSceneAt(), false);
+}
+void BM_PenPairAdaptive(benchmark::State& state) { RenderPair(state, PenSceneAt(), true); }
+void BM_CalibrationPairFullSupersampling(benchmark::State& state) {
+  RenderPair(state, CalibrationSceneAt(), false);
+}
+void BM_CalibrationPairAdaptive(benchmark::State& state) {
+  RenderPair(state, CalibrationSceneAt(), true);
+}
+
+BENCHMARK(BM_PenPairFullSupersampling)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_PenPairAdaptive)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CalibrationPairFullSupersampling)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_CalibrationPairAdaptive)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace stereotrack::sim

@@ -127,6 +127,47 @@ TEST_F(SimulatedCalibration, OpenCvAloneRecoversTheLeftCamera) {
                sim::DefaultStereoRig().left());
 }
 
+TEST(Simulate, PenSceneFromTheRealTabletRecording) {
+  const std::string svc = std::string(STEREOTRACK_DATA_DIR) + "/bdalab_handwriting_svc/signal.svc";
+  if (!fs::exists(svc)) GTEST_SKIP() << "no data at " << svc;
+  const std::string out =
+      (fs::temp_directory_path() / ("stereotrack_pen_" + std::to_string(::getpid()))).string();
+  const RunResult r = RunStereotrack("simulate pen --frames 4 --supersampling 1 --trajectory " +
+                                     svc + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name :
+       {"rig.yaml", "pen.yaml", "truth.csv", "scene.yaml", "left/000003.png", "right/000003.png"}) {
+    EXPECT_TRUE(fs::exists(fs::path(out) / name)) << name;
+  }
+  const CsvTable truth = CsvTable::Read(out + "/truth.csv");
+  ASSERT_EQ(truth.NumRows(), 4);
+  for (const char* column : {"frame",
+                             "time_s",
+                             "found",
+                             "x_mm",
+                             "y_mm",
+                             "z_mm",
+                             "altitude_deg",
+                             "azimuth_deg",
+                             "pen_down"}) {
+    EXPECT_TRUE(truth.Has(column)) << column;
+  }
+  // signal.svc starts with the pen down at altitude 52 degrees, 320 mm from the rig.
+  EXPECT_EQ(truth.Number(0, "found"), 1.0);
+  EXPECT_EQ(truth.Number(0, "pen_down"), 1.0);
+  EXPECT_NEAR(truth.Number(0, "altitude_deg"), 52.0, 1e-9);
+  const Eigen::Vector3d tip(
+      truth.Number(0, "x_mm"), truth.Number(0, "y_mm"), truth.Number(0, "z_mm"));
+  EXPECT_GT(tip.norm(), 250);
+  EXPECT_LT(tip.norm(), 400);
+  cv::FileStorage pen(out + "/pen.yaml", cv::FileStorage::READ);
+  EXPECT_DOUBLE_EQ(static_cast<double>(pen["green_start_mm"]), 25.0);
+  cv::Mat box;
+  pen["yellow_hsv_max"] >> box;
+  EXPECT_EQ(box.total(), 3u);
+  fs::remove_all(out);
+}
+
 TEST(Simulate, SameSeedSameBytes) {
   const std::string base =
       (fs::temp_directory_path() / ("stereotrack_seed_" + std::to_string(::getpid()))).string();

@@ -72,6 +72,7 @@ Renderer::Renderer(const Camera& camera, const RenderOptions& options)
       vignetting_.at<float>(y, x) = static_cast<float>(1.0 - options_.vignetting * r * r);
     }
   }
+  cv::merge(std::vector<cv::Mat>{vignetting_, vignetting_, vignetting_}, vignetting_);
 }
 
 Eigen::Vector2d Renderer::SamplePosition(int x, int y, int sample) const {
@@ -183,9 +184,7 @@ cv::Mat Renderer::Render(const SceneAt& scene_at,
 
 cv::Mat Renderer::ApplySensor(const cv::Mat& radiance, uint64_t noise_seed) const {
   cv::Mat signal;
-  cv::Mat vignetting3;
-  cv::merge(std::vector<cv::Mat>{vignetting_, vignetting_, vignetting_}, vignetting3);
-  cv::multiply(radiance, vignetting3, signal, options_.gain_dn);
+  cv::multiply(radiance, vignetting_, signal, options_.gain_dn);
   if (options_.defocus_sigma_px > 0) {
     cv::GaussianBlur(signal, signal, cv::Size(), options_.defocus_sigma_px);
   }

@@ -89,7 +89,7 @@ class Renderer {
   std::vector<float> rays_;
   /// Per pixel: the ray through its centre (adaptive supersampling).
   std::vector<float> centre_rays_;
-  /// Vignetting factor per pixel.
+  /// Vignetting factor per pixel, in all three channels.
   cv::Mat vignetting_;
 };
 

@@ -14,7 +14,10 @@ void Scene::Add(Object object) {
         return std::make_pair(shape.BoundingCentre(), shape.BoundingRadius());
       },
       object.shape);
-  bounds_.push_back({object.world_from_object * centre, radius * 1.0001 + 1e-6});
+  bounds_.push_back({object.world_from_object * centre,
+                     radius * 1.0001 + 1e-6,
+                     object.world_from_object.rotation.conjugate().toRotationMatrix(),
+                     object.world_from_object.translation});
   objects_.push_back(std::move(object));
 }
 
@@ -28,9 +31,8 @@ Scene::Closest Scene::FindClosest(const Ray& world_ray) const {
     const double radius = bounds_[i].radius;
     if (along < -radius || along - radius > closest.t) continue;
     if (to_centre.squaredNorm() - along * along > radius * radius) continue;
-    const Rigid3d& world_from_object = objects_[i].world_from_object;
-    const Eigen::Quaterniond object_from_world = world_from_object.rotation.conjugate();
-    const Ray local{object_from_world * (world_ray.origin - world_from_object.translation),
+    const Eigen::Matrix3d& object_from_world = bounds_[i].object_from_world;
+    const Ray local{object_from_world * (world_ray.origin - bounds_[i].world_origin),
                     object_from_world * world_ray.direction};
     const std::optional<LocalHit> hit =
         std::visit([&](const auto& shape) { return shape.Intersect(local); }, objects_[i].shape);
@@ -54,7 +56,8 @@ Colour Scene::Trace(const Ray& world_ray, int* object_index) const {
   if (object_index) *object_index = closest.object;
   if (closest.object < 0) return background;
   const Object& object = objects_[closest.object];
-  const Eigen::Vector3d normal = object.world_from_object.rotation * closest.hit.normal;
+  const Eigen::Vector3d normal =
+      bounds_[closest.object].object_from_world.transpose() * closest.hit.normal;
   const float cosine = static_cast<float>(std::max(0.0, normal.dot(lighting.to_light)));
   return object.texture(closest.hit) * (lighting.ambient + lighting.diffuse * cosine);
 }

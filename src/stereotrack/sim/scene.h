@@ -55,9 +55,13 @@ class Scene {
   int FirstHit(const Ray& world_ray, double* t) const;
 
  private:
+  // Per object, precomputed at Add: its bounding sphere in the world and the transform of a
+  // world ray into its frame (a matrix is cheaper per ray than a quaternion).
   struct Bounds {
     Eigen::Vector3d centre;
     double radius;
+    Eigen::Matrix3d object_from_world;
+    Eigen::Vector3d world_origin;
   };
   struct Closest {
     int object = -1;

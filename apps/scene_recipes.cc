@@ -1,0 +1,131 @@
+#include "scene_recipes.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include "stereotrack/io/atomic_file.h"
+#include "stereotrack/io/svc_file.h"
+#include "stereotrack/util/error.h"
+
+namespace stereotrack::apps {
+namespace {
+
+void WriteVector(cv::FileStorage& fs, const std::string& key, const std::vector<double>& values) {
+  fs << key << cv::Mat(values, true).reshape(1, 1);
+}
+
+// pen.yaml (issue "stereo pen"): lengths in mm along the axis from the tip, colour classes as
+// OpenCV HSV boxes (the reference's rule by default).
+void WritePenYaml(const std::string& path, const sim::PenModel& pen) {
+  const std::string temporary = TemporaryPathFor(path);
+  cv::FileStorage fs(temporary, cv::FileStorage::WRITE);
+  THROW_CHECK(fs.isOpened(), "{}: cannot be written", path);
+  fs << "diameter_mm" << pen.diameter_mm << "length_mm" << pen.length_mm << "cone_length_mm"
+     << pen.cone_length_mm << "green_start_mm" << pen.green_start_mm << "green_end_mm"
+     << pen.green_end_mm << "yellow_start_mm" << pen.yellow_start_mm << "yellow_end_mm"
+     << pen.yellow_end_mm << "tip_offset_mm" << 0.0;
+  WriteVector(fs, "green_hsv_min", {45, 100, 50});
+  WriteVector(fs, "green_hsv_max", {90, 255, 255});
+  WriteVector(fs, "yellow_hsv_min", {20, 100, 50});
+  WriteVector(fs, "yellow_hsv_max", {30, 255, 255});
+  fs.release();
+  CommitTemporary(temporary, path);
+}
+
+}  // namespace
+
+SceneRecipe CalibrationRecipe(
+    const StereoRig& rig, const CalibrationSceneArgs& args, int frames, double fps, uint64_t seed) {
+  sim::CalibrationSceneOptions options = args.options;
+  options.frames = frames > 0 ? frames : 20;
+  options.seed = seed;
+  auto scene = std::make_shared<sim::CalibrationScene>(rig, options);
+  SceneRecipe recipe;
+  recipe.mono = options.mono;
+  recipe.frames = scene->NumFrames();
+  recipe.fps = fps;
+  recipe.truth_columns = {
+      "frame", "time_s", "x_mm", "y_mm", "z_mm", "qw", "qx", "qy", "qz", "found"};
+  recipe.scene_at = [scene](int frame, double) { return scene->SceneOf(frame); };
+  recipe.truth_row = [scene](int frame, double time_s) {
+    const Rigid3d& pose = scene->RigFromBoard(frame);
+    return std::vector<double>{double(frame),
+                               time_s,
+                               pose.translation.x(),
+                               pose.translation.y(),
+                               pose.translation.z(),
+                               pose.rotation.w(),
+                               pose.rotation.x(),
+                               pose.rotation.y(),
+                               pose.rotation.z(),
+                               1.0};
+  };
+  recipe.write_files = [options](const std::string&, cv::FileStorage& fs) {
+    fs << "board" << options.board << "mono" << static_cast<int>(options.mono) << "min_distance_mm"
+       << options.min_distance_mm << "max_distance_mm" << options.max_distance_mm << "max_tilt_deg"
+       << options.max_tilt_deg << "image_margin_px" << options.image_margin_px << "paper_margin_mm"
+       << options.paper_margin_mm;
+  };
+  recipe.description =
+      fmt::format("board {}, truth = board pose (rig_from_board)", scene->board().ToString());
+  return recipe;
+}
+
+SceneRecipe PenRecipe(
+    const StereoRig& rig, const PenSceneArgs& args, int frames, double fps, uint64_t seed) {
+  sim::PenSceneOptions options = args.options;
+  options.seed = seed;
+  std::vector<HandwritingSample> recording =
+      args.trajectory.empty() ? sim::BuiltInHandwriting() : ReadSvc(args.trajectory);
+  auto scene = std::make_shared<sim::PenScene>(rig, std::move(recording), options);
+  SceneRecipe recipe;
+  recipe.frames = frames > 0 ? frames : static_cast<int>(std::floor(scene->Duration() * fps)) + 1;
+  recipe.fps = fps;
+  recipe.truth_columns = {"frame",
+                          "time_s",
+                          "found",
+                          "x_mm",
+                          "y_mm",
+                          "z_mm",
+                          "altitude_deg",
+                          "azimuth_deg",
+                          "pen_down"};
+  recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
+  recipe.truth_row = [scene](int frame, double time_s) {
+    const sim::PenState state = scene->StateAt(time_s);
+    const Eigen::Vector3d tip = scene->RigFromDesk() * state.tip_in_desk;
+    return std::vector<double>{double(frame),
+                               time_s,
+                               scene->BandsInView(state) ? 1.0 : 0.0,
+                               tip.x(),
+                               tip.y(),
+                               tip.z(),
+                               state.altitude_deg,
+                               state.azimuth_deg,
+                               state.pen_down ? 1.0 : 0.0};
+  };
+  recipe.write_files = [scene, options, args](const std::string& folder, cv::FileStorage& fs) {
+    WritePenYaml((std::filesystem::path(folder) / "pen.yaml").string(), options.pen);
+    cv::Mat rig_from_desk;
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.topRows<3>() = scene->RigFromDesk().ToMatrix();
+    cv::eigen2cv(m, rig_from_desk);
+    fs << "trajectory"
+       << (args.trajectory.empty() ? std::string("built-in loops") : args.trajectory)
+       << "distance_mm" << options.distance_mm << "elevation_deg" << options.elevation_deg
+       << "hover_mm" << options.hover_mm << "lift_s" << options.lift_s << "rig_from_desk"
+       << rig_from_desk << "angles"
+       << "altitude: pen axis above the desk plane; azimuth: in the desk plane, "
+          "0 towards desk +y, clockwise towards +x (the tablet's convention)";
+  };
+  recipe.description = fmt::format("pen writing ({:.1f} s recording), truth = tip in the rig frame",
+                                   scene->Duration());
+  return recipe;
+}
+
+}  // namespace stereotrack::apps

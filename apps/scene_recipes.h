@@ -1,0 +1,51 @@
+#pragma once
+
+// What each simulated scene contributes to `stereotrack simulate`: its frames, the scene at
+// any instant of a frame's exposure, its truth row, and its own files (pen.yaml, ...). The
+// rendering loop, the folder layout and the noise seeds are shared (simulate_command.cc).
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "stereotrack/core/stereo_rig.h"
+#include "stereotrack/sim/calibration_scene.h"
+#include "stereotrack/sim/pen_scene.h"
+#include "stereotrack/sim/scene.h"
+
+namespace stereotrack::apps {
+
+struct SceneRecipe {
+  /// One camera (cam/, camera.yaml) instead of the rig (left/, right/, rig.yaml).
+  bool mono = false;
+  int frames = 0;
+  double fps = 30;
+  std::vector<std::string> truth_columns;
+  /// The scene at time t (s) within frame `frame`'s exposure.
+  std::function<sim::Scene(int frame, double time_s)> scene_at;
+  /// The truth row of a frame (one value per truth column).
+  std::function<std::vector<double>(int frame, double time_s)> truth_row;
+  /// Writes the scene's own files into the output folder, and its parameters into scene.yaml.
+  std::function<void(const std::string& folder, cv::FileStorage& scene_yaml)> write_files;
+  /// One line for the user.
+  std::string description;
+};
+
+struct CalibrationSceneArgs {
+  sim::CalibrationSceneOptions options;
+};
+
+struct PenSceneArgs {
+  sim::PenSceneOptions options;
+  /// A tablet recording (SVC); empty: the built-in loops.
+  std::string trajectory;
+};
+
+// `frames` 0 means the scene's natural length (the recording, for the pen).
+SceneRecipe CalibrationRecipe(
+    const StereoRig& rig, const CalibrationSceneArgs& args, int frames, double fps, uint64_t seed);
+SceneRecipe PenRecipe(
+    const StereoRig& rig, const PenSceneArgs& args, int frames, double fps, uint64_t seed);
+
+}  // namespace stereotrack::apps
