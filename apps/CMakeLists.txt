@@ -7,7 +7,8 @@ add_executable(stereotrack
   eval_command.cc
   rig_command.cc
   scene_recipes.cc
-  simulate_command.cc)
+  simulate_command.cc
+  simulation_job.cc)
 target_link_libraries(stereotrack PRIVATE
   stereotrack::calib stereotrack::eval stereotrack::io stereotrack::sim stereotrack::viz
   CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)

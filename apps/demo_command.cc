@@ -1,8 +1,11 @@
-// stereotrack demo: until the simulator and the pipelines exist, it calibrates OpenCV's
-// sample stereo rig from the reference data and prints the result (README's first command).
+// stereotrack demo: what exists so far, end to end. (1) Calibrates OpenCV's sample stereo rig
+// from the reference data; (2) simulates a calibration scene of the default rig, calibrates it
+// and scores the result against the simulated truth; (3) renders a few frames of the pen scene.
+// The pipelines' issues extend it.
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -10,14 +13,19 @@
 
 #include "calibration_job.h"
 #include "commands.h"
+#include "simulation_job.h"
+#include "stereotrack/io/rig_file.h"
 #include "stereotrack/util/error.h"
 
 namespace stereotrack::apps {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct DemoArgs {
   std::string data;
   std::string out = "demo_out";
+  int frames = 20;
 };
 
 std::string DefaultDataDir() {
@@ -27,29 +35,97 @@ std::string DefaultDataDir() {
   return STEREOTRACK_DATA_DIR;
 }
 
-void RunDemo(const DemoArgs& args) {
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+void CalibrateOpenCvSample(const DemoArgs& args) {
   const std::string sample =
-      (std::filesystem::weakly_canonical(args.data) / "opencv_stereo_chessboard").string();
-  THROW_CHECK(std::filesystem::is_directory(sample),
-              "demo: OpenCV's stereo sample is not at {}; pass --data DIR (the folder holding "
-              "opencv_stereo_chessboard/) or set STEREOTRACK_DATA_DIR",
-              sample);
-  std::filesystem::create_directories(args.out);
+      (fs::weakly_canonical(args.data) / "opencv_stereo_chessboard").string();
+  if (!fs::is_directory(sample)) {
+    std::cout << fmt::format(
+        "(1) skipped: OpenCV's stereo sample is not at {}; pass --data DIR or "
+        "set STEREOTRACK_DATA_DIR\n\n",
+        sample);
+    return;
+  }
   CalibrationJob job;
   job.list = sample + "/stereo_calib.xml";
-  // OpenCV's sample does not record its square size; 25 mm is assumed, so the baseline is
-  // in those units.
+  // OpenCV's sample does not record its square size; 25 mm is assumed, so the baseline is in
+  // those units.
   job.board = "chessboard:9x6:25";
   job.out = args.out + "/opencv_sample_rig.yaml";
   const nlohmann::json summary = RunCalibration(job);
-  std::cout << "stereotrack demo: stereo calibration of OpenCV's sample rig "
-               "(13 pairs, 9x6 chessboard, 25 mm squares assumed)\n\n";
+  std::cout << "(1) stereo calibration of OpenCV's sample rig (13 pairs, 9x6 chessboard, 25 mm "
+               "squares assumed)\n\n";
   std::cout << DescribeCalibration(summary);
   std::cout << fmt::format(
-      "\nreference (OpenCV's stereo_calib sample, other model): RMS 0.634 px, epipolar "
-      "0.445 px summed over both images = {:.3f} px per image; ours: {:.3f} px per image\n",
+      "reference (OpenCV's stereo_calib sample, another model): RMS 0.634 px, epipolar 0.445 px "
+      "summed over both images = {:.3f} px per image; here {:.3f} px per image\n\n",
       0.445411 / 2,
       summary["epipolar_px"].get<double>());
+}
+
+void CalibrateSimulatedRig(const DemoArgs& args) {
+  SimulationJob simulation;
+  simulation.scene = "calibration";
+  simulation.out = args.out + "/sim_calibration";
+  simulation.frames = args.frames;
+  const auto start = std::chrono::steady_clock::now();
+  std::cout << "(2) " << RunSimulation(simulation) << fmt::format(" in {:.1f} s\n", Seconds(start));
+  CalibrationJob job;
+  job.left = simulation.out + "/left";
+  job.right = simulation.out + "/right";
+  job.out = simulation.out + "/calibrated_rig.yaml";
+  const nlohmann::json s = RunCalibration(job);
+  const StereoRig truth = ReadRig(simulation.out + "/rig.yaml");
+  std::cout << "    calibrated from its images, against the simulated truth:\n";
+  std::cout << fmt::format("    {:<6} {:>10} {:>10} {:>9} {:>9} {:>9}\n",
+                           "camera",
+                           "fx err %",
+                           "fy err %",
+                           "cx err",
+                           "cy err",
+                           "k1 err");
+  for (const auto& [side, camera] : {std::pair{"left", truth.left()}, {"right", truth.right()}}) {
+    const nlohmann::json& c = s[side];
+    std::cout << fmt::format("    {:<6} {:>10.3f} {:>10.3f} {:>6.2f} px {:>6.2f} px {:>9.4f}\n",
+                             side,
+                             100 * (c["fx"].get<double>() / camera.fx() - 1),
+                             100 * (c["fy"].get<double>() / camera.fy() - 1),
+                             c["cx"].get<double>() - camera.cx(),
+                             c["cy"].get<double>() - camera.cy(),
+                             c["distortion"][0].get<double>() - camera.params()[4]);
+  }
+  std::cout << fmt::format(
+      "    baseline {:.3f} mm (truth {:.3f} mm, {:+.3f} %), stereo RMS {:.3f} px, "
+      "epipolar {:.3f} px\n\n",
+      s["baseline_mm"].get<double>(),
+      truth.BaselineMm(),
+      100 * (s["baseline_mm"].get<double>() / truth.BaselineMm() - 1),
+      s["rms_px"].get<double>(),
+      s["epipolar_px"].get<double>());
+}
+
+void RenderPenScene(const DemoArgs& args) {
+  SimulationJob simulation;
+  simulation.scene = "pen";
+  simulation.out = args.out + "/sim_pen";
+  simulation.frames = 10;
+  const std::string svc = args.data + "/bdalab_handwriting_svc/signal.svc";
+  if (fs::exists(svc)) simulation.pen.trajectory = svc;
+  const auto start = std::chrono::steady_clock::now();
+  std::cout << "(3) " << RunSimulation(simulation) << fmt::format(" in {:.1f} s\n", Seconds(start));
+  std::cout << "    the pen pipeline that reads it is not built yet\n";
+}
+
+void RunDemo(const DemoArgs& args) {
+  fs::create_directories(args.out);
+  std::cout << "stereotrack demo\n\n";
+  CalibrateOpenCvSample(args);
+  CalibrateSimulatedRig(args);
+  RenderPenScene(args);
+  std::cout << fmt::format("\nfiles in {}/\n", args.out);
 }
 
 }  // namespace
@@ -60,6 +136,9 @@ void AddDemoCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("demo", "Run the built-in demonstration");
   command->add_option("--data", args->data, "Reference data folder")->capture_default_str();
   command->add_option("--out", args->out, "Folder for the demo's files")->capture_default_str();
+  command->add_option("--frames", args->frames, "Frames of the simulated calibration")
+      ->check(CLI::Range(4, 500))
+      ->capture_default_str();
   command->callback([args] { RunDemo(*args); });
 }
 

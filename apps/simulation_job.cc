@@ -1,0 +1,100 @@
+#include "simulation_job.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <opencv2/core.hpp>
+
+#include "stereotrack/io/atomic_file.h"
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/rig_file.h"
+#include "stereotrack/sim/default_rig.h"
+#include "stereotrack/sim/renderer.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/progress_bar.h"
+#include "stereotrack/util/random.h"
+
+namespace stereotrack::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+void WriteRenderOptions(cv::FileStorage& fs, const sim::RenderOptions& r) {
+  fs << "render"
+     << "{"
+     << "supersampling" << r.supersampling << "adaptive" << static_cast<int>(r.adaptive)
+     << "adaptive_contrast" << r.adaptive_contrast << "exposure_s" << r.exposure_s
+     << "motion_samples" << r.motion_samples << "gain_dn" << r.gain_dn << "read_noise_dn"
+     << r.read_noise_dn << "shot_noise" << r.shot_noise << "vignetting" << r.vignetting
+     << "defocus_sigma_px" << r.defocus_sigma_px << "jpeg_quality" << r.jpeg_quality << "}";
+}
+
+}  // namespace
+
+std::string RunSimulation(const SimulationJob& args) {
+  THROW_CHECK(args.fps > 0, "--fps: expected a positive rate, got {}", args.fps);
+  const StereoRig rig = sim::DefaultStereoRig();
+  const SceneRecipe recipe =
+      args.scene == "calibration"
+          ? CalibrationRecipe(rig, args.calibration, args.frames, args.fps, args.seed)
+          : PenRecipe(rig, args.pen, args.frames, args.fps, args.seed);
+  const fs::path out(args.out);
+  fs::create_directories(out);
+  if (recipe.mono) {
+    WriteCamera((out / "camera.yaml").string(), rig.left());
+  } else {
+    WriteRig((out / "rig.yaml").string(), rig);
+  }
+  struct View {
+    std::string folder;
+    Rigid3d world_from_camera;
+    std::unique_ptr<sim::Renderer> renderer;
+  };
+  std::vector<View> views;
+  views.push_back({recipe.mono ? "cam" : "left",
+                   Rigid3d(),
+                   std::make_unique<sim::Renderer>(rig.left(), args.render)});
+  if (!recipe.mono) {
+    views.push_back({"right",
+                     rig.left_from_right(),
+                     std::make_unique<sim::Renderer>(rig.right(), args.render)});
+  }
+  for (const View& view : views) fs::create_directories(out / view.folder);
+
+  CsvWriter truth((out / "truth.csv").string(), recipe.truth_columns);
+  ProgressBar progress("rendering", recipe.frames);
+  for (int frame = 0; frame < recipe.frames; ++frame) {
+    const double time_s = frame / recipe.fps;
+    const sim::SceneAt scene_at = [&](double t) { return recipe.scene_at(frame, t); };
+    for (size_t v = 0; v < views.size(); ++v) {
+      const cv::Mat image = views[v].renderer->Render(
+          scene_at, time_s, views[v].world_from_camera, Random::Mix(args.seed, frame * 2 + v));
+      WriteImageFile((out / views[v].folder / fmt::format("{:06d}.png", frame)).string(), image);
+    }
+    truth.Row(recipe.truth_row(frame, time_s));
+    progress.Step();
+  }
+  truth.Close();
+  progress.Finish();
+
+  const std::string scene_yaml = (out / "scene.yaml").string();
+  const std::string temporary = TemporaryPathFor(scene_yaml);
+  {
+    cv::FileStorage fs(temporary, cv::FileStorage::WRITE);
+    THROW_CHECK(fs.isOpened(), "{}: cannot be written", scene_yaml);
+    fs << "scene" << args.scene << "frames" << recipe.frames << "seed"
+       << static_cast<int>(args.seed) << "fps" << recipe.fps;
+    recipe.write_files(args.out, fs);
+    WriteRenderOptions(fs, args.render);
+  }
+  CommitTemporary(temporary, scene_yaml);
+  return fmt::format("{}: {} frames of the {} scene ({}), {}",
+                     args.out,
+                     recipe.frames,
+                     args.scene,
+                     recipe.mono ? "mono" : "stereo",
+                     recipe.description);
+}
+
+}  // namespace stereotrack::apps

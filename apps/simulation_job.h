@@ -1,0 +1,33 @@
+#pragma once
+
+// The work of `stereotrack simulate` (and of the demo): render a scene into a folder with its
+// rig, images, truth.csv, scene.yaml and the scene's own files.
+
+#include <cstdint>
+#include <string>
+
+#include "scene_recipes.h"
+#include "stereotrack/sim/renderer.h"
+
+namespace stereotrack::apps {
+
+struct SimulationJob {
+  /// calibration or pen.
+  std::string scene;
+  /// Output folder (created).
+  std::string out;
+  /// Number of frames; 0: the scene's default.
+  int frames = 0;
+  /// Seed of everything random; the same seed gives the same bytes.
+  uint64_t seed = 1;
+  /// Frame rate of the timestamps.
+  double fps = 30;
+  CalibrationSceneArgs calibration;
+  PenSceneArgs pen;
+  sim::RenderOptions render;
+};
+
+// Renders the job; returns the line to show the user. Throws Error for bad input.
+std::string RunSimulation(const SimulationJob& job);
+
+}  // namespace stereotrack::apps
