@@ -10,6 +10,7 @@
 
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/svc_file.h"
+#include "stereotrack/sim/default_rig.h"
 #include "stereotrack/util/error.h"
 
 namespace stereotrack::apps {
@@ -37,18 +38,47 @@ void WritePenYaml(const std::string& path, const sim::PenModel& pen) {
   CommitTemporary(temporary, path);
 }
 
+cv::Mat Matrix4(const Rigid3d& pose) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.topRows<3>() = pose.ToMatrix();
+  cv::Mat out;
+  cv::eigen2cv(m, out);
+  return out;
+}
+
+// goal.yaml (issue "ball"): the goal frame from the rig, the goal and ball sizes, the arm.
+void WriteGoalYaml(const std::string& path,
+                   const sim::BallScene& scene,
+                   const sim::BallSceneOptions& options) {
+  const std::string temporary = TemporaryPathFor(path);
+  cv::FileStorage fs(temporary, cv::FileStorage::WRITE);
+  THROW_CHECK(fs.isOpened(), "{}: cannot be written", path);
+  fs << "goal_from_rig" << Matrix4(scene.GoalFromRig()) << "goal_width_mm" << options.goal_width_mm
+     << "goal_height_mm" << options.goal_height_mm << "ball_diameter_mm"
+     << options.ball_diameter_mm;
+  WriteVector(fs, "arm_pivot_mm", {0, 0, 1000});
+  fs << "arm_length_mm" << 1300.0 << "arm_max_speed_deg_s" << 720.0 << "arm_max_accel_deg_s2"
+     << 7200.0;
+  fs.release();
+  CommitTemporary(temporary, path);
+}
+
 }  // namespace
 
-SceneRecipe CalibrationRecipe(
-    const StereoRig& rig, const CalibrationSceneArgs& args, int frames, double fps, uint64_t seed) {
+SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
+                              int frames,
+                              double fps,
+                              uint64_t seed) {
+  const StereoRig rig = sim::DefaultStereoRig();
   sim::CalibrationSceneOptions options = args.options;
   options.frames = frames > 0 ? frames : 20;
   options.seed = seed;
   auto scene = std::make_shared<sim::CalibrationScene>(rig, options);
   SceneRecipe recipe;
+  recipe.rig = rig;
   recipe.mono = options.mono;
   recipe.frames = scene->NumFrames();
-  recipe.fps = fps;
+  recipe.fps = fps > 0 ? fps : 30;
   recipe.truth_columns = {
       "frame", "time_s", "x_mm", "y_mm", "z_mm", "qw", "qx", "qy", "qz", "found"};
   recipe.scene_at = [scene](int frame, double) { return scene->SceneOf(frame); };
@@ -76,14 +106,16 @@ SceneRecipe CalibrationRecipe(
   return recipe;
 }
 
-SceneRecipe PenRecipe(
-    const StereoRig& rig, const PenSceneArgs& args, int frames, double fps, uint64_t seed) {
+SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t seed) {
+  const StereoRig rig = sim::DefaultStereoRig();
   sim::PenSceneOptions options = args.options;
   options.seed = seed;
   std::vector<HandwritingSample> recording =
       args.trajectory.empty() ? sim::BuiltInHandwriting() : ReadSvc(args.trajectory);
   auto scene = std::make_shared<sim::PenScene>(rig, std::move(recording), options);
   SceneRecipe recipe;
+  recipe.rig = rig;
+  fps = fps > 0 ? fps : 30;
   recipe.frames = frames > 0 ? frames : static_cast<int>(std::floor(scene->Duration() * fps)) + 1;
   recipe.fps = fps;
   recipe.truth_columns = {"frame",
@@ -111,10 +143,7 @@ SceneRecipe PenRecipe(
   };
   recipe.write_files = [scene, options, args](const std::string& folder, cv::FileStorage& fs) {
     WritePenYaml((std::filesystem::path(folder) / "pen.yaml").string(), options.pen);
-    cv::Mat rig_from_desk;
-    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-    m.topRows<3>() = scene->RigFromDesk().ToMatrix();
-    cv::eigen2cv(m, rig_from_desk);
+    const cv::Mat rig_from_desk = Matrix4(scene->RigFromDesk());
     fs << "trajectory"
        << (args.trajectory.empty() ? std::string("built-in loops") : args.trajectory)
        << "distance_mm" << options.distance_mm << "elevation_deg" << options.elevation_deg
@@ -125,6 +154,69 @@ SceneRecipe PenRecipe(
   };
   recipe.description = fmt::format("pen writing ({:.1f} s recording), truth = tip in the rig frame",
                                    scene->Duration());
+  return recipe;
+}
+
+SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64_t seed) {
+  sim::BallSceneOptions options = args.options;
+  options.seed = seed;
+  const StereoRig rig = sim::ZedLikeRig();
+  auto scene = std::make_shared<sim::BallScene>(options, rig);
+  SceneRecipe recipe;
+  recipe.rig = rig;
+  recipe.fps = fps > 0 ? fps : 60;
+  recipe.frames =
+      frames > 0 ? frames : static_cast<int>(std::floor(scene->Duration() * recipe.fps)) + 1;
+  recipe.truth_columns = {"frame",
+                          "time_s",
+                          "shot",
+                          "found",
+                          "x_mm",
+                          "y_mm",
+                          "z_mm",
+                          "vx_mm_s",
+                          "vy_mm_s",
+                          "vz_mm_s",
+                          "cross_y_mm",
+                          "cross_z_mm",
+                          "cross_time_s",
+                          "in_flight",
+                          "visible"};
+  recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
+  recipe.truth_row = [scene](int frame, double time_s) {
+    const sim::BallState state = scene->StateAt(time_s);
+    std::vector<double> row = {double(frame), time_s, double(state.shot)};
+    if (state.shot < 0) {
+      row.resize(15, 0.0);  // no ball between shots
+      return row;
+    }
+    const sim::Shot& shot = scene->shots()[state.shot];
+    const bool visible = scene->BallInView(state);
+    row.insert(row.end(),
+               {state.in_flight && visible ? 1.0 : 0.0,
+                state.position.x(),
+                state.position.y(),
+                state.position.z(),
+                state.velocity.x(),
+                state.velocity.y(),
+                state.velocity.z(),
+                shot.cross.y(),
+                shot.cross.z(),
+                shot.kick_time_s + shot.cross_time_s,
+                state.in_flight ? 1.0 : 0.0,
+                visible ? 1.0 : 0.0});
+    return row;
+  };
+  recipe.write_files = [scene, options](const std::string& folder, cv::FileStorage& fs) {
+    WriteGoalYaml((std::filesystem::path(folder) / "goal.yaml").string(), *scene, options);
+    fs << "shots" << options.shots << "min_speed_m_s" << options.min_speed_m_s << "max_speed_m_s"
+       << options.max_speed_m_s << "min_distance_mm" << options.min_distance_mm << "max_distance_mm"
+       << options.max_distance_mm << "drag_coefficient" << options.drag_coefficient
+       << "ball_mass_kg" << options.ball_mass_kg << "frame"
+       << "truth in the goal frame of goal.yaml; found = in flight and wholly in both images";
+  };
+  recipe.description = fmt::format(
+      "{} shots over {:.2f} s, truth = ball in the goal frame", options.shots, scene->Duration());
   return recipe;
 }
 

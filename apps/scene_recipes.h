@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "stereotrack/core/stereo_rig.h"
+#include "stereotrack/sim/ball_scene.h"
 #include "stereotrack/sim/calibration_scene.h"
 #include "stereotrack/sim/pen_scene.h"
 #include "stereotrack/sim/scene.h"
@@ -17,6 +18,8 @@
 namespace stereotrack::apps {
 
 struct SceneRecipe {
+  /// The cameras that film it.
+  StereoRig rig;
   /// One camera (cam/, camera.yaml) instead of the rig (left/, right/, rig.yaml).
   bool mono = false;
   int frames = 0;
@@ -42,10 +45,17 @@ struct PenSceneArgs {
   std::string trajectory;
 };
 
-// `frames` 0 means the scene's natural length (the recording, for the pen).
-SceneRecipe CalibrationRecipe(
-    const StereoRig& rig, const CalibrationSceneArgs& args, int frames, double fps, uint64_t seed);
-SceneRecipe PenRecipe(
-    const StereoRig& rig, const PenSceneArgs& args, int frames, double fps, uint64_t seed);
+struct BallSceneArgs {
+  sim::BallSceneOptions options;
+};
+
+// `frames` 0 means the scene's natural length (the recording for the pen, the shots for the
+// ball); `fps` 0 the scene's own rate (30, or 60 for the ball's ZED-like rig).
+SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
+                              int frames,
+                              double fps,
+                              uint64_t seed);
+SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t seed);
+SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64_t seed);
 
 }  // namespace stereotrack::apps

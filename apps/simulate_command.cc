@@ -16,9 +16,9 @@ void AddSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulationJob>();
   CLI::App* command =
       app.add_subcommand("simulate", "Render a synthetic scene with exact ground truth");
-  command->add_option("scene", args->scene, "Scene to render (so far: calibration, pen)")
+  command->add_option("scene", args->scene, "Scene to render (so far: calibration, pen, ball)")
       ->required()
-      ->check(CLI::IsMember({"calibration", "pen"}));
+      ->check(CLI::IsMember({"calibration", "pen", "ball"}));
   command->add_option("--out", args->out, "Output folder")->required();
   command
       ->add_option("--frames",
@@ -27,7 +27,7 @@ void AddSimulateCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--seed", args->seed, "Seed: the same seed gives the same bytes")
       ->capture_default_str();
-  command->add_option("--fps", args->fps, "Frame rate of the timestamps")->capture_default_str();
+  command->add_option("--fps", args->fps, "Frame rate (default: 30, the ball scene 60)");
   // calibration scene
   sim::CalibrationSceneOptions& c = args->calibration.options;
   command->add_option("--board", c.board, "Board (calibration scene)")
@@ -50,6 +50,15 @@ void AddSimulateCommand(CLI::App& app) {
   command->add_option("--elevation-deg", p.elevation_deg, "Rig's view below horizontal (pen)")
       ->capture_default_str();
   command->add_option("--hover-mm", p.hover_mm, "Tip height while the pen is up (pen)")
+      ->capture_default_str();
+  // ball scene
+  sim::BallSceneOptions& b = args->ball.options;
+  command->add_option("--shots", b.shots, "Number of shots (ball)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--min-speed", b.min_speed_m_s, "Slowest kick, m/s (ball)")
+      ->capture_default_str();
+  command->add_option("--max-speed", b.max_speed_m_s, "Fastest kick, m/s (ball)")
       ->capture_default_str();
   // camera effects
   sim::RenderOptions& r = args->render;
@@ -74,6 +83,7 @@ void AddSimulateCommand(CLI::App& app) {
       args->render.Check();
       args->calibration.options.Check();
       args->pen.options.Check();
+      args->ball.options.Check();
     } catch (const Error& e) {
       throw UsageError(e.what());
     }

@@ -9,7 +9,6 @@
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/rig_file.h"
-#include "stereotrack/sim/default_rig.h"
 #include "stereotrack/sim/renderer.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/progress_bar.h"
@@ -33,12 +32,13 @@ void WriteRenderOptions(cv::FileStorage& fs, const sim::RenderOptions& r) {
 }  // namespace
 
 std::string RunSimulation(const SimulationJob& args) {
-  THROW_CHECK(args.fps > 0, "--fps: expected a positive rate, got {}", args.fps);
-  const StereoRig rig = sim::DefaultStereoRig();
+  THROW_CHECK(args.fps >= 0, "--fps: expected a positive rate, got {}", args.fps);
   const SceneRecipe recipe =
       args.scene == "calibration"
-          ? CalibrationRecipe(rig, args.calibration, args.frames, args.fps, args.seed)
-          : PenRecipe(rig, args.pen, args.frames, args.fps, args.seed);
+          ? CalibrationRecipe(args.calibration, args.frames, args.fps, args.seed)
+      : args.scene == "pen" ? PenRecipe(args.pen, args.frames, args.fps, args.seed)
+                            : BallRecipe(args.ball, args.frames, args.fps, args.seed);
+  const StereoRig& rig = recipe.rig;
   const fs::path out(args.out);
   fs::create_directories(out);
   if (recipe.mono) {

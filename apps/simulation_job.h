@@ -12,7 +12,7 @@
 namespace stereotrack::apps {
 
 struct SimulationJob {
-  /// calibration or pen.
+  /// calibration, pen or ball.
   std::string scene;
   /// Output folder (created).
   std::string out;
@@ -20,10 +20,11 @@ struct SimulationJob {
   int frames = 0;
   /// Seed of everything random; the same seed gives the same bytes.
   uint64_t seed = 1;
-  /// Frame rate of the timestamps.
-  double fps = 30;
+  /// Frame rate of the timestamps; 0: the scene's own (30, the ball 60).
+  double fps = 0;
   CalibrationSceneArgs calibration;
   PenSceneArgs pen;
+  BallSceneArgs ball;
   sim::RenderOptions render;
 };
 

@@ -168,6 +168,32 @@ TEST(Simulate, PenSceneFromTheRealTabletRecording) {
   fs::remove_all(out);
 }
 
+TEST(Simulate, BallSceneWritesTheGoalAndTheFlightInTheGoalFrame) {
+  const std::string out =
+      (fs::temp_directory_path() / ("stereotrack_ball_" + std::to_string(::getpid()))).string();
+  const RunResult r =
+      RunStereotrack("simulate ball --shots 1 --frames 40 --supersampling 1 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable truth = CsvTable::Read(out + "/truth.csv");
+  ASSERT_EQ(truth.NumRows(), 40);
+  EXPECT_DOUBLE_EQ(truth.Number(1, "time_s"), 1.0 / 60);  // the ZED-like rig runs at 60 fps
+  int flying = 0;
+  for (int row = 0; row < truth.NumRows(); ++row) {
+    if (truth.Number(row, "in_flight") == 0) continue;
+    ++flying;
+    EXPECT_GT(truth.Number(row, "x_mm"), 0.0);
+    EXPECT_LT(truth.Number(row, "vx_mm_s"), 0.0);  // towards the goal
+  }
+  EXPECT_GT(flying, 10);
+  cv::FileStorage goal(out + "/goal.yaml", cv::FileStorage::READ);
+  cv::Mat goal_from_rig;
+  goal["goal_from_rig"] >> goal_from_rig;
+  EXPECT_EQ(goal_from_rig.size(), cv::Size(4, 4));
+  EXPECT_DOUBLE_EQ(static_cast<double>(goal["goal_width_mm"]), 7320.0);
+  EXPECT_NEAR(ReadRig(out + "/rig.yaml").BaselineMm(), 120.0, 1e-9);
+  fs::remove_all(out);
+}
+
 TEST(Simulate, SameSeedSameBytes) {
   const std::string base =
       (fs::temp_directory_path() / ("stereotrack_seed_" + std::to_string(::getpid()))).string();

@@ -16,4 +16,14 @@ StereoRig DefaultStereoRig() {
   return StereoRig(left, right, right_from_left.Inverse());
 }
 
+StereoRig ZedLikeRig() {
+  // fx = 640 / tan(45 deg) gives 90 degrees across 1280 pixels.
+  const Camera left(1280, 720, {640.0, 640.0, 639.5, 359.5, -0.02, 0.004, 0, 0, 0, 0, 0, 0});
+  const Camera right(1280, 720, {640.5, 640.5, 641.0, 358.8, -0.021, 0.0042, 0, 0, 0, 0, 0, 0});
+  const Rigid3d right_from_left(
+      Eigen::AngleAxisd(0.05 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix(),
+      Eigen::Vector3d(-120.0, 0.0, 0.0));
+  return StereoRig(left, right, right_from_left.Inverse());
+}
+
 }  // namespace stereotrack::sim

@@ -10,4 +10,8 @@ namespace stereotrack::sim {
 
 StereoRig DefaultStereoRig();
 
+// The goalkeeper's rig of the ball scene, like a ZED: 1280x720 at 60 fps, 120 mm baseline,
+// 90 degrees of horizontal view, factory-rectified-like (parallel cameras, small distortion).
+StereoRig ZedLikeRig();
+
 }  // namespace stereotrack::sim

@@ -1,0 +1,92 @@
+#pragma once
+
+// The `ball` scene: shots at a football goal (7.32 x 2.44 m) from a zone 6..11 m in front of
+// it, seen by the goalkeeper's ZED-like rig behind the goal line. Each shot: the ball rests on
+// its spot, is kicked at 15..30 m/s towards a point in or near the goal, flies with gravity and
+// quadratic air drag (bouncing on the grass), crosses the goal plane, and is gone before the
+// next shot.
+//
+// Goal frame (the pipeline's issue): origin at the middle of the goal line on the ground, x
+// into the field, y along the goal line to the left as seen from the goal, z up.
+
+#include <cstdint>
+#include <vector>
+
+#include "stereotrack/core/stereo_rig.h"
+#include "stereotrack/sim/scene.h"
+
+namespace stereotrack::sim {
+
+struct BallSceneOptions {
+  /// Number of shots.
+  int shots = 3;
+  /// Seed of the kick spots, targets, speeds and spins.
+  uint64_t seed = 1;
+  /// Ball (size 5) and goal.
+  double ball_diameter_mm = 220;
+  double ball_mass_kg = 0.43;
+  double drag_coefficient = 0.25;
+  double goal_width_mm = 7320;
+  double goal_height_mm = 2440;
+  /// Kick speed range (m/s) and distance range of the kick spot from the goal line (mm).
+  double min_speed_m_s = 15;
+  double max_speed_m_s = 30;
+  double min_distance_mm = 6000;
+  double max_distance_mm = 11000;
+  /// The ball rests on its spot this long before the kick, and the scene waits this long after
+  /// it crossed (s).
+  double rest_s = 0.3;
+  double gap_s = 0.2;
+  /// The rig: its centre in the goal frame (mm) and how far it looks down (degrees).
+  Eigen::Vector3d rig_position_mm = Eigen::Vector3d(-500, 0, 1300);
+  double rig_pitch_deg = 8;
+
+  void Check() const;
+};
+
+// One simulated instant of the ball, in the goal frame.
+struct BallState {
+  int shot = -1;             ///< -1 between shots (no ball).
+  bool in_flight = false;    ///< Kicked and not yet past the goal line.
+  Eigen::Vector3d position;  ///< Centre (mm).
+  Eigen::Vector3d velocity;  ///< mm/s.
+  Eigen::Quaterniond spin_rotation = Eigen::Quaterniond::Identity();  ///< Texture orientation.
+};
+
+// A shot's flight, integrated once with a fine step.
+struct Shot {
+  double kick_time_s = 0;  ///< When the ball leaves its spot.
+  double end_time_s = 0;   ///< When the shot ends (the ball is removed).
+  Eigen::Vector3d spot;    ///< Resting centre before the kick.
+  Eigen::Vector3d cross;   ///< Where the centre crosses the goal plane x = 0.
+  double cross_time_s = 0;
+  Eigen::Vector3d spin_axis;
+  double spin_rad_s = 0;
+  std::vector<double> times;  ///< Flight samples (s from the kick) with their states.
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Vector3d> velocities;
+};
+
+class BallScene {
+ public:
+  explicit BallScene(const BallSceneOptions& options, const StereoRig& rig);
+
+  double Duration() const { return shots_.back().end_time_s; }
+  const std::vector<Shot>& shots() const { return shots_; }
+  const Rigid3d& GoalFromRig() const { return goal_from_rig_; }
+  BallState StateAt(double time_s) const;
+  Scene SceneAt(double time_s) const;
+  // True if the whole ball is inside both images.
+  bool BallInView(const BallState& state) const;
+
+ private:
+  BallSceneOptions options_;
+  StereoRig rig_;
+  Rigid3d goal_from_rig_;
+  std::vector<Shot> shots_;
+  Texture grass_;
+  Texture stand_;
+  Texture ball_;
+};
+
+}  // namespace stereotrack::sim
