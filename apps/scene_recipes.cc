@@ -63,6 +63,31 @@ void WriteGoalYaml(const std::string& path,
   CommitTemporary(temporary, path);
 }
 
+// markerpen.yaml (issue "marker pen"): each marker's corners in the pen frame, in the order
+// OpenCV's detector reports them, and the tip.
+void WriteMarkerPenYaml(const std::string& path, const sim::MarkerLayout& layout, double edge_mm) {
+  const std::string temporary = TemporaryPathFor(path);
+  cv::FileStorage fs(temporary, cv::FileStorage::WRITE);
+  THROW_CHECK(fs.isOpened(), "{}: cannot be written", path);
+  cv::Mat ids(1, static_cast<int>(layout.ids.size()), CV_32S);
+  cv::Mat corners(static_cast<int>(layout.ids.size()), 12, CV_64F);
+  for (size_t m = 0; m < layout.ids.size(); ++m) {
+    ids.at<int>(0, static_cast<int>(m)) = layout.ids[m];
+    for (int c = 0; c < 4; ++c) {
+      for (int k = 0; k < 3; ++k)
+        corners.at<double>(static_cast<int>(m), 3 * c + k) = layout.corners[m][c][k];
+    }
+  }
+  fs << "dictionary" << layout.dictionary << "marker_length_mm" << layout.marker_length_mm
+     << "marker_ids" << ids << "marker_corners_mm" << corners;
+  WriteVector(fs, "tip_mm", {layout.tip_mm.x(), layout.tip_mm.y(), layout.tip_mm.z()});
+  fs << "polyhedron"
+     << "truncated_icosahedron"
+     << "edge_mm" << edge_mm << "shaft_face" << layout.shaft_face;
+  fs.release();
+  CommitTemporary(temporary, path);
+}
+
 }  // namespace
 
 SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
@@ -217,6 +242,69 @@ SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64
   };
   recipe.description = fmt::format(
       "{} shots over {:.2f} s, truth = ball in the goal frame", options.shots, scene->Duration());
+  return recipe;
+}
+
+SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double fps, uint64_t seed) {
+  sim::MarkerPenSceneOptions options = args.options;
+  options.seed = seed;
+  const Camera camera = sim::MarkerPenCamera();
+  auto scene = std::make_shared<sim::MarkerPenScene>(camera, options);
+  SceneRecipe recipe;
+  // One camera; the rig's right camera is a placeholder that is never rendered.
+  recipe.rig = StereoRig(
+      camera, camera, Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(100, 0, 0)));
+  recipe.mono = true;
+  recipe.fps = fps > 0 ? fps : 30;
+  recipe.frames = frames > 0 ? frames : static_cast<int>(4 * recipe.fps);
+  recipe.truth_columns = {"frame",
+                          "time_s",
+                          "found",
+                          "x_mm",
+                          "y_mm",
+                          "z_mm",
+                          "qw",
+                          "qx",
+                          "qy",
+                          "qz",
+                          "tip_x_mm",
+                          "tip_y_mm",
+                          "tip_z_mm",
+                          "markers"};
+  recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
+  recipe.truth_row = [scene](int frame, double time_s) {
+    const Rigid3d cam_from_pen = scene->CamFromPen(time_s);
+    const Eigen::Vector3d tip = cam_from_pen * scene->glued().tip_mm;
+    const int markers = scene->VisibleMarkers(cam_from_pen);
+    const bool found = markers > 0 && scene->InView(cam_from_pen);
+    return std::vector<double>{double(frame),
+                               time_s,
+                               found ? 1.0 : 0.0,
+                               cam_from_pen.translation.x(),
+                               cam_from_pen.translation.y(),
+                               cam_from_pen.translation.z(),
+                               cam_from_pen.rotation.w(),
+                               cam_from_pen.rotation.x(),
+                               cam_from_pen.rotation.y(),
+                               cam_from_pen.rotation.z(),
+                               tip.x(),
+                               tip.y(),
+                               tip.z(),
+                               double(markers)};
+  };
+  recipe.write_files = [scene, options](const std::string& folder, cv::FileStorage& fs) {
+    const std::filesystem::path out(folder);
+    WriteMarkerPenYaml((out / "markerpen.yaml").string(), scene->glued(), options.edge_mm);
+    WriteMarkerPenYaml(
+        (out / "markerpen_nominal.yaml").string(), scene->nominal(), options.edge_mm);
+    fs << "motion" << options.motion << "distance_mm" << options.distance_mm << "light"
+       << options.light << "glue_offset_mm" << options.glue_offset_mm << "glue_angle_deg"
+       << options.glue_angle_deg << "layouts"
+       << "markerpen.yaml: as glued (the truth); markerpen_nominal.yaml: as designed";
+  };
+  recipe.description = fmt::format("{} motion at {:.0f} mm, truth = camera_from_pen and tip",
+                                   options.motion,
+                                   options.distance_mm);
   return recipe;
 }
 

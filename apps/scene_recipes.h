@@ -12,13 +12,14 @@
 #include "stereotrack/core/stereo_rig.h"
 #include "stereotrack/sim/ball_scene.h"
 #include "stereotrack/sim/calibration_scene.h"
+#include "stereotrack/sim/markerpen_scene.h"
 #include "stereotrack/sim/pen_scene.h"
 #include "stereotrack/sim/scene.h"
 
 namespace stereotrack::apps {
 
 struct SceneRecipe {
-  /// The cameras that film it.
+  /// The cameras that film it (a mono scene uses the left one only).
   StereoRig rig;
   /// One camera (cam/, camera.yaml) instead of the rig (left/, right/, rig.yaml).
   bool mono = false;
@@ -49,6 +50,10 @@ struct BallSceneArgs {
   sim::BallSceneOptions options;
 };
 
+struct MarkerPenSceneArgs {
+  sim::MarkerPenSceneOptions options;
+};
+
 // `frames` 0 means the scene's natural length (the recording for the pen, the shots for the
 // ball); `fps` 0 the scene's own rate (30, or 60 for the ball's ZED-like rig).
 SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
@@ -57,5 +62,6 @@ SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
                               uint64_t seed);
 SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t seed);
 SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64_t seed);
+SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double fps, uint64_t seed);
 
 }  // namespace stereotrack::apps

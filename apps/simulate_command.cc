@@ -16,9 +16,9 @@ void AddSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulationJob>();
   CLI::App* command =
       app.add_subcommand("simulate", "Render a synthetic scene with exact ground truth");
-  command->add_option("scene", args->scene, "Scene to render (so far: calibration, pen, ball)")
+  command->add_option("scene", args->scene, "Scene to render: calibration, pen, ball, markerpen")
       ->required()
-      ->check(CLI::IsMember({"calibration", "pen", "ball"}));
+      ->check(CLI::IsMember({"calibration", "pen", "ball", "markerpen"}));
   command->add_option("--out", args->out, "Output folder")->required();
   command
       ->add_option("--frames",
@@ -60,6 +60,15 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--max-speed", b.max_speed_m_s, "Fastest kick, m/s (ball)")
       ->capture_default_str();
+  // marker pen scene
+  sim::MarkerPenSceneOptions& m = args->markerpen.options;
+  command->add_option("--motion", m.motion, "free, pivot or static (markerpen)")
+      ->check(CLI::IsMember({"free", "pivot", "static"}))
+      ->capture_default_str();
+  command->add_option("--pen-distance-mm", m.distance_mm, "Camera to pen centre (markerpen)")
+      ->capture_default_str();
+  command->add_option("--light", m.light, "Light level, 1 default, 0.4 dim (markerpen)")
+      ->capture_default_str();
   // camera effects
   sim::RenderOptions& r = args->render;
   command->add_option("--supersampling", r.supersampling, "Samples per pixel side (1..8)")
@@ -84,6 +93,7 @@ void AddSimulateCommand(CLI::App& app) {
       args->calibration.options.Check();
       args->pen.options.Check();
       args->ball.options.Check();
+      args->markerpen.options.Check();
     } catch (const Error& e) {
       throw UsageError(e.what());
     }

@@ -29,15 +29,25 @@ void WriteRenderOptions(cv::FileStorage& fs, const sim::RenderOptions& r) {
      << "defocus_sigma_px" << r.defocus_sigma_px << "jpeg_quality" << r.jpeg_quality << "}";
 }
 
+SceneRecipe MakeRecipe(const SimulationJob& job) {
+  if (job.scene == "calibration") {
+    return CalibrationRecipe(job.calibration, job.frames, job.fps, job.seed);
+  }
+  if (job.scene == "pen") return PenRecipe(job.pen, job.frames, job.fps, job.seed);
+  if (job.scene == "ball") return BallRecipe(job.ball, job.frames, job.fps, job.seed);
+  if (job.scene == "markerpen")
+    return MarkerPenRecipe(job.markerpen, job.frames, job.fps, job.seed);
+  throw UsageError(
+      fmt::format("simulate: unknown scene '{}'; expected calibration, pen, ball or "
+                  "markerpen",
+                  job.scene));
+}
+
 }  // namespace
 
 std::string RunSimulation(const SimulationJob& args) {
   THROW_CHECK(args.fps >= 0, "--fps: expected a positive rate, got {}", args.fps);
-  const SceneRecipe recipe =
-      args.scene == "calibration"
-          ? CalibrationRecipe(args.calibration, args.frames, args.fps, args.seed)
-      : args.scene == "pen" ? PenRecipe(args.pen, args.frames, args.fps, args.seed)
-                            : BallRecipe(args.ball, args.frames, args.fps, args.seed);
+  const SceneRecipe recipe = MakeRecipe(args);
   const StereoRig& rig = recipe.rig;
   const fs::path out(args.out);
   fs::create_directories(out);

@@ -12,7 +12,7 @@
 namespace stereotrack::apps {
 
 struct SimulationJob {
-  /// calibration, pen or ball.
+  /// calibration, pen, ball or markerpen.
   std::string scene;
   /// Output folder (created).
   std::string out;
@@ -25,6 +25,7 @@ struct SimulationJob {
   CalibrationSceneArgs calibration;
   PenSceneArgs pen;
   BallSceneArgs ball;
+  MarkerPenSceneArgs markerpen;
   sim::RenderOptions render;
 };
 

@@ -194,6 +194,37 @@ TEST(Simulate, BallSceneWritesTheGoalAndTheFlightInTheGoalFrame) {
   fs::remove_all(out);
 }
 
+TEST(Simulate, MarkerPenSceneWritesTheTrueAndTheNominalLayouts) {
+  const std::string out =
+      (fs::temp_directory_path() / ("stereotrack_mp_" + std::to_string(::getpid()))).string();
+  const RunResult r =
+      RunStereotrack("simulate markerpen --motion pivot --frames 3 --supersampling 1 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"camera.yaml",
+                           "markerpen.yaml",
+                           "markerpen_nominal.yaml",
+                           "truth.csv",
+                           "scene.yaml",
+                           "cam/000002.png"}) {
+    EXPECT_TRUE(fs::exists(fs::path(out) / name)) << name;
+  }
+  const Camera camera = ReadCamera(out + "/camera.yaml");
+  EXPECT_EQ(camera.size(), cv::Size(1920, 1200));
+  const CsvTable truth = CsvTable::Read(out + "/truth.csv");
+  ASSERT_EQ(truth.NumRows(), 3);
+  // Pivoting: the tip stays where it is.
+  for (const char* axis : {"tip_x_mm", "tip_y_mm", "tip_z_mm"}) {
+    EXPECT_NEAR(truth.Number(2, axis), truth.Number(0, axis), 1e-6) << axis;
+  }
+  EXPECT_GT(truth.Number(0, "markers"), 3);
+  cv::FileStorage model(out + "/markerpen.yaml", cv::FileStorage::READ);
+  cv::Mat corners;
+  model["marker_corners_mm"] >> corners;
+  EXPECT_EQ(corners.size(), cv::Size(12, 31));
+  EXPECT_EQ(static_cast<std::string>(model["dictionary"]), "DICT_4X4_50");
+  fs::remove_all(out);
+}
+
 TEST(Simulate, SameSeedSameBytes) {
   const std::string base =
       (fs::temp_directory_path() / ("stereotrack_seed_" + std::to_string(::getpid()))).string();

@@ -53,9 +53,11 @@ struct ArucoDetector::Impl {
   cv::Ptr<cv::aruco::DetectorParameters> parameters;
 };
 
-ArucoDetector::ArucoDetector(const std::string& dictionary_name) : impl_(new Impl) {
+ArucoDetector::ArucoDetector(const std::string& dictionary_name, bool refine_corners)
+    : impl_(new Impl) {
   impl_->dictionary = cv::aruco::getPredefinedDictionary(ArucoDictionaryId(dictionary_name));
   impl_->parameters = cv::aruco::DetectorParameters::create();
+  if (refine_corners) impl_->parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
 }
 
 ArucoDetector::~ArucoDetector() = default;

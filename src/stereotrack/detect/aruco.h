@@ -24,8 +24,10 @@ struct MarkerDetections {
 
 class ArucoDetector {
  public:
-  // Default OpenCV detector parameters, as OpenCV's tests use them.
-  explicit ArucoDetector(const std::string& dictionary_name);
+  // OpenCV's default detector parameters, as its tests use them; with refine_corners, each
+  // corner is refined to subpixel (CORNER_REFINE_SUBPIX), otherwise corners are where the
+  // contour's polygon puts them, to about half a pixel.
+  explicit ArucoDetector(const std::string& dictionary_name, bool refine_corners = false);
   ~ArucoDetector();
 
   MarkerDetections Detect(const cv::Mat& gray) const;

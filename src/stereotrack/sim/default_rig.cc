@@ -26,4 +26,9 @@ StereoRig ZedLikeRig() {
   return StereoRig(left, right, right_from_left.Inverse());
 }
 
+Camera MarkerPenCamera() {
+  const double f = 8.0 / 11.3 * 1920;  // focal length in pixels
+  return Camera(1920, 1200, {f, f, 959.5, 599.5, -0.06, 0.012, 0.0002, -0.0001, 0, 0, 0, 0});
+}
+
 }  // namespace stereotrack::sim

@@ -14,4 +14,7 @@ StereoRig DefaultStereoRig();
 // 90 degrees of horizontal view, factory-rectified-like (parallel cameras, small distortion).
 StereoRig ZedLikeRig();
 
+// The marker pen's camera: 1920x1200 with an 8 mm lens on an 11.3 x 7.1 mm sensor.
+Camera MarkerPenCamera();
+
 }  // namespace stereotrack::sim
