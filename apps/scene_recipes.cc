@@ -9,6 +9,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "stereotrack/io/atomic_file.h"
+#include "stereotrack/io/csv.h"
 #include "stereotrack/io/svc_file.h"
 #include "stereotrack/sim/default_rig.h"
 #include "stereotrack/util/error.h"
@@ -88,6 +89,12 @@ void WriteMarkerPenYaml(const std::string& path, const sim::MarkerLayout& layout
   CommitTemporary(temporary, path);
 }
 
+std::vector<std::vector<std::string>> OneRow(const std::vector<double>& values) {
+  std::vector<std::string> cells;
+  for (double value : values) cells.push_back(CsvWriter::Format(value));
+  return {cells};
+}
+
 }  // namespace
 
 SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
@@ -107,18 +114,18 @@ SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
   recipe.truth_columns = {
       "frame", "time_s", "x_mm", "y_mm", "z_mm", "qw", "qx", "qy", "qz", "found"};
   recipe.scene_at = [scene](int frame, double) { return scene->SceneOf(frame); };
-  recipe.truth_row = [scene](int frame, double time_s) {
+  recipe.truth_rows = [scene](int frame, double time_s) {
     const Rigid3d& pose = scene->RigFromBoard(frame);
-    return std::vector<double>{double(frame),
-                               time_s,
-                               pose.translation.x(),
-                               pose.translation.y(),
-                               pose.translation.z(),
-                               pose.rotation.w(),
-                               pose.rotation.x(),
-                               pose.rotation.y(),
-                               pose.rotation.z(),
-                               1.0};
+    return OneRow({double(frame),
+                   time_s,
+                   pose.translation.x(),
+                   pose.translation.y(),
+                   pose.translation.z(),
+                   pose.rotation.w(),
+                   pose.rotation.x(),
+                   pose.rotation.y(),
+                   pose.rotation.z(),
+                   1.0});
   };
   recipe.write_files = [options](const std::string&, cv::FileStorage& fs) {
     fs << "board" << options.board << "mono" << static_cast<int>(options.mono) << "min_distance_mm"
@@ -153,18 +160,18 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
                           "azimuth_deg",
                           "pen_down"};
   recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
-  recipe.truth_row = [scene](int frame, double time_s) {
+  recipe.truth_rows = [scene](int frame, double time_s) {
     const sim::PenState state = scene->StateAt(time_s);
     const Eigen::Vector3d tip = scene->RigFromDesk() * state.tip_in_desk;
-    return std::vector<double>{double(frame),
-                               time_s,
-                               scene->BandsInView(state) ? 1.0 : 0.0,
-                               tip.x(),
-                               tip.y(),
-                               tip.z(),
-                               state.altitude_deg,
-                               state.azimuth_deg,
-                               state.pen_down ? 1.0 : 0.0};
+    return OneRow({double(frame),
+                   time_s,
+                   scene->BandsInView(state) ? 1.0 : 0.0,
+                   tip.x(),
+                   tip.y(),
+                   tip.z(),
+                   state.altitude_deg,
+                   state.azimuth_deg,
+                   state.pen_down ? 1.0 : 0.0});
   };
   recipe.write_files = [scene, options, args](const std::string& folder, cv::FileStorage& fs) {
     WritePenYaml((std::filesystem::path(folder) / "pen.yaml").string(), options.pen);
@@ -208,12 +215,12 @@ SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64
                           "in_flight",
                           "visible"};
   recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
-  recipe.truth_row = [scene](int frame, double time_s) {
+  recipe.truth_rows = [scene](int frame, double time_s) {
     const sim::BallState state = scene->StateAt(time_s);
     std::vector<double> row = {double(frame), time_s, double(state.shot)};
     if (state.shot < 0) {
       row.resize(15, 0.0);  // no ball between shots
-      return row;
+      return OneRow(row);
     }
     const sim::Shot& shot = scene->shots()[state.shot];
     const bool visible = scene->BallInView(state);
@@ -230,7 +237,7 @@ SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64
                 shot.kick_time_s + shot.cross_time_s,
                 state.in_flight ? 1.0 : 0.0,
                 visible ? 1.0 : 0.0});
-    return row;
+    return OneRow(row);
   };
   recipe.write_files = [scene, options](const std::string& folder, cv::FileStorage& fs) {
     WriteGoalYaml((std::filesystem::path(folder) / "goal.yaml").string(), *scene, options);
@@ -272,25 +279,25 @@ SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double f
                           "tip_z_mm",
                           "markers"};
   recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
-  recipe.truth_row = [scene](int frame, double time_s) {
+  recipe.truth_rows = [scene](int frame, double time_s) {
     const Rigid3d cam_from_pen = scene->CamFromPen(time_s);
     const Eigen::Vector3d tip = cam_from_pen * scene->glued().tip_mm;
     const int markers = scene->VisibleMarkers(cam_from_pen);
     const bool found = markers > 0 && scene->InView(cam_from_pen);
-    return std::vector<double>{double(frame),
-                               time_s,
-                               found ? 1.0 : 0.0,
-                               cam_from_pen.translation.x(),
-                               cam_from_pen.translation.y(),
-                               cam_from_pen.translation.z(),
-                               cam_from_pen.rotation.w(),
-                               cam_from_pen.rotation.x(),
-                               cam_from_pen.rotation.y(),
-                               cam_from_pen.rotation.z(),
-                               tip.x(),
-                               tip.y(),
-                               tip.z(),
-                               double(markers)};
+    return OneRow({double(frame),
+                   time_s,
+                   found ? 1.0 : 0.0,
+                   cam_from_pen.translation.x(),
+                   cam_from_pen.translation.y(),
+                   cam_from_pen.translation.z(),
+                   cam_from_pen.rotation.w(),
+                   cam_from_pen.rotation.x(),
+                   cam_from_pen.rotation.y(),
+                   cam_from_pen.rotation.z(),
+                   tip.x(),
+                   tip.y(),
+                   tip.z(),
+                   double(markers)});
   };
   recipe.write_files = [scene, options](const std::string& folder, cv::FileStorage& fs) {
     const std::filesystem::path out(folder);
@@ -305,6 +312,58 @@ SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double f
   recipe.description = fmt::format("{} motion at {:.0f} mm, truth = camera_from_pen and tip",
                                    options.motion,
                                    options.distance_mm);
+  return recipe;
+}
+
+SceneRecipe PlanesRecipe(const PlanesSceneArgs& args, int frames, double fps, uint64_t seed) {
+  sim::PlanesSceneOptions options = args.options;
+  options.seed = seed;
+  const StereoRig rig = sim::DefaultStereoRig();
+  auto scene = std::make_shared<sim::PlanesScene>(rig, options);
+  SceneRecipe recipe;
+  recipe.rig = rig;
+  recipe.fps = fps > 0 ? fps : 30;
+  recipe.frames = frames > 0 ? frames : static_cast<int>(3 * recipe.fps);
+  recipe.truth_columns = {"frame",
+                          "time_s",
+                          "plane_id",
+                          "nx",
+                          "ny",
+                          "nz",
+                          "d_mm",
+                          "area_mm2",
+                          "class",
+                          "found",
+                          "visible_fraction"};
+  recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
+  recipe.truth_rows = [scene](int frame, double time_s) {
+    std::vector<std::vector<std::string>> rows;
+    for (const sim::TruthPlane& plane : scene->planes()) {
+      Eigen::Vector3d n;
+      double d;
+      scene->PlaneInRig(plane, time_s, &n, &d);
+      const double visible = scene->VisibleFraction(plane, time_s);
+      rows.push_back({CsvWriter::Format(frame),
+                      CsvWriter::Format(time_s),
+                      CsvWriter::Format(plane.id),
+                      CsvWriter::Format(n.x()),
+                      CsvWriter::Format(n.y()),
+                      CsvWriter::Format(n.z()),
+                      CsvWriter::Format(d),
+                      CsvWriter::Format(plane.area_mm2),
+                      plane.kind,
+                      visible > 0.02 ? "1" : "0",
+                      CsvWriter::Format(visible)});
+    }
+    return rows;
+  };
+  recipe.write_files = [options](const std::string&, cv::FileStorage& fs) {
+    fs << "distance_mm" << options.distance_mm << "height_mm" << options.height_mm << "sway_mm"
+       << options.sway_mm << "sway_period_s" << options.sway_period_s << "planes"
+       << "n.x + d = 0 in the rig frame, n towards the rig; area = the whole surface; found = "
+          "more than 2 % of the left image";
+  };
+  recipe.description = "a room corner with a table, truth = planes in the rig frame";
   return recipe;
 }
 

@@ -14,6 +14,7 @@
 #include "stereotrack/sim/calibration_scene.h"
 #include "stereotrack/sim/markerpen_scene.h"
 #include "stereotrack/sim/pen_scene.h"
+#include "stereotrack/sim/planes_scene.h"
 #include "stereotrack/sim/scene.h"
 
 namespace stereotrack::apps {
@@ -28,8 +29,8 @@ struct SceneRecipe {
   std::vector<std::string> truth_columns;
   /// The scene at time t (s) within frame `frame`'s exposure.
   std::function<sim::Scene(int frame, double time_s)> scene_at;
-  /// The truth row of a frame (one value per truth column).
-  std::function<std::vector<double>(int frame, double time_s)> truth_row;
+  /// The truth rows of a frame (one per object; a cell per truth column).
+  std::function<std::vector<std::vector<std::string>>(int frame, double time_s)> truth_rows;
   /// Writes the scene's own files into the output folder, and its parameters into scene.yaml.
   std::function<void(const std::string& folder, cv::FileStorage& scene_yaml)> write_files;
   /// One line for the user.
@@ -54,6 +55,10 @@ struct MarkerPenSceneArgs {
   sim::MarkerPenSceneOptions options;
 };
 
+struct PlanesSceneArgs {
+  sim::PlanesSceneOptions options;
+};
+
 // `frames` 0 means the scene's natural length (the recording for the pen, the shots for the
 // ball); `fps` 0 the scene's own rate (30, or 60 for the ball's ZED-like rig).
 SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
@@ -62,6 +67,7 @@ SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
                               uint64_t seed);
 SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t seed);
 SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64_t seed);
+SceneRecipe PlanesRecipe(const PlanesSceneArgs& args, int frames, double fps, uint64_t seed);
 SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double fps, uint64_t seed);
 
 }  // namespace stereotrack::apps

@@ -16,9 +16,11 @@ void AddSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulationJob>();
   CLI::App* command =
       app.add_subcommand("simulate", "Render a synthetic scene with exact ground truth");
-  command->add_option("scene", args->scene, "Scene to render: calibration, pen, ball, markerpen")
+  command
+      ->add_option(
+          "scene", args->scene, "Scene to render: calibration, pen, ball, markerpen, planes")
       ->required()
-      ->check(CLI::IsMember({"calibration", "pen", "ball", "markerpen"}));
+      ->check(CLI::IsMember({"calibration", "pen", "ball", "markerpen", "planes"}));
   command->add_option("--out", args->out, "Output folder")->required();
   command
       ->add_option("--frames",

@@ -37,9 +37,10 @@ SceneRecipe MakeRecipe(const SimulationJob& job) {
   if (job.scene == "ball") return BallRecipe(job.ball, job.frames, job.fps, job.seed);
   if (job.scene == "markerpen")
     return MarkerPenRecipe(job.markerpen, job.frames, job.fps, job.seed);
+  if (job.scene == "planes") return PlanesRecipe(job.planes, job.frames, job.fps, job.seed);
   throw UsageError(
-      fmt::format("simulate: unknown scene '{}'; expected calibration, pen, ball or "
-                  "markerpen",
+      fmt::format("simulate: unknown scene '{}'; expected calibration, pen, ball, markerpen "
+                  "or planes",
                   job.scene));
 }
 
@@ -82,7 +83,7 @@ std::string RunSimulation(const SimulationJob& args) {
           scene_at, time_s, views[v].world_from_camera, Random::Mix(args.seed, frame * 2 + v));
       WriteImageFile((out / views[v].folder / fmt::format("{:06d}.png", frame)).string(), image);
     }
-    truth.Row(recipe.truth_row(frame, time_s));
+    for (const std::vector<std::string>& row : recipe.truth_rows(frame, time_s)) truth.Row(row);
     progress.Step();
   }
   truth.Close();

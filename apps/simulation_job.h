@@ -12,7 +12,7 @@
 namespace stereotrack::apps {
 
 struct SimulationJob {
-  /// calibration, pen, ball or markerpen.
+  /// calibration, pen, ball, markerpen or planes.
   std::string scene;
   /// Output folder (created).
   std::string out;
@@ -26,6 +26,7 @@ struct SimulationJob {
   PenSceneArgs pen;
   BallSceneArgs ball;
   MarkerPenSceneArgs markerpen;
+  PlanesSceneArgs planes;
   sim::RenderOptions render;
 };
 

@@ -225,6 +225,24 @@ TEST(Simulate, MarkerPenSceneWritesTheTrueAndTheNominalLayouts) {
   fs::remove_all(out);
 }
 
+TEST(Simulate, PlanesSceneWritesEveryPlaneOfEveryFrame) {
+  const std::string out =
+      (fs::temp_directory_path() / ("stereotrack_planes_" + std::to_string(::getpid()))).string();
+  const RunResult r = RunStereotrack("simulate planes --frames 2 --supersampling 1 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable truth = CsvTable::Read(out + "/truth.csv");
+  ASSERT_EQ(truth.NumRows(), 8);  // 4 planes x 2 frames
+  EXPECT_EQ(truth.Text(0, "class"), "floor");
+  EXPECT_EQ(truth.Text(3, "class"), "table");
+  // The rig stands 1.5 m above the floor and 0.75 m above the table top.
+  EXPECT_NEAR(truth.Number(0, "d_mm"), 1500.0, 1e-6);
+  EXPECT_NEAR(truth.Number(3, "d_mm"), 750.0, 1e-6);
+  const Eigen::Vector3d n(truth.Number(0, "nx"), truth.Number(0, "ny"), truth.Number(0, "nz"));
+  EXPECT_NEAR(n.norm(), 1.0, 1e-9);
+  EXPECT_LT(n.y(), -0.5);  // the floor's normal points up, -y in the camera frame
+  fs::remove_all(out);
+}
+
 TEST(Simulate, SameSeedSameBytes) {
   const std::string base =
       (fs::temp_directory_path() / ("stereotrack_seed_" + std::to_string(::getpid()))).string();

@@ -17,12 +17,24 @@ CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns)
   file_ << header << '\n';
 }
 
+std::string CsvWriter::Format(double value) {
+  return fmt::format("{}", value);  // the shortest text that reads back as the same double
+}
+
 void CsvWriter::Row(const std::vector<double>& values) {
-  CHECK(
-      values.size() == columns_.size(), "{} values for {} columns", values.size(), columns_.size());
+  std::vector<std::string> cells;
+  cells.reserve(values.size());
+  for (double value : values) cells.push_back(Format(value));
+  Row(cells);
+}
+
+void CsvWriter::Row(const std::vector<std::string>& cells) {
+  CHECK(cells.size() == columns_.size(), "{} cells for {} columns", cells.size(), columns_.size());
   std::string line;
-  for (size_t i = 0; i < values.size(); ++i)
-    line += fmt::format("{}{}", i ? "," : "", values[i]);  // shortest exact round trip
+  for (size_t i = 0; i < cells.size(); ++i) {
+    CHECK(cells[i].find_first_of(",\n") == std::string::npos, "cell '{}' has a comma", cells[i]);
+    line += (i ? "," : "") + cells[i];
+  }
   line += '\n';
   file_ << line;
   file_.flush();

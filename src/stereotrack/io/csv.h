@@ -20,6 +20,10 @@ class CsvWriter {
   // Writes one row of numbers (the shortest text that reads back exactly); as many values as
   // columns.
   void Row(const std::vector<double>& values);
+  // Writes one row of cells as given (text without commas); as many cells as columns.
+  void Row(const std::vector<std::string>& cells);
+  // A number as Row writes it.
+  static std::string Format(double value);
   // Flushes and closes; throws Error if the data did not reach the file.
   void Close();
 

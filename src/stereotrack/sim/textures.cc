@@ -97,4 +97,29 @@ Texture NoiseTexture(const Colour& base, double feature_mm, float contrast, uint
   };
 }
 
+Texture PatchworkTexture(const Colour& base, double cell_mm, uint64_t seed) {
+  return [=](const LocalHit& hit) {
+    const double u = hit.uv.x() / cell_mm;
+    const double v = hit.uv.y() / cell_mm;
+    const auto cx = static_cast<int64_t>(std::floor(u));
+    const auto cy = static_cast<int64_t>(std::floor(v));
+    const double fu = u - cx;
+    const double fv = v - cy;
+    float level = 1.0f;
+    // Two rectangles per cell, the later one on top.
+    for (uint64_t k = 0; k < 2; ++k) {
+      const uint64_t h = Random::Mix(seed + k, static_cast<uint64_t>(cx) * 2654435761ULL ^
+                                                    static_cast<uint64_t>(cy) * 40503ULL);
+      const double x0 = ((h >> 0) & 0xff) / 255.0 * 0.6;
+      const double y0 = ((h >> 8) & 0xff) / 255.0 * 0.6;
+      const double x1 = x0 + 0.15 + ((h >> 16) & 0xff) / 255.0 * (0.85 - x0);
+      const double y1 = y0 + 0.15 + ((h >> 24) & 0xff) / 255.0 * (0.85 - y0);
+      if (fu >= x0 && fu < x1 && fv >= y0 && fv < y1) {
+        level = 0.15f + 1.1f * static_cast<float>((h >> 32) & 0xff) / 255.0f;
+      }
+    }
+    return Colour((base * level).cwiseMin(1.0f));
+  };
+}
+
 }  // namespace stereotrack::sim

@@ -23,4 +23,8 @@ Texture BoardTexture(const BoardSpec& board, double margin_mm, double px_per_mm 
 // amplitude `contrast`; fixed by `seed`.
 Texture NoiseTexture(const Colour& base, double feature_mm, float contrast, uint64_t seed);
 
+// A patchwork of sharp-edged rectangles of random grey levels over a base colour, cells of
+// cell_mm: the corners and edges binary features need (posters, tiles, books); fixed by seed.
+Texture PatchworkTexture(const Colour& base, double cell_mm, uint64_t seed);
+
 }  // namespace stereotrack::sim
