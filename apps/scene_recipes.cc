@@ -142,8 +142,11 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
   const StereoRig rig = sim::DefaultStereoRig();
   sim::PenSceneOptions options = args.options;
   options.seed = seed;
-  std::vector<HandwritingSample> recording =
-      args.trajectory.empty() ? sim::BuiltInHandwriting() : ReadSvc(args.trajectory);
+  THROW_CHECK(!(args.ruler && !args.trajectory.empty()),
+              "simulate pen: give --ruler or --trajectory, not both");
+  std::vector<HandwritingSample> recording = args.ruler                ? sim::RulerLines()
+                                             : args.trajectory.empty() ? sim::BuiltInHandwriting()
+                                                                       : ReadSvc(args.trajectory);
   auto scene = std::make_shared<sim::PenScene>(rig, std::move(recording), options);
   SceneRecipe recipe;
   recipe.rig = rig;
@@ -177,10 +180,12 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
     WritePenYaml((std::filesystem::path(folder) / "pen.yaml").string(), options.pen);
     const cv::Mat rig_from_desk = Matrix4(scene->RigFromDesk());
     fs << "trajectory"
-       << (args.trajectory.empty() ? std::string("built-in loops") : args.trajectory)
+       << (args.ruler                ? std::string("ruler: 50 mm along x, then 50 mm along y")
+           : args.trajectory.empty() ? std::string("built-in loops")
+                                     : args.trajectory)
        << "distance_mm" << options.distance_mm << "elevation_deg" << options.elevation_deg
-       << "hover_mm" << options.hover_mm << "lift_s" << options.lift_s << "rig_from_desk"
-       << rig_from_desk << "angles"
+       << "hover_mm" << options.hover_mm << "lift_s" << options.lift_s << "distractors"
+       << options.distractors << "rig_from_desk" << rig_from_desk << "angles"
        << "altitude: pen axis above the desk plane; azimuth: in the desk plane, "
           "0 towards desk +y, clockwise towards +x (the tablet's convention)";
   };

@@ -45,6 +45,8 @@ struct PenSceneArgs {
   sim::PenSceneOptions options;
   /// A tablet recording (SVC); empty: the built-in loops.
   std::string trajectory;
+  /// The ruler test's two 50 mm lines instead of a recording.
+  bool ruler = false;
 };
 
 struct BallSceneArgs {

@@ -53,6 +53,14 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--hover-mm", p.hover_mm, "Tip height while the pen is up (pen)")
       ->capture_default_str();
+  command->add_flag("--ruler",
+                    args->pen.ruler,
+                    "The ruler test: 50 mm lines along x and y (pen; vary --distance-mm)");
+  command
+      ->add_option(
+          "--distractors", p.distractors, "Coloured patches on the desk, band colours first (pen)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   // ball scene
   sim::BallSceneOptions& b = args->ball.options;
   command->add_option("--shots", b.shots, "Number of shots (ball)")
@@ -72,6 +80,12 @@ void AddSimulateCommand(CLI::App& app) {
   command->add_option("--light", m.light, "Light level, 1 default, 0.4 dim (markerpen)")
       ->capture_default_str();
   // camera effects
+  command
+      ->add_option(
+          "--time-offset-s", args->right_time_offset_s, "Right camera exposes this much later (s)")
+      ->capture_default_str();
+  command->add_option("--drop-rate", args->drop_rate, "Share of frames missing on one side (0..1)")
+      ->capture_default_str();
   sim::RenderOptions& r = args->render;
   command->add_option("--supersampling", r.supersampling, "Samples per pixel side (1..8)")
       ->capture_default_str();

@@ -48,6 +48,9 @@ SceneRecipe MakeRecipe(const SimulationJob& job) {
 
 std::string RunSimulation(const SimulationJob& args) {
   THROW_CHECK(args.fps >= 0, "--fps: expected a positive rate, got {}", args.fps);
+  THROW_CHECK(args.drop_rate >= 0 && args.drop_rate < 1,
+              "--drop-rate: expected 0..1, got {}",
+              args.drop_rate);
   const SceneRecipe recipe = MakeRecipe(args);
   const StereoRig& rig = recipe.rig;
   const fs::path out(args.out);
@@ -75,12 +78,26 @@ std::string RunSimulation(const SimulationJob& args) {
 
   CsvWriter truth((out / "truth.csv").string(), recipe.truth_columns);
   ProgressBar progress("rendering", recipe.frames);
+  std::vector<std::string> dropped;
   for (int frame = 0; frame < recipe.frames; ++frame) {
     const double time_s = frame / recipe.fps;
     const sim::SceneAt scene_at = [&](double t) { return recipe.scene_at(frame, t); };
+    // A dropped frame is missing on one side, as when a camera skips one.
+    Random drop(Random::Mix(args.seed, 1000003 + frame));
+    const int dropped_view = drop.Uniform() < args.drop_rate
+                                 ? drop.UniformInt(0, static_cast<int>(views.size()) - 1)
+                                 : -1;
     for (size_t v = 0; v < views.size(); ++v) {
-      const cv::Mat image = views[v].renderer->Render(
-          scene_at, time_s, views[v].world_from_camera, Random::Mix(args.seed, frame * 2 + v));
+      if (static_cast<int>(v) == dropped_view) {
+        dropped.push_back(fmt::format("{}/{:06d}.png", views[v].folder, frame));
+        continue;
+      }
+      // The right camera may expose a little later than the left (unsynchronised triggers).
+      const double exposure_start = time_s + (v == 1 ? args.right_time_offset_s : 0.0);
+      const cv::Mat image = views[v].renderer->Render(scene_at,
+                                                      exposure_start,
+                                                      views[v].world_from_camera,
+                                                      Random::Mix(args.seed, frame * 2 + v));
       WriteImageFile((out / views[v].folder / fmt::format("{:06d}.png", frame)).string(), image);
     }
     for (const std::vector<std::string>& row : recipe.truth_rows(frame, time_s)) truth.Row(row);
@@ -98,6 +115,8 @@ std::string RunSimulation(const SimulationJob& args) {
        << static_cast<int>(args.seed) << "fps" << recipe.fps;
     recipe.write_files(args.out, fs);
     WriteRenderOptions(fs, args.render);
+    fs << "right_time_offset_s" << args.right_time_offset_s << "drop_rate" << args.drop_rate
+       << "dropped" << dropped;
   }
   CommitTemporary(temporary, scene_yaml);
   return fmt::format("{}: {} frames of the {} scene ({}), {}",

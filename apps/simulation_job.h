@@ -28,6 +28,10 @@ struct SimulationJob {
   MarkerPenSceneArgs markerpen;
   PlanesSceneArgs planes;
   sim::RenderOptions render;
+  /// The right camera's exposure starts this much after the left one's (s).
+  double right_time_offset_s = 0;
+  /// Share of frames missing on one side (a random one), as when a camera skips frames.
+  double drop_rate = 0;
 };
 
 // Renders the job; returns the line to show the user. Throws Error for bad input.

@@ -17,18 +17,23 @@ const Colour kShaft(0.12f, 0.12f, 0.14f);
 
 // Unit axes of a marker on a face: u along the marker image's rows (right), v down its
 // columns, so that u x v points into the body (a camera outside sees the marker unmirrored).
-std::pair<Eigen::Vector3d, Eigen::Vector3d> MarkerAxes(const Polyhedron& body, int face,
-                                                        double angle_rad) {
+std::pair<Eigen::Vector3d, Eigen::Vector3d> MarkerAxes(const Polyhedron& body,
+                                                       int face,
+                                                       double angle_rad) {
   const Polyhedron::Face& f = body.faces[face];
   Eigen::Vector3d u = (body.vertices[f.vertex_ids[0]] - f.centre).normalized();
   u = Eigen::AngleAxisd(angle_rad, f.normal) * u;
   return {u, u.cross(f.normal)};
 }
 
-std::array<Eigen::Vector3d, 4> Square(const Eigen::Vector3d& centre, const Eigen::Vector3d& u,
-                                      const Eigen::Vector3d& v, double side) {
+std::array<Eigen::Vector3d, 4> Square(const Eigen::Vector3d& centre,
+                                      const Eigen::Vector3d& u,
+                                      const Eigen::Vector3d& v,
+                                      double side) {
   const double h = 0.5 * side;
-  return {centre - h * u - h * v, centre + h * u - h * v, centre + h * u + h * v,
+  return {centre - h * u - h * v,
+          centre + h * u - h * v,
+          centre + h * u + h * v,
           centre - h * u + h * v};
 }
 
@@ -36,11 +41,12 @@ std::array<Eigen::Vector3d, 4> Square(const Eigen::Vector3d& centre, const Eigen
 
 void MarkerPenSceneOptions::Check() const {
   THROW_CHECK(motion == "free" || motion == "pivot" || motion == "static",
-              "marker pen scene: motion must be free, pivot or static, got '{}'", motion);
+              "marker pen scene: motion must be free, pivot or static, got '{}'",
+              motion);
   THROW_CHECK(edge_mm > 0 && marker_length_mm > 0 && shaft_length_mm > 0,
               "marker pen scene: sizes must be positive");
-  THROW_CHECK(distance_mm > 100, "marker pen scene: distance must be > 100 mm, got {}",
-              distance_mm);
+  THROW_CHECK(
+      distance_mm > 100, "marker pen scene: distance must be > 100 mm, got {}", distance_mm);
   THROW_CHECK(light > 0 && light <= 2, "marker pen scene: light must be 0..2, got {}", light);
 }
 
@@ -53,7 +59,9 @@ MarkerLayout NominalLayout(const Polyhedron& body, const MarkerPenSceneOptions& 
     const double half_diagonal = options.marker_length_mm / std::sqrt(2.0);
     THROW_CHECK(half_diagonal <= body.Inradius(face) + 1e-9,
                 "marker pen: a {} mm marker does not fit on face {} (inscribed radius {:.2f} mm)",
-                options.marker_length_mm, face, body.Inradius(face));
+                options.marker_length_mm,
+                face,
+                body.Inradius(face));
     const auto [u, v] = MarkerAxes(body, face, 0.0);
     layout.ids.push_back(id++);
     layout.faces.push_back(face);
@@ -64,7 +72,8 @@ MarkerLayout NominalLayout(const Polyhedron& body, const MarkerPenSceneOptions& 
   return layout;
 }
 
-MarkerLayout GluedLayout(const MarkerLayout& nominal, const Polyhedron& body,
+MarkerLayout GluedLayout(const MarkerLayout& nominal,
+                         const Polyhedron& body,
                          const MarkerPenSceneOptions& options) {
   MarkerLayout glued = nominal;
   Random random(Random::Mix(options.seed, 77));
@@ -88,8 +97,9 @@ MarkerPenScene::MarkerPenScene(const Camera& camera, const MarkerPenSceneOptions
   glued_ = GluedLayout(nominal_, body_, options_);
   // The shaft points down and away from the camera, so most markers face it.
   const Eigen::Vector3d shaft_axis = body_.faces[glued_.shaft_face].normal;
-  base_ = Rigid3d(Eigen::Quaterniond::FromTwoVectors(shaft_axis, Eigen::Vector3d(0, 0.75, 0.66).normalized()),
-                  Eigen::Vector3d(0, -40, options_.distance_mm));
+  base_ = Rigid3d(
+      Eigen::Quaterniond::FromTwoVectors(shaft_axis, Eigen::Vector3d(0, 0.75, 0.66).normalized()),
+      Eigen::Vector3d(0, -40, options_.distance_mm));
   // Per face: the marker's bits in its own frame (uv origin at its top-left corner), or none.
   const ArucoDetector dictionary(glued_.dictionary);
   auto bits = std::make_shared<std::vector<cv::Mat>>(body_.faces.size());
@@ -101,7 +111,8 @@ MarkerPenScene::MarkerPenScene(const Camera& camera, const MarkerPenSceneOptions
   faces_ = [bits, length, shaft_face](const LocalHit& hit) {
     if (hit.face == shaft_face) return kShaft;
     const cv::Mat& b = (*bits)[hit.face];
-    if (b.empty() || hit.uv.x() < 0 || hit.uv.y() < 0 || hit.uv.x() >= length || hit.uv.y() >= length) {
+    if (b.empty() || hit.uv.x() < 0 || hit.uv.y() < 0 || hit.uv.x() >= length ||
+        hit.uv.y() >= length) {
       return kPrintWhite;
     }
     const int col = static_cast<int>(hit.uv.x() / length * b.cols);
@@ -114,17 +125,19 @@ MarkerPenScene::MarkerPenScene(const Camera& camera, const MarkerPenSceneOptions
 Rigid3d MarkerPenScene::CamFromPen(double t) const {
   if (options_.motion == "static") return base_;
   if (options_.motion == "free") {
-    const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.5 * std::sin(0.8 * t), Eigen::Vector3d::UnitX()) *
-                                  Eigen::AngleAxisd(0.6 * std::sin(0.6 * t + 1), Eigen::Vector3d::UnitY()) *
-                                  Eigen::AngleAxisd(0.4 * std::sin(1.1 * t + 2), Eigen::Vector3d::UnitZ()));
-    const Eigen::Vector3d shift(90 * std::sin(0.9 * t), 60 * std::sin(1.3 * t + 1),
-                                100 * std::sin(0.7 * t + 2));
+    const Eigen::Quaterniond turn(
+        Eigen::AngleAxisd(0.5 * std::sin(0.8 * t), Eigen::Vector3d::UnitX()) *
+        Eigen::AngleAxisd(0.6 * std::sin(0.6 * t + 1), Eigen::Vector3d::UnitY()) *
+        Eigen::AngleAxisd(0.4 * std::sin(1.1 * t + 2), Eigen::Vector3d::UnitZ()));
+    const Eigen::Vector3d shift(
+        90 * std::sin(0.9 * t), 60 * std::sin(1.3 * t + 1), 100 * std::sin(0.7 * t + 2));
     return Rigid3d(turn * base_.rotation, base_.translation + shift);
   }
   // Pivot: the tip stays put while the pen circles about it.
   const Eigen::Vector3d tip = base_ * glued_.tip_mm;
-  const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.35 * std::sin(1.2 * t), Eigen::Vector3d::UnitX()) *
-                                Eigen::AngleAxisd(0.35 * std::cos(1.2 * t), Eigen::Vector3d::UnitY()));
+  const Eigen::Quaterniond turn(
+      Eigen::AngleAxisd(0.35 * std::sin(1.2 * t), Eigen::Vector3d::UnitX()) *
+      Eigen::AngleAxisd(0.35 * std::cos(1.2 * t), Eigen::Vector3d::UnitY()));
   const Eigen::Quaterniond rotation = turn * base_.rotation;
   return Rigid3d(rotation, tip - rotation * glued_.tip_mm);
 }
@@ -165,7 +178,8 @@ Scene MarkerPenScene::SceneAt(double time_s) const {
   shape.bounding_radius_mm = body_.Circumradius();
   for (int face = 0; face < static_cast<int>(body_.faces.size()); ++face) {
     const Polyhedron::Face& f = body_.faces[face];
-    ConvexPolyhedron::Face out{f.normal, f.offset, f.centre, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    ConvexPolyhedron::Face out{
+        f.normal, f.offset, f.centre, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
     const auto [u, v] = MarkerAxes(body_, face, 0.0);
     out.u_axis = u;
     out.v_axis = v;
@@ -181,19 +195,26 @@ Scene MarkerPenScene::SceneAt(double time_s) const {
   scene.Add({"marker body", shape, cam_from_pen, faces_});
   // The shaft and its conical tip.
   const Polyhedron::Face& base = body_.faces[glued_.shaft_face];
-  const Rigid3d pen_from_shaft(Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), base.normal),
-                               base.centre - 2.0 * base.normal);  // sunk into the face
+  const Rigid3d pen_from_shaft(
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), base.normal),
+      base.centre - 2.0 * base.normal);  // sunk into the face
   const double r = 0.5 * options_.shaft_diameter_mm;
   const double cone = 15;
-  scene.Add({"shaft", Frustum{r, r, options_.shaft_length_mm + 2.0 - cone}, cam_from_pen * pen_from_shaft,
+  scene.Add({"shaft",
+             Frustum{r, r, options_.shaft_length_mm + 2.0 - cone},
+             cam_from_pen * pen_from_shaft,
              Uniform(kShaft)});
-  scene.Add({"tip", Frustum{r, 0.2, cone},
+  scene.Add({"tip",
+             Frustum{r, 0.2, cone},
              cam_from_pen * pen_from_shaft *
-                 Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, options_.shaft_length_mm + 2.0 - cone)),
+                 Rigid3d(Eigen::Quaterniond::Identity(),
+                         Eigen::Vector3d(0, 0, options_.shaft_length_mm + 2.0 - cone)),
              Uniform(Colour(0.4f, 0.4f, 0.42f))});
   // A workbench wall behind.
-  scene.Add({"wall", Rectangle{Eigen::Vector2d(4000, 4000)},
-             Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-2000, -2000, options_.distance_mm + 500)),
+  scene.Add({"wall",
+             Rectangle{Eigen::Vector2d(4000, 4000)},
+             Rigid3d(Eigen::Quaterniond::Identity(),
+                     Eigen::Vector3d(-2000, -2000, options_.distance_mm + 500)),
              wall_});
   return scene;
 }

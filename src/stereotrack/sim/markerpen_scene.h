@@ -57,7 +57,8 @@ struct MarkerPenSceneOptions {
 
 // The nominal layout (markers centred on their faces) and the glued one (with the errors).
 MarkerLayout NominalLayout(const Polyhedron& body, const MarkerPenSceneOptions& options);
-MarkerLayout GluedLayout(const MarkerLayout& nominal, const Polyhedron& body,
+MarkerLayout GluedLayout(const MarkerLayout& nominal,
+                         const Polyhedron& body,
                          const MarkerPenSceneOptions& options);
 
 class MarkerPenScene {

@@ -2,9 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
+#include <opencv2/imgproc.hpp>
 
 #include "stereotrack/detect/aruco.h"
 #include "stereotrack/sim/default_rig.h"
@@ -75,7 +74,6 @@ TEST(MarkerPenScene, RenderedMarkersAreDetectedWhereTheTruthProjectsThem) {
     const Eigen::Vector3d normal = cam_from_pen.rotation * face.normal;
     const double cos_view = normal.dot(-(cam_from_pen * face.centre).normalized());
     if (cos_view > 0.75) worst = std::max(worst, (crossing.hnormalized() - truth).norm());
-
   }
   // Markers within 40 degrees of face-on: measured 0.06 px face-on, up to 0.2 px at 40
   // degrees. (Steeper ones are detected too, but OpenCV's subpixel refinement can pull their

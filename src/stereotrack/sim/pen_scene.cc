@@ -5,6 +5,7 @@
 
 #include "stereotrack/sim/textures.h"
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/random.h"
 
 namespace stereotrack::sim {
 namespace {
@@ -67,6 +68,32 @@ std::vector<HandwritingSample> BuiltInHandwriting() {
   return samples;
 }
 
+std::vector<HandwritingSample> RulerLines() {
+  // The reference's ruler test: a 50 mm line along x, a lift, a 50 mm line along y.
+  std::vector<HandwritingSample> samples;
+  const double rate = 125.0;
+  for (int i = 0; i <= 4 * 125; ++i) {
+    const double t = i / rate;
+    HandwritingSample s;
+    s.time_s = t;
+    s.altitude_deg = 60;
+    s.azimuth_deg = 45;
+    if (t < 1.5) {  // along x
+      s.x_mm = -25 + 50 * t / 1.5;
+      s.pen_down = true;
+    } else if (t < 2.5) {  // lifted, moving to the start of the second line
+      const double w = (t - 1.5) / 1.0;
+      s.x_mm = 25 - 25 * w;
+      s.y_mm = -25 * w;
+    } else {  // along y
+      s.y_mm = -25 + 50 * std::min(1.0, (t - 2.5) / 1.5);
+      s.pen_down = true;
+    }
+    samples.push_back(s);
+  }
+  return samples;
+}
+
 PenScene::PenScene(const StereoRig& rig,
                    std::vector<HandwritingSample> recording,
                    const PenSceneOptions& options)
@@ -97,6 +124,21 @@ PenScene::PenScene(const StereoRig& rig,
       rig_centre - 0.5 * rig_.BaselineMm() * x_cam;  // the left camera of a rig along +x
   rig_from_desk_ = Rigid3d(desk_from_cam, left_centre).Inverse();
 
+  // Distractors: beside the writing (its half-extent plus a margin), on the sheet.
+  Random random(Random::Mix(options_.seed, 5));
+  const Colour colours[4] = {options_.pen.green,
+                             options_.pen.yellow,
+                             Colour(0.15f, 0.15f, 0.75f),
+                             Colour(0.7f, 0.35f, 0.1f)};
+  const double half_x = 0.5 * (x1 - x0) + 25;
+  for (int i = 0; i < options_.distractors; ++i) {
+    const Eigen::Vector2d size(random.Uniform(30, 70), random.Uniform(20, 60));
+    const double side = i % 2 == 0 ? -1.0 : 1.0;
+    const Eigen::Vector2d corner(side > 0 ? random.Uniform(half_x, 140.0 - size.x())
+                                          : random.Uniform(-140.0, -half_x - size.x()),
+                                 random.Uniform(-100.0, 100.0 - size.y()));
+    patches_.push_back({corner, size, colours[i % 4]});
+  }
   paper_ = NoiseTexture(Colour(0.80f, 0.82f, 0.84f), 2.0, 0.04f, options_.seed);
   desk_ = NoiseTexture(Colour(0.22f, 0.34f, 0.50f), 30.0, 0.3f, options_.seed + 7);
   const PenModel pen = options_.pen;
@@ -158,6 +200,15 @@ Scene PenScene::SceneAt(double time_s) const {
        Rectangle{Eigen::Vector2d(1600, 1000)},
        rig_from_desk_ * Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-800, -450, -0.1)),
        desk_});
+  for (const Patch& patch : patches_) {
+    scene.Add({"distractor",
+               Rectangle{patch.size},
+               rig_from_desk_ * Rigid3d(Eigen::Quaterniond::Identity(),
+                                        Eigen::Vector3d(patch.corner.x(),
+                                                        patch.corner.y(),
+                                                        0.05 + 0.01 * scene.objects().size())),
+               Uniform(patch.colour)});
+  }
   const PenModel& pen = options_.pen;
   const Rigid3d desk_from_pen(FrameAlong(state.axis_in_desk), state.tip_in_desk);
   const Rigid3d rig_from_pen = rig_from_desk_ * desk_from_pen;

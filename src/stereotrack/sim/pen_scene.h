@@ -51,7 +51,10 @@ struct PenSceneOptions {
   double hover_mm = 6;
   /// Time to lift off or land (s).
   double lift_s = 0.08;
-  /// Seed of the paper and desk textures.
+  /// Flat coloured patches (sticky notes, tape) on the desk around the writing, in the bands'
+  /// colours first (green, yellow), then red and blue: distractors for colour detection.
+  int distractors = 0;
+  /// Seed of the paper and desk textures and of the distractors' places.
   uint64_t seed = 1;
 
   void Check() const;
@@ -71,6 +74,10 @@ struct PenState {
 // A built-in recording for when none is given: 6 s of cursive loops at 125 Hz with two pen
 // lifts, altitude 50..60 degrees, azimuth 40..60 degrees.
 std::vector<HandwritingSample> BuiltInHandwriting();
+
+// The reference's ruler test: a straight 50 mm line along the desk's x axis, then one along
+// its y axis (4 s at 125 Hz). Render it at each distance the test needs (--distance-mm).
+std::vector<HandwritingSample> RulerLines();
 
 class PenScene {
  public:
@@ -97,6 +104,12 @@ class PenScene {
   Texture paper_;
   Texture desk_;
   Texture body_;
+  struct Patch {
+    Eigen::Vector2d corner;
+    Eigen::Vector2d size;
+    Colour colour;
+  };
+  std::vector<Patch> patches_;
 };
 
 }  // namespace stereotrack::sim

@@ -78,6 +78,33 @@ TEST_F(PenSceneTest, BandsAppearWhereTheTruthProjectsThem) {
   }
 }
 
+TEST(PenScene, RulerLinesAreTwo50mmStrokes) {
+  const std::vector<HandwritingSample> ruler = RulerLines();
+  std::vector<double> strokes;
+  bool down = false;
+  for (size_t i = 1; i < ruler.size(); ++i) {
+    if (ruler[i].pen_down && !down) strokes.push_back(0);
+    if (ruler[i].pen_down && ruler[i - 1].pen_down) {
+      strokes.back() +=
+          std::hypot(ruler[i].x_mm - ruler[i - 1].x_mm, ruler[i].y_mm - ruler[i - 1].y_mm);
+    }
+    down = ruler[i].pen_down;
+  }
+  ASSERT_EQ(strokes.size(), 2u);
+  EXPECT_NEAR(strokes[0], 50.0, 1e-9);
+  EXPECT_NEAR(strokes[1], 50.0, 1e-9);
+}
+
+TEST(PenScene, DistractorsLieOnTheDeskBesideTheWriting) {
+  PenSceneOptions options;
+  options.distractors = 4;
+  const PenScene scene(DefaultStereoRig(), BuiltInHandwriting(), options);
+  int patches = 0;
+  for (const Object& object : scene.SceneAt(0.0).objects()) patches += object.name == "distractor";
+  EXPECT_EQ(patches, 4);
+  EXPECT_TRUE(scene.BandsInView(scene.StateAt(0.0)));
+}
+
 TEST(PenModel, ChecksTheOrderOfTheBands) {
   PenModel pen;
   pen.green_end_mm = 50;  // past the yellow start

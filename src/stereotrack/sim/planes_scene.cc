@@ -8,7 +8,7 @@
 namespace stereotrack::sim {
 namespace {
 
-constexpr double kRoom = 5000;          // the walls' length (mm)
+constexpr double kRoom = 5000;  // the walls' length (mm)
 constexpr double kWallHeight = 2600;
 constexpr double kTableHeight = 750;
 const Eigen::Vector2d kTableSize(1400, 800);
@@ -28,7 +28,12 @@ PlanesScene::PlanesScene(const StereoRig& rig, const PlanesSceneOptions& options
       {0, "floor", "floor", Eigen::Vector3d::UnitZ(), 0.0, kRoom * kRoom},
       {1, "wall_x", "wall", Eigen::Vector3d::UnitY(), 0.0, kRoom * kWallHeight},
       {2, "wall_y", "wall", Eigen::Vector3d::UnitX(), 0.0, kRoom * kWallHeight},
-      {3, "table", "table", Eigen::Vector3d::UnitZ(), kTableHeight, kTableSize.x() * kTableSize.y()},
+      {3,
+       "table",
+       "table",
+       Eigen::Vector3d::UnitZ(),
+       kTableHeight,
+       kTableSize.x() * kTableSize.y()},
   };
   floor_ = PatchworkTexture(Colour(0.45f, 0.5f, 0.55f), 220, options_.seed);
   wall_x_ = PatchworkTexture(Colour(0.7f, 0.68f, 0.62f), 260, options_.seed + 1);
@@ -41,8 +46,8 @@ Rigid3d PlanesScene::RigFromRoom(double t) const {
   const double sway = options_.sway_mm * std::sin(2 * M_PI * t / options_.sway_period_s);
   const Eigen::Vector3d diagonal = Eigen::Vector3d(1, 1, 0).normalized();
   const Eigen::Vector3d across = Eigen::Vector3d(1, -1, 0).normalized();
-  const Eigen::Vector3d centre = diagonal * options_.distance_mm + across * sway +
-                                 Eigen::Vector3d(0, 0, options_.height_mm);
+  const Eigen::Vector3d centre =
+      diagonal * options_.distance_mm + across * sway + Eigen::Vector3d(0, 0, options_.height_mm);
   const Eigen::Vector3d target(900, 900, 700);
   const Eigen::Vector3d z = (target - centre).normalized();
   const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // right in the image
@@ -53,7 +58,9 @@ Rigid3d PlanesScene::RigFromRoom(double t) const {
   return room_from_left.Inverse();
 }
 
-void PlanesScene::PlaneInRig(const TruthPlane& plane, double time_s, Eigen::Vector3d* normal,
+void PlanesScene::PlaneInRig(const TruthPlane& plane,
+                             double time_s,
+                             Eigen::Vector3d* normal,
                              double* d) const {
   const Rigid3d rig_from_room = RigFromRoom(time_s);
   // Room: n·x = c. Rig: x_room = R^T (x_rig - t), so (R n)·x_rig - (c + (R n)·t) = 0.
@@ -76,7 +83,8 @@ double PlanesScene::VisibleFraction(const TruthPlane& plane, double time_s) cons
   int total = 0;
   for (int y = 4; y < camera.height(); y += 16) {
     for (int x = 4; x < camera.width(); x += 16) {
-      const int object = scene.FirstHit({Eigen::Vector3d::Zero(), camera.Unproject({x, y})}, nullptr);
+      const int object =
+          scene.FirstHit({Eigen::Vector3d::Zero(), camera.Unproject({x, y})}, nullptr);
       hits += object >= 0 && scene.objects()[object].name == plane.name ? 1 : 0;
       ++total;
     }
@@ -94,17 +102,25 @@ Scene PlanesScene::SceneAt(double time_s) const {
   // wall_x lies in the x-z plane (y = 0), wall_y in the y-z plane (x = 0).
   const Eigen::Quaterniond xz(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
   const Eigen::Quaterniond yz(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()));
-  scene.Add({"wall_x", Rectangle{Eigen::Vector2d(kRoom, kWallHeight)},
-             rig_from_room * Rigid3d(xz, Eigen::Vector3d::Zero()), wall_x_});
-  scene.Add({"wall_y", Rectangle{Eigen::Vector2d(kWallHeight, kRoom)},
-             rig_from_room * Rigid3d(yz, Eigen::Vector3d::Zero()), wall_y_});
-  scene.Add({"table", Rectangle{kTableSize}, rig_from_room * Rigid3d(identity, kTableCorner), table_});
+  scene.Add({"wall_x",
+             Rectangle{Eigen::Vector2d(kRoom, kWallHeight)},
+             rig_from_room * Rigid3d(xz, Eigen::Vector3d::Zero()),
+             wall_x_});
+  scene.Add({"wall_y",
+             Rectangle{Eigen::Vector2d(kWallHeight, kRoom)},
+             rig_from_room * Rigid3d(yz, Eigen::Vector3d::Zero()),
+             wall_y_});
+  scene.Add(
+      {"table", Rectangle{kTableSize}, rig_from_room * Rigid3d(identity, kTableCorner), table_});
   // Four legs.
   for (double lx : {40.0, kTableSize.x() - 40}) {
     for (double ly : {40.0, kTableSize.y() - 40}) {
-      scene.Add({"table leg", Frustum{25, 25, kTableHeight - 1},
-                 rig_from_room * Rigid3d(identity, Eigen::Vector3d(kTableCorner.x() + lx, kTableCorner.y() + ly, 0)),
-                 Uniform(Colour(0.2f, 0.2f, 0.22f))});
+      scene.Add(
+          {"table leg",
+           Frustum{25, 25, kTableHeight - 1},
+           rig_from_room *
+               Rigid3d(identity, Eigen::Vector3d(kTableCorner.x() + lx, kTableCorner.y() + ly, 0)),
+           Uniform(Colour(0.2f, 0.2f, 0.22f))});
     }
   }
   return scene;

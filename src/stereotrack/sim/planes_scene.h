@@ -30,8 +30,8 @@ struct PlanesSceneOptions {
 
 struct TruthPlane {
   int id = 0;
-  std::string name;   ///< floor, wall_x, wall_y, table
-  std::string kind;   ///< floor, wall or table
+  std::string name;                ///< floor, wall_x, wall_y, table
+  std::string kind;                ///< floor, wall or table
   Eigen::Vector3d normal_in_room;  ///< Unit, out of the surface into the room.
   double offset_in_room = 0;       ///< normal · x on the plane (room frame).
   double area_mm2 = 0;

@@ -13,8 +13,8 @@ TEST(PlanesScene, PlanesInTheRigFrameHoldTheirPoints) {
   for (double t : {0.0, 1.7}) {
     const Rigid3d rig_from_room = scene.RigFromRoom(t);
     // A point on each plane (room frame) satisfies n·x + d = 0 in the rig frame.
-    const std::vector<Eigen::Vector3d> points = {{1000, 2000, 0}, {1500, 0, 900}, {0, 2500, 1200},
-                                                 {1200, 900, 750}};
+    const std::vector<Eigen::Vector3d> points = {
+        {1000, 2000, 0}, {1500, 0, 900}, {0, 2500, 1200}, {1200, 900, 750}};
     for (const TruthPlane& plane : scene.planes()) {
       Eigen::Vector3d n;
       double d;

@@ -1,7 +1,6 @@
 #include "stereotrack/sim/polyhedra.h"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 
@@ -32,7 +31,8 @@ std::vector<Eigen::Vector3d> CyclicSigned(double a, double b, double c) {
 }
 
 // Builds the faces: for each direction, the vertices farthest along it, ordered around it.
-Polyhedron Build(std::vector<Eigen::Vector3d> vertices, const std::vector<Eigen::Vector3d>& directions,
+Polyhedron Build(std::vector<Eigen::Vector3d> vertices,
+                 const std::vector<Eigen::Vector3d>& directions,
                  double scale) {
   Polyhedron polyhedron;
   for (Eigen::Vector3d& v : vertices) v *= scale;
@@ -41,7 +41,8 @@ Polyhedron Build(std::vector<Eigen::Vector3d> vertices, const std::vector<Eigen:
     Polyhedron::Face face;
     face.normal = direction.normalized();
     face.offset = -1e300;
-    for (const Eigen::Vector3d& v : vertices) face.offset = std::max(face.offset, face.normal.dot(v));
+    for (const Eigen::Vector3d& v : vertices)
+      face.offset = std::max(face.offset, face.normal.dot(v));
     face.centre = Eigen::Vector3d::Zero();
     for (int i = 0; i < static_cast<int>(vertices.size()); ++i) {
       if (face.normal.dot(vertices[i]) > face.offset - 1e-6 * scale) face.vertex_ids.push_back(i);
@@ -63,7 +64,8 @@ Polyhedron Build(std::vector<Eigen::Vector3d> vertices, const std::vector<Eigen:
   return polyhedron;
 }
 
-std::vector<Eigen::Vector3d> Concat(std::vector<Eigen::Vector3d> a, const std::vector<Eigen::Vector3d>& b) {
+std::vector<Eigen::Vector3d> Concat(std::vector<Eigen::Vector3d> a,
+                                    const std::vector<Eigen::Vector3d>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
 }
@@ -97,8 +99,8 @@ Polyhedron TruncatedIcosahedron(double edge_mm) {
              CyclicSigned(kPhi, 2, 2 * kPhi + 1));
   CHECK(vertices.size() == 60, "{} vertices", vertices.size());
   // Pentagons face the icosahedron's vertices, hexagons its faces (the dodecahedron's vertices).
-  const std::vector<Eigen::Vector3d> directions =
-      Concat(CyclicSigned(0, 1, kPhi), Concat(CyclicSigned(1, 1, 1), CyclicSigned(0, kPhi, 1 / kPhi)));
+  const std::vector<Eigen::Vector3d> directions = Concat(
+      CyclicSigned(0, 1, kPhi), Concat(CyclicSigned(1, 1, 1), CyclicSigned(0, kPhi, 1 / kPhi)));
   Polyhedron p = Build(vertices, directions, edge_mm / 2);
   CHECK(p.faces.size() == 32 && p.faces[0].vertex_ids.size() == 5 &&
         p.faces[12].vertex_ids.size() == 6);

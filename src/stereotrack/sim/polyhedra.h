@@ -7,7 +7,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <vector>
 
 namespace stereotrack::sim {
@@ -15,10 +14,10 @@ namespace stereotrack::sim {
 struct Polyhedron {
   std::vector<Eigen::Vector3d> vertices;
   struct Face {
-    Eigen::Vector3d normal;          ///< Outward unit normal.
-    double offset = 0;               ///< normal · x on the face.
-    Eigen::Vector3d centre;          ///< Centroid of the face's vertices.
-    std::vector<int> vertex_ids;     ///< The face's vertices, counter-clockwise seen from outside.
+    Eigen::Vector3d normal;       ///< Outward unit normal.
+    double offset = 0;            ///< normal · x on the face.
+    Eigen::Vector3d centre;       ///< Centroid of the face's vertices.
+    std::vector<int> vertex_ids;  ///< The face's vertices, counter-clockwise seen from outside.
   };
   std::vector<Face> faces;
   double edge_mm = 0;

@@ -108,8 +108,9 @@ Texture PatchworkTexture(const Colour& base, double cell_mm, uint64_t seed) {
     float level = 1.0f;
     // Two rectangles per cell, the later one on top.
     for (uint64_t k = 0; k < 2; ++k) {
-      const uint64_t h = Random::Mix(seed + k, static_cast<uint64_t>(cx) * 2654435761ULL ^
-                                                    static_cast<uint64_t>(cy) * 40503ULL);
+      const uint64_t h = Random::Mix(
+          seed + k,
+          static_cast<uint64_t>(cx) * 2654435761ULL ^ static_cast<uint64_t>(cy) * 40503ULL);
       const double x0 = ((h >> 0) & 0xff) / 255.0 * 0.6;
       const double y0 = ((h >> 8) & 0xff) / 255.0 * 0.6;
       const double x1 = x0 + 0.15 + ((h >> 16) & 0xff) / 255.0 * (0.85 - x0);
