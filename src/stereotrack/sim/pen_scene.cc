@@ -69,24 +69,23 @@ std::vector<HandwritingSample> BuiltInHandwriting() {
 }
 
 std::vector<HandwritingSample> RulerLines() {
-  // The reference's ruler test: a 50 mm line along x, a lift, a 50 mm line along y.
+  // The reference's ruler test: a 50 mm line along x (1.6 s), a lift (0.8 s), a 50 mm line
+  // along y (1.6 s); sample i of 500 at i / 125 s, so both ends of each line are samples.
   std::vector<HandwritingSample> samples;
-  const double rate = 125.0;
-  for (int i = 0; i <= 4 * 125; ++i) {
-    const double t = i / rate;
+  for (int i = 0; i <= 500; ++i) {
     HandwritingSample s;
-    s.time_s = t;
+    s.time_s = i / 125.0;
     s.altitude_deg = 60;
     s.azimuth_deg = 45;
-    if (t < 1.5) {  // along x
-      s.x_mm = -25 + 50 * t / 1.5;
+    if (i <= 200) {
+      s.x_mm = -25 + 50 * i / 200.0;
       s.pen_down = true;
-    } else if (t < 2.5) {  // lifted, moving to the start of the second line
-      const double w = (t - 1.5) / 1.0;
+    } else if (i < 300) {
+      const double w = (i - 200) / 100.0;
       s.x_mm = 25 - 25 * w;
       s.y_mm = -25 * w;
-    } else {  // along y
-      s.y_mm = -25 + 50 * std::min(1.0, (t - 2.5) / 1.5);
+    } else {
+      s.y_mm = -25 + 50 * (i - 300) / 200.0;
       s.pen_down = true;
     }
     samples.push_back(s);

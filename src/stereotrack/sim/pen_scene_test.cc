@@ -100,7 +100,8 @@ TEST(PenScene, DistractorsLieOnTheDeskBesideTheWriting) {
   options.distractors = 4;
   const PenScene scene(DefaultStereoRig(), BuiltInHandwriting(), options);
   int patches = 0;
-  for (const Object& object : scene.SceneAt(0.0).objects()) patches += object.name == "distractor";
+  const Scene at_start = scene.SceneAt(0.0);
+  for (const Object& object : at_start.objects()) patches += object.name == "distractor";
   EXPECT_EQ(patches, 4);
   EXPECT_TRUE(scene.BandsInView(scene.StateAt(0.0)));
 }
