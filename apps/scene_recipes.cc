@@ -249,7 +249,9 @@ SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64
     fs << "shots" << options.shots << "min_speed_m_s" << options.min_speed_m_s << "max_speed_m_s"
        << options.max_speed_m_s << "min_distance_mm" << options.min_distance_mm << "max_distance_mm"
        << options.max_distance_mm << "drag_coefficient" << options.drag_coefficient
-       << "ball_mass_kg" << options.ball_mass_kg << "frame"
+       << "ball_mass_kg" << options.ball_mass_kg << "second_ball"
+       << static_cast<int>(options.second_ball) << "walker" << static_cast<int>(options.walker)
+       << "frame"
        << "truth in the goal frame of goal.yaml; found = in flight and wholly in both images";
   };
   recipe.description = fmt::format(

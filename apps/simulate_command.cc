@@ -70,6 +70,8 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--max-speed", b.max_speed_m_s, "Fastest kick, m/s (ball)")
       ->capture_default_str();
+  command->add_flag("--second-ball", b.second_ball, "A still ball on the grass (ball)");
+  command->add_flag("--walker", b.walker, "A person walking across the background (ball)");
   // marker pen scene
   sim::MarkerPenSceneOptions& m = args->markerpen.options;
   command->add_option("--motion", m.motion, "free, pivot or static (markerpen)")

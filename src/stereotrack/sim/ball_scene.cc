@@ -243,6 +243,26 @@ Scene BallScene::SceneAt(double time_s) const {
                                                      -0.5 * options_.goal_width_mm - 2 * post_r,
                                                      options_.goal_height_mm + post_r)),
              Uniform(white)});
+  if (options_.second_ball) {
+    scene.Add({"second ball",
+               Sphere{0.5 * options_.ball_diameter_mm},
+               rig_from_goal *
+                   Rigid3d(identity, Eigen::Vector3d(4500, -1800, 0.5 * options_.ball_diameter_mm)),
+               ball_});
+  }
+  if (options_.walker) {
+    // 1.8 m tall, walking across at 1.4 m/s, 14 m out.
+    const double y = 8000 - std::fmod(1400 * time_s, 16000);
+    const Colour shirt(0.55f, 0.2f, 0.15f);
+    scene.Add({"walker body",
+               Frustum{220, 180, 1500},
+               rig_from_goal * Rigid3d(identity, Eigen::Vector3d(14000, y, 0)),
+               Uniform(shirt)});
+    scene.Add({"walker head",
+               Sphere{110},
+               rig_from_goal * Rigid3d(identity, Eigen::Vector3d(14000, y, 1650)),
+               Uniform(Colour(0.45f, 0.55f, 0.75f))});
+  }
   const BallState state = StateAt(time_s);
   if (state.shot >= 0) {
     scene.Add({"ball",

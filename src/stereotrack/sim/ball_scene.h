@@ -40,6 +40,10 @@ struct BallSceneOptions {
   /// The rig: its centre in the goal frame (mm) and how far it looks down (degrees).
   Eigen::Vector3d rig_position_mm = Eigen::Vector3d(-500, 0, 1300);
   double rig_pitch_deg = 8;
+  /// Distractors: a second ball lying still on the grass, and a person walking across the
+  /// field behind the kick zone.
+  bool second_ball = false;
+  bool walker = false;
 
   void Check() const;
 };
