@@ -11,6 +11,7 @@
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/frame_source.h"
+#include "stereotrack/io/pose_csv.h"
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/stereo_source.h"
 #include "stereotrack/util/error.h"
@@ -84,22 +85,14 @@ void Add(const BoardDetector& detector,
 void WritePoses(const std::string& path,
                 const Detections& detections,
                 const MonoCalibration& calibration) {
-  CsvWriter poses(path,
-                  {"frame", "time_s", "x_mm", "y_mm", "z_mm", "qw", "qx", "qy", "qz", "found"});
+  CsvWriter poses(path, PoseCsvColumns());
   size_t k = 0;
   for (size_t v = 0; v < calibration.views.size(); ++v) {
     if (calibration.views[v].rejected) continue;
-    const Rigid3d& pose = calibration.cam_from_board.at(k++);
-    poses.Row({double(detections.frames[v].first),
-               detections.frames[v].second,
-               pose.translation.x(),
-               pose.translation.y(),
-               pose.translation.z(),
-               pose.rotation.w(),
-               pose.rotation.x(),
-               pose.rotation.y(),
-               pose.rotation.z(),
-               1.0});
+    poses.Row(PoseCsvRow(detections.frames[v].first,
+                         detections.frames[v].second,
+                         calibration.cam_from_board.at(k++),
+                         true));
   }
   poses.Close();
 }

@@ -10,6 +10,7 @@
 
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
+#include "stereotrack/io/pose_csv.h"
 #include "stereotrack/io/svc_file.h"
 #include "stereotrack/sim/default_rig.h"
 #include "stereotrack/util/error.h"
@@ -111,21 +112,10 @@ SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
   recipe.mono = options.mono;
   recipe.frames = scene->NumFrames();
   recipe.fps = fps > 0 ? fps : 30;
-  recipe.truth_columns = {
-      "frame", "time_s", "x_mm", "y_mm", "z_mm", "qw", "qx", "qy", "qz", "found"};
+  recipe.truth_columns = PoseCsvColumns();
   recipe.scene_at = [scene](int frame, double) { return scene->SceneOf(frame); };
   recipe.truth_rows = [scene](int frame, double time_s) {
-    const Rigid3d& pose = scene->RigFromBoard(frame);
-    return OneRow({double(frame),
-                   time_s,
-                   pose.translation.x(),
-                   pose.translation.y(),
-                   pose.translation.z(),
-                   pose.rotation.w(),
-                   pose.rotation.x(),
-                   pose.rotation.y(),
-                   pose.rotation.z(),
-                   1.0});
+    return OneRow(PoseCsvRow(frame, time_s, scene->RigFromBoard(frame), true));
   };
   recipe.write_files = [options](const std::string&, cv::FileStorage& fs) {
     fs << "board" << options.board << "mono" << static_cast<int>(options.mono) << "min_distance_mm"

@@ -1,0 +1,17 @@
+#pragma once
+
+// Pose trajectories as CSV (DESIGN.md trajectory files): `frame,time_s,x_mm,y_mm,z_mm,
+// qw,qx,qy,qz,found` with the pose's translation and rotation. The calibration scene's truth
+// and `calibrate --poses` write it, so `eval` compares them directly.
+
+#include <string>
+#include <vector>
+
+#include "stereotrack/core/rigid3.h"
+
+namespace stereotrack {
+
+const std::vector<std::string>& PoseCsvColumns();
+std::vector<double> PoseCsvRow(int frame, double time_s, const Rigid3d& pose, bool found);
+
+}  // namespace stereotrack
