@@ -81,6 +81,7 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--light", m.light, "Light level, 1 default, 0.4 dim (markerpen)")
       ->capture_default_str();
+  command->add_flag("--video", args->video, "Also write left.avi/right.avi (MJPEG)");
   // camera effects
   command
       ->add_option(

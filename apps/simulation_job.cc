@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
@@ -64,17 +65,29 @@ std::string RunSimulation(const SimulationJob& args) {
     std::string folder;
     Rigid3d world_from_camera;
     std::unique_ptr<sim::Renderer> renderer;
+    cv::VideoWriter video;
   };
   std::vector<View> views;
   views.push_back({recipe.mono ? "cam" : "left",
                    Rigid3d(),
-                   std::make_unique<sim::Renderer>(rig.left(), args.render)});
+                   std::make_unique<sim::Renderer>(rig.left(), args.render),
+                   cv::VideoWriter()});
   if (!recipe.mono) {
     views.push_back({"right",
                      rig.left_from_right(),
-                     std::make_unique<sim::Renderer>(rig.right(), args.render)});
+                     std::make_unique<sim::Renderer>(rig.right(), args.render),
+                     cv::VideoWriter()});
   }
-  for (const View& view : views) fs::create_directories(out / view.folder);
+  for (View& view : views) {
+    fs::create_directories(out / view.folder);
+    if (!args.video) continue;
+    const std::string path = (out / (view.folder + ".avi")).string();
+    view.video.open(path,
+                    cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                    recipe.fps,
+                    view.renderer->camera().size());
+    THROW_CHECK(view.video.isOpened(), "{}: cannot be written", path);
+  }
 
   CsvWriter truth((out / "truth.csv").string(), recipe.truth_columns);
   ProgressBar progress("rendering", recipe.frames);
@@ -99,6 +112,7 @@ std::string RunSimulation(const SimulationJob& args) {
                                                       views[v].world_from_camera,
                                                       Random::Mix(args.seed, frame * 2 + v));
       WriteImageFile((out / views[v].folder / fmt::format("{:06d}.png", frame)).string(), image);
+      if (views[v].video.isOpened()) views[v].video.write(image);
     }
     for (const std::vector<std::string>& row : recipe.truth_rows(frame, time_s)) truth.Row(row);
     progress.Step();

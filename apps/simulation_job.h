@@ -30,6 +30,9 @@ struct SimulationJob {
   sim::RenderOptions render;
   /// The right camera's exposure starts this much after the left one's (s).
   double right_time_offset_s = 0;
+  /// Also write each camera's frames as an MJPEG video (left.avi, right.avi or cam.avi); a
+  /// dropped frame is missing there too.
+  bool video = false;
   /// Share of frames missing on one side (a random one), as when a camera skips frames.
   double drop_rate = 0;
 };
