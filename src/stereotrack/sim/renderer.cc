@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/random.h"
 
 namespace stereotrack::sim {
 
@@ -183,27 +184,44 @@ cv::Mat Renderer::Render(const SceneAt& scene_at,
 }
 
 cv::Mat Renderer::ApplySensor(const cv::Mat& radiance, uint64_t noise_seed) const {
-  cv::Mat signal;
-  cv::multiply(radiance, vignetting_, signal, options_.gain_dn);
+  // One fused pass per row: exposure (gain, vignetting), noise, rounding to 8 bits. Each row
+  // draws from its own stream of (seed, row), so the bytes do not depend on the thread count.
+  cv::Mat blurred;
   if (options_.defocus_sigma_px > 0) {
-    cv::GaussianBlur(signal, signal, cv::Size(), options_.defocus_sigma_px);
+    cv::multiply(radiance, vignetting_, blurred, options_.gain_dn);
+    cv::GaussianBlur(blurred, blurred, cv::Size(), options_.defocus_sigma_px);
   }
-  if (options_.read_noise_dn > 0 || options_.shot_noise > 0) {
-    // Variance = read^2 + shot * signal; cv::RNG's sequence is fixed by its seed.
-    cv::RNG rng(noise_seed);
-    cv::Mat noise(signal.size(), CV_32FC3);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
-    cv::Mat variance;
-    cv::max(signal, 0.0, variance);
-    // convertTo scales and offsets every channel (a MatExpr "+ scalar" would touch only the
-    // first of three).
-    variance.convertTo(
-        variance, -1, options_.shot_noise, options_.read_noise_dn * options_.read_noise_dn);
-    cv::sqrt(variance, variance);
-    signal += noise.mul(variance);
-  }
-  cv::Mat image;
-  signal.convertTo(image, CV_8UC3);  // rounds and saturates
+  const bool noisy = options_.read_noise_dn > 0 || options_.shot_noise > 0;
+  const float read_variance = static_cast<float>(options_.read_noise_dn * options_.read_noise_dn);
+  const float shot = static_cast<float>(options_.shot_noise);
+  const float gain = static_cast<float>(options_.gain_dn);
+  const int values = radiance.cols * 3;
+  cv::Mat image(radiance.size(), CV_8UC3);
+  cv::parallel_for_(cv::Range(0, radiance.rows), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      const float* in = blurred.empty() ? radiance.ptr<float>(y) : blurred.ptr<float>(y);
+      const float* vignetting = vignetting_.ptr<float>(y);
+      uchar* out = image.ptr<uchar>(y);
+      uint64_t state = Random::Mix(noise_seed, static_cast<uint64_t>(y));
+      for (int i = 0; i < values; ++i) {
+        float signal = blurred.empty() ? in[i] * vignetting[i] * gain : in[i];
+        if (noisy) {
+          // Standard normal approximated by the sum of four uniforms (Irwin–Hall, scaled to
+          // unit variance; tails end at 3.5 sigma): a tenth of the cost of Box–Muller.
+          state += 0x9e3779b97f4a7c15ULL;
+          uint64_t z = state;
+          z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+          z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+          z ^= z >> 31;
+          const float sum = static_cast<float>((z & 0xffff) + ((z >> 16) & 0xffff) +
+                                               ((z >> 32) & 0xffff) + (z >> 48));
+          const float gaussian = (sum / 65535.0f - 2.0f) * 1.7320508f;
+          signal += std::sqrt(read_variance + shot * std::max(signal, 0.0f)) * gaussian;
+        }
+        out[i] = cv::saturate_cast<uchar>(signal);
+      }
+    }
+  });
   if (options_.jpeg_quality > 0) {
     std::vector<uchar> bytes;
     cv::imencode(".jpg", image, bytes, {cv::IMWRITE_JPEG_QUALITY, options_.jpeg_quality});
