@@ -77,8 +77,6 @@ void PlanesScene::PlaneInRig(const TruthPlane& plane,
 double PlanesScene::VisibleFraction(const TruthPlane& plane, double time_s) const {
   const Scene scene = SceneAt(time_s);
   const Camera& camera = rig_.left();
-  const Rigid3d room_from_rig = RigFromRoom(time_s).Inverse();
-  (void)room_from_rig;
   int hits = 0;
   int total = 0;
   for (int y = 4; y < camera.height(); y += 16) {
