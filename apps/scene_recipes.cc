@@ -25,9 +25,8 @@ void WriteVector(cv::FileStorage& fs, const std::string& key, const std::vector<
 // pen.yaml (issue "stereo pen"): lengths in mm along the axis from the tip, colour classes as
 // OpenCV HSV boxes (the reference's rule by default).
 void WritePenYaml(const std::string& path, const sim::PenModel& pen) {
-  const std::string temporary = TemporaryPathFor(path);
-  cv::FileStorage fs(temporary, cv::FileStorage::WRITE);
-  THROW_CHECK(fs.isOpened(), "{}: cannot be written", path);
+  AtomicFileStorage file(path);
+  cv::FileStorage& fs = file.storage();
   fs << "diameter_mm" << pen.diameter_mm << "length_mm" << pen.length_mm << "cone_length_mm"
      << pen.cone_length_mm << "green_start_mm" << pen.green_start_mm << "green_end_mm"
      << pen.green_end_mm << "yellow_start_mm" << pen.yellow_start_mm << "yellow_end_mm"
@@ -36,8 +35,7 @@ void WritePenYaml(const std::string& path, const sim::PenModel& pen) {
   WriteVector(fs, "green_hsv_max", {90, 255, 255});
   WriteVector(fs, "yellow_hsv_min", {20, 100, 50});
   WriteVector(fs, "yellow_hsv_max", {30, 255, 255});
-  fs.release();
-  CommitTemporary(temporary, path);
+  file.Commit();
 }
 
 cv::Mat Matrix4(const Rigid3d& pose) {
@@ -52,25 +50,22 @@ cv::Mat Matrix4(const Rigid3d& pose) {
 void WriteGoalYaml(const std::string& path,
                    const sim::BallScene& scene,
                    const sim::BallSceneOptions& options) {
-  const std::string temporary = TemporaryPathFor(path);
-  cv::FileStorage fs(temporary, cv::FileStorage::WRITE);
-  THROW_CHECK(fs.isOpened(), "{}: cannot be written", path);
+  AtomicFileStorage file(path);
+  cv::FileStorage& fs = file.storage();
   fs << "goal_from_rig" << Matrix4(scene.GoalFromRig()) << "goal_width_mm" << options.goal_width_mm
      << "goal_height_mm" << options.goal_height_mm << "ball_diameter_mm"
      << options.ball_diameter_mm;
   WriteVector(fs, "arm_pivot_mm", {0, 0, 1000});
   fs << "arm_length_mm" << 1300.0 << "arm_max_speed_deg_s" << 720.0 << "arm_max_accel_deg_s2"
      << 7200.0;
-  fs.release();
-  CommitTemporary(temporary, path);
+  file.Commit();
 }
 
 // markerpen.yaml (issue "marker pen"): each marker's corners in the pen frame, in the order
 // OpenCV's detector reports them, and the tip.
 void WriteMarkerPenYaml(const std::string& path, const sim::MarkerLayout& layout, double edge_mm) {
-  const std::string temporary = TemporaryPathFor(path);
-  cv::FileStorage fs(temporary, cv::FileStorage::WRITE);
-  THROW_CHECK(fs.isOpened(), "{}: cannot be written", path);
+  AtomicFileStorage file(path);
+  cv::FileStorage& fs = file.storage();
   cv::Mat ids(1, static_cast<int>(layout.ids.size()), CV_32S);
   cv::Mat corners(static_cast<int>(layout.ids.size()), 12, CV_64F);
   for (size_t m = 0; m < layout.ids.size(); ++m) {
@@ -86,8 +81,7 @@ void WriteMarkerPenYaml(const std::string& path, const sim::MarkerLayout& layout
   fs << "polyhedron"
      << "truncated_icosahedron"
      << "edge_mm" << edge_mm << "shaft_face" << layout.shaft_face;
-  fs.release();
-  CommitTemporary(temporary, path);
+  file.Commit();
 }
 
 std::vector<std::vector<std::string>> OneRow(const std::vector<double>& values) {

@@ -121,18 +121,15 @@ std::string RunSimulation(const SimulationJob& args) {
   progress.Finish();
 
   const std::string scene_yaml = (out / "scene.yaml").string();
-  const std::string temporary = TemporaryPathFor(scene_yaml);
-  {
-    cv::FileStorage fs(temporary, cv::FileStorage::WRITE);
-    THROW_CHECK(fs.isOpened(), "{}: cannot be written", scene_yaml);
-    fs << "scene" << args.scene << "frames" << recipe.frames << "seed"
-       << static_cast<int>(args.seed) << "fps" << recipe.fps;
-    recipe.write_files(args.out, fs);
-    WriteRenderOptions(fs, args.render);
-    fs << "right_time_offset_s" << args.right_time_offset_s << "drop_rate" << args.drop_rate
-       << "dropped" << dropped;
-  }
-  CommitTemporary(temporary, scene_yaml);
+  AtomicFileStorage file(scene_yaml);
+  cv::FileStorage& fs = file.storage();
+  fs << "scene" << args.scene << "frames" << recipe.frames << "seed" << static_cast<int>(args.seed)
+     << "fps" << recipe.fps;
+  recipe.write_files(args.out, fs);
+  WriteRenderOptions(fs, args.render);
+  fs << "right_time_offset_s" << args.right_time_offset_s << "drop_rate" << args.drop_rate
+     << "dropped" << dropped;
+  file.Commit();
   return fmt::format("{}: {} frames of the {} scene ({}), {}",
                      args.out,
                      recipe.frames,

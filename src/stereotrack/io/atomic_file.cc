@@ -44,4 +44,19 @@ void WriteImageFile(const std::string& path, const cv::Mat& image) {
   CommitTemporary(temporary, path);
 }
 
+AtomicFileStorage::AtomicFileStorage(const std::string& path)
+    : path_(path), temporary_(TemporaryPathFor(path)) {
+  try {
+    storage_.open(temporary_, cv::FileStorage::WRITE);
+  } catch (const cv::Exception& e) {
+    ThrowError("{}: cannot be written: {}", path, e.err);
+  }
+  THROW_CHECK(storage_.isOpened(), "{}: cannot be written (does the folder exist?)", path);
+}
+
+void AtomicFileStorage::Commit() {
+  storage_.release();
+  CommitTemporary(temporary_, path_);
+}
+
 }  // namespace stereotrack

@@ -18,4 +18,22 @@ void WriteTextFile(const std::string& path, const std::string& text);
 // temporary.
 void WriteImageFile(const std::string& path, const cv::Mat& image);
 
+// An OpenCV FileStorage opened for writing on a temporary beside `path`; Commit() closes it
+// and renames it over `path`. Without Commit() the target is left as it was.
+class AtomicFileStorage {
+ public:
+  // Throws Error naming `path` if it cannot be opened.
+  explicit AtomicFileStorage(const std::string& path);
+  AtomicFileStorage(const AtomicFileStorage&) = delete;
+  AtomicFileStorage& operator=(const AtomicFileStorage&) = delete;
+
+  cv::FileStorage& storage() { return storage_; }
+  void Commit();
+
+ private:
+  std::string path_;
+  std::string temporary_;
+  cv::FileStorage storage_;
+};
+
 }  // namespace stereotrack

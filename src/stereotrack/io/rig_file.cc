@@ -83,31 +83,6 @@ std::optional<double> OptionalReal(const FileStorageReader& reader, const std::s
   return reader.Real(key);
 }
 
-// Writes through a temporary file and a rename, so an existing file is never left half
-// written.
-class AtomicFileStorage {
- public:
-  explicit AtomicFileStorage(const std::string& path)
-      : path_(path), temporary_(TemporaryPathFor(path)) {
-    try {
-      storage_.open(temporary_, cv::FileStorage::WRITE);
-    } catch (const cv::Exception& e) {
-      ThrowError("{}: cannot be written: {}", path, e.err);
-    }
-    THROW_CHECK(storage_.isOpened(), "{}: cannot be written (does the folder exist?)", path);
-  }
-  cv::FileStorage& storage() { return storage_; }
-  void Commit() {
-    storage_.release();
-    CommitTemporary(temporary_, path_);
-  }
-
- private:
-  std::string path_;
-  std::string temporary_;
-  cv::FileStorage storage_;
-};
-
 }  // namespace
 
 const char* CalibrationFormatName(CalibrationFormat format) {
