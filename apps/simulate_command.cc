@@ -82,6 +82,11 @@ void AddSimulateCommand(CLI::App& app) {
   command->add_option("--light", m.light, "Light level, 1 default, 0.4 dim (markerpen)")
       ->capture_default_str();
   command->add_flag("--video", args->video, "Also write left.avi/right.avi (MJPEG)");
+  auto* clutter = command->add_option("--clutter",
+                                      args->clutter,
+                                      "Random objects in the background, half in the target's "
+                                      "colours (calibration, ball, markerpen)");
+  clutter->check(CLI::NonNegativeNumber)->capture_default_str();
   // camera effects
   command
       ->add_option(
@@ -108,6 +113,9 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->callback([args] {
     try {
+      args->calibration.options.clutter = args->clutter;
+      args->ball.options.clutter = args->clutter;
+      args->markerpen.options.clutter = args->clutter;
       args->render.Check();
       args->calibration.options.Check();
       args->pen.options.Check();

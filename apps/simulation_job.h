@@ -28,6 +28,8 @@ struct SimulationJob {
   MarkerPenSceneArgs markerpen;
   PlanesSceneArgs planes;
   sim::RenderOptions render;
+  /// Background clutter objects (the scenes that have a background for them).
+  int clutter = 0;
   /// The right camera's exposure starts this much after the left one's (s).
   double right_time_offset_s = 0;
   /// Also write each camera's frames as an MJPEG video (left.avi, right.avi or cam.avi); a

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "stereotrack/sim/clutter.h"
 #include "stereotrack/sim/textures.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/random.h"
@@ -243,6 +244,16 @@ Scene BallScene::SceneAt(double time_s) const {
                                                      -0.5 * options_.goal_width_mm - 2 * post_r,
                                                      options_.goal_height_mm + post_r)),
              Uniform(white)});
+  ClutterOptions clutter;
+  clutter.count = options_.clutter;
+  clutter.seed = options_.seed;
+  clutter.min_size_mm = 200;
+  clutter.max_size_mm = 900;
+  clutter.distractor_colours = {Colour(0.85f, 0.85f, 0.85f)};
+  AddClutter(clutter,
+             rig_from_goal * Rigid3d(identity, Eigen::Vector3d(16000, -15000, 0)),
+             Eigen::Vector3d(20000, 30000, 2000),
+             &scene);
   if (options_.second_ball) {
     scene.Add({"second ball",
                Sphere{0.5 * options_.ball_diameter_mm},

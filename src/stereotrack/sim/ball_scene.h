@@ -44,6 +44,8 @@ struct BallSceneOptions {
   /// field behind the kick zone.
   bool second_ball = false;
   bool walker = false;
+  /// Objects of random shape and colour (half of them white, like the ball) far out on the field.
+  int clutter = 0;
 
   void Check() const;
 };

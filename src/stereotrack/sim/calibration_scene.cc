@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "stereotrack/sim/clutter.h"
 #include "stereotrack/sim/textures.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/random.h"
@@ -102,6 +103,14 @@ Scene CalibrationScene::SceneOf(int frame) const {
              Rectangle{Eigen::Vector2d(pattern.width + 2 * margin, pattern.height + 2 * margin)},
              RigFromBoard(frame) * board_from_sheet,
              board_texture_});
+  ClutterOptions clutter;
+  clutter.count = options_.clutter;
+  clutter.seed = options_.seed;
+  clutter.distractor_colours = {Colour(0.05f, 0.05f, 0.05f), Colour(0.85f, 0.85f, 0.85f)};
+  AddClutter(clutter,
+             Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-1500, -1000, 900)),
+             Eigen::Vector3d(3000, 2000, 1400),
+             &scene);
   // A wall 2.5 m away behind everything.
   const double wall = 2500;
   scene.Add({"wall",

@@ -32,6 +32,8 @@ struct CalibrationSceneOptions {
   double image_margin_px = 12;
   /// White paper around the pattern (mm).
   double paper_margin_mm = 15;
+  /// Objects of random shape and colour (half of them black or white) between board and wall.
+  int clutter = 0;
 
   void Check() const;
 };

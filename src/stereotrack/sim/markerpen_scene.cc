@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "stereotrack/detect/aruco.h"
+#include "stereotrack/sim/clutter.h"
 #include "stereotrack/sim/textures.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/random.h"
@@ -210,6 +211,15 @@ Scene MarkerPenScene::SceneAt(double time_s) const {
                  Rigid3d(Eigen::Quaterniond::Identity(),
                          Eigen::Vector3d(0, 0, options_.shaft_length_mm + 2.0 - cone)),
              Uniform(Colour(0.4f, 0.4f, 0.42f))});
+  ClutterOptions clutter;
+  clutter.count = options_.clutter;
+  clutter.seed = options_.seed;
+  clutter.distractor_colours = {Colour(0.04f, 0.04f, 0.04f), kPrintWhite};
+  AddClutter(clutter,
+             Rigid3d(Eigen::Quaterniond::Identity(),
+                     Eigen::Vector3d(-500, -350, options_.distance_mm + 350)),
+             Eigen::Vector3d(1000, 700, 100),
+             &scene);
   // A workbench wall behind.
   scene.Add({"wall",
              Rectangle{Eigen::Vector2d(4000, 4000)},

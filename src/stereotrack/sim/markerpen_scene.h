@@ -50,6 +50,9 @@ struct MarkerPenSceneOptions {
   double distance_mm = 600;
   /// Light level (1 = default, 0.4 = dim).
   double light = 1.0;
+  /// Objects of random shape and colour (half black or white, like the markers) between the
+  /// pen and the wall, clear of the pen wherever it moves.
+  int clutter = 0;
   uint64_t seed = 1;
 
   void Check() const;
