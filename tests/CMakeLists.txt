@@ -8,3 +8,10 @@ stereotrack_add_test(simulate_test
   SRCS simulate_test.cc
   DEPS stereotrack::io stereotrack::sim nlohmann_json::nlohmann_json opencv_calib3d)
 add_dependencies(simulate_test stereotrack)
+
+# Longer evaluations: `make test-long` (ctest label `long`), not in the default suite.
+stereotrack_add_test(simulated_calibration_long_test
+  SRCS simulated_calibration_long_test.cc
+  DEPS stereotrack::sim nlohmann_json::nlohmann_json
+  LABELS long)
+add_dependencies(simulated_calibration_long_test stereotrack)
