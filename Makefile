@@ -32,6 +32,7 @@ demo: build
 
 bench: build
 	./$(BUILD_DIR)/bench/camera_bench
+	./$(BUILD_DIR)/bench/render_bench
 
 clean:
 	rm -rf $(BUILD_DIR)
