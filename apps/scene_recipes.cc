@@ -329,11 +329,12 @@ SceneRecipe PlanesRecipe(const PlanesSceneArgs& args, int frames, double fps, ui
   recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
   recipe.truth_rows = [scene](int frame, double time_s) {
     std::vector<std::vector<std::string>> rows;
+    const std::vector<double> fractions = scene->VisibleFractions(time_s);
     for (const sim::TruthPlane& plane : scene->planes()) {
       Eigen::Vector3d n;
       double d;
       scene->PlaneInRig(plane, time_s, &n, &d);
-      const double visible = scene->VisibleFraction(plane, time_s);
+      const double visible = fractions[plane.id];
       rows.push_back({CsvWriter::Format(frame),
                       CsvWriter::Format(time_s),
                       CsvWriter::Format(plane.id),

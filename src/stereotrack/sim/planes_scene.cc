@@ -74,20 +74,25 @@ void PlanesScene::PlaneInRig(const TruthPlane& plane,
   *d = offset;
 }
 
-double PlanesScene::VisibleFraction(const TruthPlane& plane, double time_s) const {
+std::vector<double> PlanesScene::VisibleFractions(double time_s) const {
   const Scene scene = SceneAt(time_s);
   const Camera& camera = rig_.left();
-  int hits = 0;
+  std::vector<int> hits(planes_.size(), 0);
   int total = 0;
   for (int y = 4; y < camera.height(); y += 16) {
     for (int x = 4; x < camera.width(); x += 16) {
       const int object =
           scene.FirstHit({Eigen::Vector3d::Zero(), camera.Unproject({x, y})}, nullptr);
-      hits += object >= 0 && scene.objects()[object].name == plane.name ? 1 : 0;
       ++total;
+      if (object < 0) continue;
+      for (size_t p = 0; p < planes_.size(); ++p) {
+        hits[p] += scene.objects()[object].name == planes_[p].name ? 1 : 0;
+      }
     }
   }
-  return static_cast<double>(hits) / total;
+  std::vector<double> fractions;
+  for (int h : hits) fractions.push_back(static_cast<double>(h) / total);
+  return fractions;
 }
 
 Scene PlanesScene::SceneAt(double time_s) const {

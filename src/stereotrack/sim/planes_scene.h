@@ -45,8 +45,9 @@ class PlanesScene {
   Rigid3d RigFromRoom(double time_s) const;
   // A plane in the rig frame: n·x + d = 0, n towards the rig, d > 0 its distance.
   void PlaneInRig(const TruthPlane& plane, double time_s, Eigen::Vector3d* normal, double* d) const;
-  // Share of the left image where the plane is the first surface seen (on a coarse grid).
-  double VisibleFraction(const TruthPlane& plane, double time_s) const;
+  // Per plane (in planes() order): the share of the left image where it is the first surface
+  // seen, on a coarse grid (every 16th pixel), all planes in one pass.
+  std::vector<double> VisibleFractions(double time_s) const;
   Scene SceneAt(double time_s) const;
 
  private:

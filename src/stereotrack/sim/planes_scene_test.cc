@@ -29,10 +29,11 @@ TEST(PlanesScene, PlanesInTheRigFrameHoldTheirPoints) {
 TEST(PlanesScene, EveryPlaneIsInView) {
   const PlanesScene scene(DefaultStereoRig(), PlanesSceneOptions());
   double total = 0;
-  for (const TruthPlane& plane : scene.planes()) {
-    const double fraction = scene.VisibleFraction(plane, 0.0);
-    EXPECT_GT(fraction, 0.03) << plane.name;
-    total += fraction;
+  const std::vector<double> fractions = scene.VisibleFractions(0.0);
+  ASSERT_EQ(fractions.size(), scene.planes().size());
+  for (size_t p = 0; p < fractions.size(); ++p) {
+    EXPECT_GT(fractions[p], 0.03) << scene.planes()[p].name;
+    total += fractions[p];
   }
   EXPECT_LE(total, 1.0);
   EXPECT_GT(total, 0.9);  // the room fills the view
