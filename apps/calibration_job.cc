@@ -75,7 +75,7 @@ void Add(const BoardDetector& detector,
     detections->not_found.push_back(name);
     return;
   }
-  detections->views.push_back(MakeView(name, detector.spec(), found));
+  detections->views.push_back(MakeView(name, detector.CornerPositions(), found));
   detections->observations.push_back(std::move(found));
   detections->frames.emplace_back(frame, time_s);
 }
@@ -214,7 +214,7 @@ json RunStereo(const CalibrationJob& job, const BoardDetector& detector) {
     if (detections.left.views.size() > left_before &&
         detections.right.views.size() > right_before) {
       detections.stereo.push_back(MakeStereoView(frame.left_name + " + " + frame.right_name,
-                                                 detector.spec(),
+                                                 detector.CornerPositions(),
                                                  detections.left.observations.back(),
                                                  detections.right.observations.back()));
     }

@@ -21,6 +21,9 @@ BoardDetector::BoardDetector(const BoardSpec& spec, const BoardDetectorOptions& 
   if (spec.type == BoardSpec::Type::kCharuco) {
     charuco_ = std::make_unique<CharucoBoard>(
         spec.cols, spec.rows, spec.square_mm, spec.marker_mm, spec.dictionary);
+    corners_ = charuco_->CornerPositions();
+  } else {
+    corners_ = spec.CornerPositions();
   }
 }
 

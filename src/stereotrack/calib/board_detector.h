@@ -37,12 +37,15 @@ class BoardDetector {
   // Detects the board in an image (grey or BGR).
   BoardObservation Detect(const cv::Mat& image) const;
   const BoardSpec& spec() const { return spec_; }
+  // BoardSpec::CornerPositions(), computed once.
+  const std::vector<cv::Point3f>& CornerPositions() const { return corners_; }
   // Fewest corners a ChArUco view must show to be used.
   static constexpr int kMinCharucoCorners = 6;
 
  private:
   BoardSpec spec_;
   BoardDetectorOptions options_;
+  std::vector<cv::Point3f> corners_;
   std::unique_ptr<CharucoBoard> charuco_;
 };
 

@@ -25,9 +25,8 @@ Rigid3d PoseFromRvecTvec(const cv::Mat& rvec, const cv::Mat& tvec) {
 }  // namespace
 
 CalibrationView MakeView(const std::string& name,
-                         const BoardSpec& board,
+                         const std::vector<cv::Point3f>& corners,
                          const BoardObservation& observation) {
-  const std::vector<cv::Point3f> corners = board.CornerPositions();
   CalibrationView view;
   view.name = name;
   for (size_t i = 0; i < observation.ids.size(); ++i) {

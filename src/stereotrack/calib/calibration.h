@@ -23,9 +23,10 @@ struct CalibrationView {
   std::vector<cv::Point2f> image_points;
 };
 
-// A view from a detection: the detected corners with their board positions.
+// A view from a detection: the detected corners with their board positions (`corners`, by
+// corner id: BoardDetector::CornerPositions()).
 CalibrationView MakeView(const std::string& name,
-                         const BoardSpec& board,
+                         const std::vector<cv::Point3f>& corners,
                          const BoardObservation& observation);
 
 struct MonoCalibrationOptions {

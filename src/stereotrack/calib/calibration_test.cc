@@ -35,7 +35,7 @@ std::vector<CalibrationView> DetectViews(const std::string& prefix,
   for (const std::string& n : SampleNumbers()) {
     const std::string path = kData + "/opencv_stereo_chessboard/" + prefix + n + ".jpg";
     const BoardObservation found = detector.Detect(cv::imread(path, cv::IMREAD_GRAYSCALE));
-    if (found.found) views.push_back(MakeView(path, board, found));
+    if (found.found) views.push_back(MakeView(path, detector.CornerPositions(), found));
   }
   return views;
 }
@@ -91,7 +91,7 @@ TEST(CalibrateMono, CharucoTutorialImages) {
     const std::string path = kData + "/opencv_aruco_charuco/img_0" + std::to_string(i) + ".jpg";
     const BoardObservation found = detector.Detect(cv::imread(path, cv::IMREAD_GRAYSCALE));
     ASSERT_TRUE(found.found) << path;
-    views.push_back(MakeView(path, board, found));
+    views.push_back(MakeView(path, detector.CornerPositions(), found));
   }
   const MonoCalibration result = CalibrateMono(views, {640, 480});
   // tutorial_camera_charuco.yml, made from these four images: fx 452.51, fy 456.77.

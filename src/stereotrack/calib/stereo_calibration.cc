@@ -9,10 +9,9 @@
 namespace stereotrack {
 
 StereoCalibrationView MakeStereoView(const std::string& name,
-                                     const BoardSpec& board,
+                                     const std::vector<cv::Point3f>& corners,
                                      const BoardObservation& left,
                                      const BoardObservation& right) {
-  const std::vector<cv::Point3f> corners = board.CornerPositions();
   std::vector<int> right_index(corners.size(), -1);
   for (size_t i = 0; i < right.ids.size(); ++i) right_index.at(right.ids[i]) = static_cast<int>(i);
   StereoCalibrationView view;

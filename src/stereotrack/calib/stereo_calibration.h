@@ -19,9 +19,9 @@ struct StereoCalibrationView {
   std::vector<cv::Point2f> right_points;
 };
 
-// The corners that both observations share (by corner id).
+// The corners that both observations share (by corner id; `corners` as for MakeView).
 StereoCalibrationView MakeStereoView(const std::string& name,
-                                     const BoardSpec& board,
+                                     const std::vector<cv::Point3f>& corners,
                                      const BoardObservation& left,
                                      const BoardObservation& right);
 
