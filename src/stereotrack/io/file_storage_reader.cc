@@ -118,4 +118,17 @@ std::string FileStorageReader::String(const std::string& key) const {
   return static_cast<std::string>(node);
 }
 
+Camera ReadCameraKeys(const FileStorageReader& reader,
+                      const std::string& matrix_key,
+                      const std::string& distortion_key,
+                      cv::Size size) {
+  const cv::Mat k = reader.Matrix(matrix_key, 3, 3);
+  const cv::Mat d = reader.Vector(distortion_key);
+  try {
+    return Camera::FromOpenCv(cv::Matx33d(k), d, size);
+  } catch (const Error& e) {
+    ThrowError("{}: keys '{}'/'{}': {}", reader.path(), matrix_key, distortion_key, e.what());
+  }
+}
+
 }  // namespace stereotrack

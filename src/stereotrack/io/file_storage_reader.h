@@ -7,6 +7,8 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "stereotrack/core/camera.h"
+
 namespace stereotrack {
 
 class FileStorageReader {
@@ -35,5 +37,12 @@ class FileStorageReader {
   std::string path_;
   cv::FileStorage storage_;
 };
+
+// A camera from a 3x3 camera-matrix key and a distortion-vector key of `reader`, for an image of
+// `size`; throws Error naming the file and both keys if they do not make a camera.
+Camera ReadCameraKeys(const FileStorageReader& reader,
+                      const std::string& matrix_key,
+                      const std::string& distortion_key,
+                      cv::Size size);
 
 }  // namespace stereotrack

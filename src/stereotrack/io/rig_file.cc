@@ -34,19 +34,6 @@ cv::Size ImageSize(const FileStorageReader& reader, const LoadCalibrationOptions
   return *options.image_size;
 }
 
-Camera ReadCameraKeys(const FileStorageReader& reader,
-                      const std::string& matrix_key,
-                      const std::string& distortion_key,
-                      cv::Size size) {
-  const cv::Mat k = reader.Matrix(matrix_key, 3, 3);
-  const cv::Mat d = reader.Vector(distortion_key);
-  try {
-    return Camera::FromOpenCv(cv::Matx33d(k), d, size);
-  } catch (const Error& e) {
-    ThrowError("{}: keys '{}'/'{}': {}", reader.path(), matrix_key, distortion_key, e.what());
-  }
-}
-
 StereoRig ReadRigKeys(const FileStorageReader& intrinsics,
                       const FileStorageReader& extrinsics,
                       cv::Size size) {

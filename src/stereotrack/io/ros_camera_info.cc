@@ -57,15 +57,7 @@ Camera ReadRosCamera(const FileStorageReader& reader) {
                 reader.path(),
                 model);
   }
-  try {
-    return Camera::FromOpenCv(cv::Matx33d(reader.Matrix("camera_matrix", 3, 3)),
-                              reader.Vector("distortion_coefficients"),
-                              size);
-  } catch (const Error& e) {
-    const std::string text = e.what();
-    if (text.rfind(reader.path(), 0) == 0) throw;
-    ThrowError("{}: {}", reader.path(), text);
-  }
+  return ReadCameraKeys(reader, "camera_matrix", "distortion_coefficients", size);
 }
 
 StereoRig ReadRosRig(const FileStorageReader& left, const FileStorageReader& right) {
