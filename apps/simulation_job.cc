@@ -127,8 +127,8 @@ std::string RunSimulation(const SimulationJob& args) {
      << "fps" << recipe.fps;
   recipe.write_files(args.out, fs);
   WriteRenderOptions(fs, args.render);
-  fs << "clutter" << args.clutter << "right_time_offset_s" << args.right_time_offset_s << "drop_rate" << args.drop_rate
-     << "dropped" << dropped;
+  fs << "clutter" << args.clutter << "right_time_offset_s" << args.right_time_offset_s
+     << "drop_rate" << args.drop_rate << "dropped" << dropped;
   file.Commit();
   return fmt::format("{}: {} frames of the {} scene ({}), {}",
                      args.out,
