@@ -10,6 +10,7 @@
 
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
+#include "stereotrack/io/pen_file.h"
 #include "stereotrack/io/pose_csv.h"
 #include "stereotrack/io/svc_file.h"
 #include "stereotrack/sim/default_rig.h"
@@ -22,20 +23,15 @@ void WriteVector(cv::FileStorage& fs, const std::string& key, const std::vector<
   fs << key << cv::Mat(values, true).reshape(1, 1);
 }
 
-// pen.yaml (issue "stereo pen"): lengths in mm along the axis from the tip, colour classes as
-// OpenCV HSV boxes (the reference's rule by default).
-void WritePenYaml(const std::string& path, const sim::PenModel& pen) {
-  AtomicFileStorage file(path);
-  cv::FileStorage& fs = file.storage();
-  fs << "diameter_mm" << pen.diameter_mm << "length_mm" << pen.length_mm << "cone_length_mm"
-     << pen.cone_length_mm << "green_start_mm" << pen.green_start_mm << "green_end_mm"
-     << pen.green_end_mm << "yellow_start_mm" << pen.yellow_start_mm << "yellow_end_mm"
-     << pen.yellow_end_mm << "tip_offset_mm" << 0.0;
-  WriteVector(fs, "green_hsv_min", {45, 100, 50});
-  WriteVector(fs, "green_hsv_max", {90, 255, 255});
-  WriteVector(fs, "yellow_hsv_min", {20, 100, 50});
-  WriteVector(fs, "yellow_hsv_max", {30, 255, 255});
-  file.Commit();
+// pen.yaml from the simulated pen: its true band positions, the reference's colour rule.
+void WritePenYaml(const std::string& path, const sim::PenModel& model) {
+  PenDescription pen;
+  pen.diameter_mm = model.diameter_mm;
+  pen.green_start_mm = model.green_start_mm;
+  pen.green_end_mm = model.green_end_mm;
+  pen.yellow_start_mm = model.yellow_start_mm;
+  pen.yellow_end_mm = model.yellow_end_mm;
+  WritePenFile(path, pen);
 }
 
 cv::Mat Matrix4(const Rigid3d& pose) {

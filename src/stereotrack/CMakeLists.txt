@@ -1,6 +1,8 @@
 # Modules in layer order (DESIGN.md): each may only link the ones above it in this list.
 add_subdirectory(util)
 add_subdirectory(core)
+add_subdirectory(imgproc)
+add_subdirectory(estimate)
 add_subdirectory(detect)
 add_subdirectory(calib)
 add_subdirectory(io)

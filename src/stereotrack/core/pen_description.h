@@ -1,0 +1,42 @@
+#pragma once
+
+// The stereo pen as `pen.yaml` describes it (issue "stereo pen"): a cylinder with a green band
+// near the tip and a yellow band behind it, all lengths in mm along the axis from the tip, and
+// the colour classes as OpenCV HSV boxes (H 0..180, S and V 0..255).
+
+#include <array>
+
+namespace stereotrack {
+
+// An inclusive box in OpenCV's 8-bit HSV space.
+struct HsvBox {
+  std::array<int, 3> min{0, 0, 0};
+  std::array<int, 3> max{180, 255, 255};
+
+  bool Contains(int h, int s, int v) const {
+    return h >= min[0] && h <= max[0] && s >= min[1] && s <= max[1] && v >= min[2] && v <= max[2];
+  }
+};
+
+struct PenDescription {
+  /// Body diameter (mm).
+  double diameter_mm = 10;
+  /// The bands, from the tip (mm).
+  double green_start_mm = 25;
+  double green_end_mm = 40;
+  double yellow_start_mm = 48;
+  double yellow_end_mm = 63;
+  /// Correction of the tip along the axis (mm, positive = further from the bands), e.g. from a
+  /// pivot calibration; 0 when the band positions are measured from the real tip.
+  double tip_offset_mm = 0;
+  /// Colour classes; the defaults are the reference system's rule.
+  HsvBox green{{45, 100, 50}, {90, 255, 255}};
+  HsvBox yellow{{20, 100, 50}, {30, 255, 255}};
+
+  // Band edges from the tip in axis order: green start, green end, yellow start, yellow end.
+  std::array<double, 4> Edges() const {
+    return {green_start_mm, green_end_mm, yellow_start_mm, yellow_end_mm};
+  }
+};
+
+}  // namespace stereotrack

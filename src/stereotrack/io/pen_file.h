@@ -1,0 +1,25 @@
+#pragma once
+
+// pen.yaml (OpenCV FileStorage YAML): diameter_mm, green_start_mm, green_end_mm,
+// yellow_start_mm, yellow_end_mm, optional tip_offset_mm, and the colour boxes green_hsv_min,
+// green_hsv_max, yellow_hsv_min, yellow_hsv_max (3-vectors; missing boxes take the reference's
+// rule). README shows an example.
+
+#include <string>
+
+#include "stereotrack/core/pen_description.h"
+
+namespace stereotrack {
+
+// Throws Error naming the file and key for a missing or malformed key, band positions out of
+// order (0 < green start < green end <= yellow start < yellow end), a non-positive diameter, or
+// an empty or out-of-range colour box.
+PenDescription ReadPenFile(const std::string& path);
+
+// Writes every key (atomically: a temporary file renamed into place).
+void WritePenFile(const std::string& path, const PenDescription& pen);
+
+// The same checks ReadPenFile makes; `source` names the file in the message.
+void CheckPenDescription(const PenDescription& pen, const std::string& source);
+
+}  // namespace stereotrack
