@@ -5,12 +5,14 @@ add_executable(stereotrack
   calibration_job.cc
   demo_command.cc
   eval_command.cc
+  pen_command.cc
+  pen_job.cc
   rig_command.cc
   scene_recipes.cc
   simulate_command.cc
   simulation_job.cc)
 target_link_libraries(stereotrack PRIVATE
-  stereotrack::calib stereotrack::eval stereotrack::io stereotrack::sim stereotrack::viz
+  stereotrack::calib stereotrack::eval stereotrack::io stereotrack::pipeline stereotrack::sim stereotrack::viz
   CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(stereotrack PRIVATE ${STEREOTRACK_WARNINGS})
 target_compile_definitions(stereotrack PRIVATE STEREOTRACK_DATA_DIR="${STEREOTRACK_DATA_DIR}")

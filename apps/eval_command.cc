@@ -52,6 +52,14 @@ void RunEval(const EvalArgs& args) {
   if (e.position_mm.count > 0) summary["position_mm"] = StatsJson(e.position_mm);
   if (e.rotation_deg.count > 0) summary["rotation_deg"] = StatsJson(e.rotation_deg);
   for (const auto& [column, stats] : e.angles_deg) summary["angles"][column] = StatsJson(stats);
+  for (const auto& [column, stats] : e.events) {
+    summary["events"][column] = {{"precision", stats.Precision()},
+                                 {"recall", stats.Recall()},
+                                 {"f1", stats.F1()},
+                                 {"true_positives", stats.true_positives},
+                                 {"false_positives", stats.false_positives},
+                                 {"false_negatives", stats.false_negatives}};
+  }
   if (!args.plot.empty()) {
     std::vector<TrajectoryPoint> points;
     for (const Evaluation::Match& m : e.matches) {
@@ -77,6 +85,15 @@ void RunEval(const EvalArgs& args) {
   if (e.position_mm.count > 0) text += StatsText("3D position", "mm", e.position_mm);
   if (e.rotation_deg.count > 0) text += StatsText("rotation", "deg", e.rotation_deg);
   for (const auto& [column, stats] : e.angles_deg) text += StatsText(column, "deg", stats);
+  for (const auto& [column, stats] : e.events) {
+    text += fmt::format("  {:<16} precision {:.4f}, recall {:.4f}, F1 {:.4f} ({} false, {} missed)\n",
+                        column,
+                        stats.Precision(),
+                        stats.Recall(),
+                        stats.F1(),
+                        stats.false_positives,
+                        stats.false_negatives);
+  }
   if (!args.plot.empty()) text += "wrote " + args.plot + "\n";
   std::cout << text;
 }

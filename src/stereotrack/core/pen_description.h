@@ -5,6 +5,7 @@
 // the colour classes as OpenCV HSV boxes (H 0..180, S and V 0..255).
 
 #include <array>
+#include <string>
 
 namespace stereotrack {
 
@@ -32,6 +33,10 @@ struct PenDescription {
   /// Colour classes; the defaults are the reference system's rule.
   HsvBox green{{45, 100, 50}, {90, 255, 255}};
   HsvBox yellow{{20, 100, 50}, {30, 255, 255}};
+
+  // Throws Error, naming `source` (a file), unless the diameter is positive, 0 < green start <
+  // green end <= yellow start < yellow end, and each colour box is within range with min <= max.
+  void Check(const std::string& source) const;
 
   // Band edges from the tip in axis order: green start, green end, yellow start, yellow end.
   std::array<double, 4> Edges() const {

@@ -1,6 +1,6 @@
 stereotrack_add_library(detect
-  SRCS aruco.cc
-  DEPS stereotrack::core opencv_aruco opencv_imgproc)
+  SRCS aruco.cc pen_acquisition.cc pen_image.cc
+  DEPS stereotrack::core stereotrack::imgproc opencv_aruco opencv_imgproc)
 
 stereotrack_add_test(detect_test
   SRCS aruco_test.cc

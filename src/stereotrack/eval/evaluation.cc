@@ -68,8 +68,28 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
       angle_columns.push_back(column);
     }
   }
+  std::vector<std::string> event_columns;
+  for (const char* column : {"pen_down"}) {
+    if (truth.Has(column) && estimate.Has(column)) event_columns.push_back(column);
+  }
   Evaluation result;
   for (int r = 0; r < truth.NumRows(); ++r) result.truth_frames += Found(truth, r) ? 1 : 0;
+  std::map<int, int> estimate_rows;
+  for (int e = 0; e < estimate.NumRows(); ++e) {
+    estimate_rows[static_cast<int>(estimate.Number(e, "frame"))] = e;
+  }
+  for (const std::string& column : event_columns) {
+    BinaryStats& stats = result.events[column];
+    for (int t = 0; t < truth.NumRows(); ++t) {
+      if (!Found(truth, t)) continue;
+      const auto match = estimate_rows.find(static_cast<int>(truth.Number(t, "frame")));
+      const bool said = match != estimate_rows.end() && Found(estimate, match->second) &&
+                        estimate.Number(match->second, column) != 0.0;
+      const bool is = truth.Number(t, column) != 0.0;
+      (is ? (said ? stats.true_positives : stats.false_negatives)
+          : (said ? stats.false_positives : stats.true_negatives))++;
+    }
+  }
   std::vector<double> position_errors;
   std::vector<double> rotation_errors;
   std::map<std::string, std::vector<double>> angle_errors;
@@ -95,6 +115,7 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
       result.matches.push_back(m);
     }
     for (const std::string& column : angle_columns) {
+      if (estimate.Text(e, column).empty()) continue;
       const double difference =
           std::remainder(estimate.Number(e, column) - truth.Number(t, column), 360.0);
       angle_errors[column].push_back(std::abs(difference));

@@ -3,7 +3,8 @@
 // Scores a pipeline's trajectory CSV against a simulated scene's truth.csv (same column names,
 // DESIGN.md): rows matched by frame; 3D position error, angle errors for every *_deg column
 // both files have, rotation error where both carry a quaternion (qw qx qy qz), and detection
-// rate and false detections from the `found` columns.
+// rate and false detections from the `found` columns; precision and recall of event columns
+// (pen_down). Empty cells in the estimate (a value it could not give) are left out.
 
 #include <map>
 #include <string>
@@ -25,6 +26,30 @@ struct ErrorStats {
 // Statistics of `errors` (empty: all zero, count 0).
 ErrorStats Summarise(std::vector<double> errors);
 
+// Agreement of a 0/1 event column (pen_down) over the frames both files have, the truth's
+// value as reference.
+struct BinaryStats {
+  int true_positives = 0;
+  int false_positives = 0;
+  int false_negatives = 0;
+  int true_negatives = 0;
+
+  double Precision() const {
+    return true_positives + false_positives
+               ? double(true_positives) / (true_positives + false_positives)
+               : 0.0;
+  }
+  double Recall() const {
+    return true_positives + false_negatives
+               ? double(true_positives) / (true_positives + false_negatives)
+               : 0.0;
+  }
+  double F1() const {
+    const double p = Precision(), r = Recall();
+    return p + r > 0 ? 2 * p * r / (p + r) : 0.0;
+  }
+};
+
 struct Evaluation {
   /// Truth rows with found = 1 (all rows where the truth has no found column).
   int truth_frames = 0;
@@ -37,6 +62,9 @@ struct Evaluation {
   ErrorStats position_mm;
   /// Per *_deg column: absolute difference wrapped to [0, 180].
   std::map<std::string, ErrorStats> angles_deg;
+  /// Per 0/1 event column both files have (pen_down), over truth frames with found = 1
+  /// (a frame the estimate missed counts as 0 there).
+  std::map<std::string, BinaryStats> events;
   /// Angle of the rotation between estimate and truth quaternions (degrees).
   ErrorStats rotation_deg;
   /// Per detected frame, for plots: frame, time, truth and estimate positions.

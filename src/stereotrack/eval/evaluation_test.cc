@@ -44,6 +44,28 @@ TEST(Evaluate, MatchesByFrameAndCountsDetections) {
   EXPECT_EQ(e.matches.size(), 2u);
 }
 
+TEST(Evaluate, PenDownPrecisionRecallAndEmptyAngleCells) {
+  TestFolder folder;
+  std::ofstream(folder / "truth.csv") << "frame,found,pen_down,altitude_deg\n"
+                                         "0,1,1,50\n1,1,1,50\n2,1,0,50\n3,1,1,50\n4,0,0,0\n";
+  // Frame 1 missed (says up), frame 2 a false pen-down, frame 3 not in the estimate at all;
+  // frame 0's altitude is unknown (empty) and left out.
+  std::ofstream(folder / "estimate.csv") << "frame,found,pen_down,altitude_deg\n"
+                                            "0,1,1,\n1,1,0,52\n2,1,1,51\n4,0,0,\n";
+  const Evaluation e =
+      Evaluate(CsvTable::Read(folder / "truth.csv"), CsvTable::Read(folder / "estimate.csv"));
+  const BinaryStats& down = e.events.at("pen_down");
+  EXPECT_EQ(down.true_positives, 1);
+  EXPECT_EQ(down.false_positives, 1);
+  EXPECT_EQ(down.false_negatives, 2);
+  EXPECT_EQ(down.true_negatives, 0);
+  EXPECT_DOUBLE_EQ(down.Precision(), 0.5);
+  EXPECT_DOUBLE_EQ(down.Recall(), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(down.F1(), 0.4);
+  EXPECT_EQ(e.angles_deg.at("altitude_deg").count, 2);
+  EXPECT_DOUBLE_EQ(e.angles_deg.at("altitude_deg").max, 2.0);
+}
+
 TEST(Evaluate, QuaternionsGiveTheRotationAngle) {
   TestFolder folder;
   std::ofstream(folder / "t.csv") << "frame,qw,qx,qy,qz\n0,1,0,0,0\n";

@@ -1,6 +1,6 @@
 stereotrack_add_library(io
   SRCS atomic_file.cc capture_source.cc csv.cc file_storage_reader.cc frame_source.cc
-       image_files_source.cc image_list.cc pen_file.cc pose_csv.cc rig_file.cc ros_camera_info.cc
+       image_files_source.cc image_list.cc pen_file.cc pose_csv.cc stroke_files.cc rig_file.cc ros_camera_info.cc
        stereo_source.cc svc_file.cc
   DEPS stereotrack::core opencv_imgcodecs opencv_videoio
   PRIVATE_DEPS spdlog::spdlog)

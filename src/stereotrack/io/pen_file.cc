@@ -20,21 +20,6 @@ HsvBox ReadBox(const FileStorageReader& reader, const std::string& name, const H
   return box;
 }
 
-void CheckBox(const HsvBox& box, const std::string& name, const std::string& source) {
-  const int limits[3] = {180, 255, 255};
-  for (int c = 0; c < 3; ++c) {
-    THROW_CHECK(box.min[c] >= 0 && box.max[c] <= limits[c] && box.min[c] <= box.max[c],
-                "{}: colour box {}_hsv_min/max channel {} must satisfy 0 <= min <= max <= {}, got "
-                "{}..{}",
-                source,
-                name,
-                "HSV"[c],
-                limits[c],
-                box.min[c],
-                box.max[c]);
-  }
-}
-
 void WriteBox(cv::FileStorage& fs, const std::string& name, const HsvBox& box) {
   cv::Mat min(1, 3, CV_64F), max(1, 3, CV_64F);
   for (int c = 0; c < 3; ++c) {
@@ -45,23 +30,6 @@ void WriteBox(cv::FileStorage& fs, const std::string& name, const HsvBox& box) {
 }
 
 }  // namespace
-
-void CheckPenDescription(const PenDescription& pen, const std::string& source) {
-  THROW_CHECK(pen.diameter_mm > 0, "{}: diameter_mm must be positive, got {}", source,
-              pen.diameter_mm);
-  THROW_CHECK(0 < pen.green_start_mm && pen.green_start_mm < pen.green_end_mm &&
-                  pen.green_end_mm <= pen.yellow_start_mm &&
-                  pen.yellow_start_mm < pen.yellow_end_mm,
-              "{}: expected 0 < green_start_mm ({}) < green_end_mm ({}) <= yellow_start_mm ({}) < "
-              "yellow_end_mm ({})",
-              source,
-              pen.green_start_mm,
-              pen.green_end_mm,
-              pen.yellow_start_mm,
-              pen.yellow_end_mm);
-  CheckBox(pen.green, "green", source);
-  CheckBox(pen.yellow, "yellow", source);
-}
 
 PenDescription ReadPenFile(const std::string& path) {
   const FileStorageReader reader(path);
@@ -74,7 +42,7 @@ PenDescription ReadPenFile(const std::string& path) {
   if (reader.Has("tip_offset_mm")) pen.tip_offset_mm = reader.Real("tip_offset_mm");
   pen.green = ReadBox(reader, "green", pen.green);
   pen.yellow = ReadBox(reader, "yellow", pen.yellow);
-  CheckPenDescription(pen, path);
+  pen.Check(path);
   return pen;
 }
 

@@ -11,15 +11,11 @@
 
 namespace stereotrack {
 
-// Throws Error naming the file and key for a missing or malformed key, band positions out of
-// order (0 < green start < green end <= yellow start < yellow end), a non-positive diameter, or
-// an empty or out-of-range colour box.
+// Throws Error naming the file and key for a missing or malformed key, or a description that
+// fails PenDescription::Check.
 PenDescription ReadPenFile(const std::string& path);
 
 // Writes every key (atomically: a temporary file renamed into place).
 void WritePenFile(const std::string& path, const PenDescription& pen);
-
-// The same checks ReadPenFile makes; `source` names the file in the message.
-void CheckPenDescription(const PenDescription& pen, const std::string& source);
 
 }  // namespace stereotrack

@@ -1,0 +1,165 @@
+#include "pen_job.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/pen_file.h"
+#include "stereotrack/io/rig_file.h"
+#include "stereotrack/io/stereo_source.h"
+#include "stereotrack/io/stroke_files.h"
+#include "stereotrack/pipeline/pen_pipeline.h"
+#include "stereotrack/pipeline/writing_surface.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/progress_bar.h"
+
+namespace stereotrack::apps {
+namespace {
+
+std::vector<std::string> TraceCells(const HandwritingRow& row) {
+  const PenResult& p = row.pen;
+  auto number = [](double v) { return CsvWriter::Format(v); };
+  const bool known = p.found && row.surface_known;
+  return {std::to_string(p.frame),
+          number(p.time_s),
+          p.found ? "1" : "0",
+          p.found ? number(p.tip_mm.x()) : "",
+          p.found ? number(p.tip_mm.y()) : "",
+          p.found ? number(p.tip_mm.z()) : "",
+          known ? number(row.altitude_deg) : "",
+          known ? number(row.azimuth_deg) : "",
+          row.pen_down ? "1" : "0",
+          known ? number(row.height_mm) : "",
+          std::to_string(row.stroke),
+          p.found ? number(p.axis.x()) : "",
+          p.found ? number(p.axis.y()) : "",
+          p.found ? number(p.axis.z()) : "",
+          p.found ? number(p.tip_spread_mm) : "",
+          std::to_string(p.edges_used),
+          p.found ? number(p.stereo_disagreement_mm) : "",
+          p.acquired ? "1" : "0"};
+}
+
+}  // namespace
+
+const std::vector<std::string>& PenTraceColumns() {
+  static const std::vector<std::string> columns = {
+      "frame",    "time_s",  "found",   "x_mm",    "y_mm",          "z_mm",
+      "altitude_deg", "azimuth_deg", "pen_down", "height_mm", "stroke", "axis_x",
+      "axis_y",   "axis_z",  "tip_spread_mm", "edges", "stereo_disagreement_mm", "acquired"};
+  return columns;
+}
+
+nlohmann::json RunPen(const PenJob& given) {
+  PenJob job = given;
+  if (!job.input.empty()) {
+    const std::filesystem::path input(job.input);
+    THROW_CHECK(std::filesystem::is_directory(input), "--input {}: not a folder", job.input);
+    if (job.rig.empty()) job.rig = (input / "rig.yaml").string();
+    if (job.pen.empty()) job.pen = (input / "pen.yaml").string();
+    if (job.left.empty()) job.left = (input / "left").string();
+    if (job.right.empty()) job.right = (input / "right").string();
+  }
+  if (job.rig.empty() || job.left.empty() || job.right.empty()) {
+    throw UsageError("pen: give --input DIR, or --rig, --left and --right");
+  }
+  if (job.out.empty()) throw UsageError("pen: give --out trace.csv");
+  const StereoRig rig = ReadRig(job.rig);
+  PenDescription pen;
+  if (!job.pen.empty()) {
+    pen = ReadPenFile(job.pen);
+  } else {
+    spdlog::warn("pen: no --pen file; using the default pen description (see README)");
+  }
+  std::unique_ptr<PenPipeline> pipeline = CreatePenPipeline(job.method, rig, pen);
+  FrameSourceOptions source_options;
+  source_options.fps = job.fps;
+  std::unique_ptr<StereoSource> source = OpenStereoSource(job.left, job.right, source_options);
+
+  CsvWriter trace(job.out, PenTraceColumns());
+  WritingSurface surface;
+  std::vector<Stroke> strokes;
+  int frames = 0, found = 0, pen_down = 0;
+  auto write = [&](const std::vector<HandwritingRow>& rows) {
+    for (const HandwritingRow& row : rows) {
+      trace.Row(TraceCells(row));
+      found += row.pen.found;
+      pen_down += row.pen_down;
+      if (row.stroke < 0) continue;
+      if (static_cast<int>(strokes.size()) <= row.stroke) strokes.resize(row.stroke + 1);
+      HandwritingSample sample;
+      sample.time_s = row.pen.time_s;
+      sample.x_mm = row.on_surface_mm.x();
+      sample.y_mm = row.on_surface_mm.y();
+      sample.pen_down = true;
+      sample.altitude_deg = row.altitude_deg;
+      sample.azimuth_deg = row.azimuth_deg;
+      strokes[row.stroke].push_back(sample);
+    }
+  };
+  ProgressBar progress("pen", source->NumFrames().value_or(0));
+  const auto start = std::chrono::steady_clock::now();
+  StereoFrame frame;
+  bool first = true;
+  try {
+    while (source->Read(&frame)) {
+      if (first) {
+        THROW_CHECK(frame.left.size() == rig.image_size(),
+                    "{}: frames are {}x{} but {} is for {}x{} images",
+                    frame.left_name,
+                    frame.left.cols,
+                    frame.left.rows,
+                    job.rig,
+                    rig.image_size().width,
+                    rig.image_size().height);
+        first = false;
+      }
+      const PenResult result = pipeline->Process(frame);
+      if (!result.found && result.message != "pen not found") {
+        spdlog::warn("frame {}: {}", frame.index, result.message);
+      }
+      write(surface.Add(result));
+      ++frames;
+      progress.Step();
+    }
+  } catch (const Error&) {
+    // Keep what was captured: release the held rows before reporting the error.
+    write(surface.Flush());
+    trace.Close();
+    throw;
+  }
+  write(surface.Flush());
+  trace.Close();
+  progress.Finish();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::json summary = {{"method", job.method},
+                            {"frames", frames},
+                            {"found", found},
+                            {"pen_down_frames", pen_down},
+                            {"strokes", strokes.size()},
+                            {"trace", job.out},
+                            {"seconds", seconds}};
+  if (surface.plane()) {
+    summary["surface"] = {{"normal",
+                           {surface.plane()->normal.x(),
+                            surface.plane()->normal.y(),
+                            surface.plane()->normal.z()}},
+                          {"d_mm", surface.plane()->d}};
+  }
+  if (!job.svg.empty()) {
+    WriteStrokesSvg(job.svg, strokes);
+    summary["svg"] = job.svg;
+  }
+  if (!job.inkml.empty()) {
+    WriteStrokesInkml(job.inkml, strokes);
+    summary["inkml"] = job.inkml;
+  }
+  for (const std::string& name : source->unpaired()) spdlog::warn("unpaired frame: {}", name);
+  return summary;
+}
+
+}  // namespace stereotrack::apps

@@ -1,0 +1,33 @@
+#pragma once
+
+// stereotrack pen: runs the pen pipeline over a stereo stream and writes the trace CSV (flushed
+// row by row, so an interrupted run leaves a valid file), the strokes as SVG and InkML, and a
+// summary.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace stereotrack::apps {
+
+struct PenJob {
+  /// A simulated (or recorded) folder: rig.yaml, pen.yaml, left/, right/.
+  std::string input;
+  std::string rig;
+  std::string pen;
+  std::string left;
+  std::string right;
+  std::string method = "default";
+  double fps = 30;
+  std::string out;
+  std::string svg;
+  std::string inkml;
+};
+
+// The trace CSV's columns (the first nine are those of a pen scene's truth.csv).
+const std::vector<std::string>& PenTraceColumns();
+
+// Throws Error for bad files (naming them); frames the pipeline cannot use are rows with
+// found = 0. Returns the summary that --json prints.
+nlohmann::json RunPen(const PenJob& job);
+
+}  // namespace stereotrack::apps

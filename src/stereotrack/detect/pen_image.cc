@@ -1,0 +1,241 @@
+#include "stereotrack/detect/pen_image.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "stereotrack/imgproc/bilinear.h"
+
+namespace stereotrack {
+namespace {
+
+// Class bits of the lookup table: 1 green, 2 yellow (the order PenTracker builds it in).
+constexpr uint8_t kGreenBit = 1;
+constexpr uint8_t kYellowBit = 2;
+
+double Median(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+// The sub-sample offset of a peak from three samples (a parabola through them).
+double ParabolaPeak(double before, double at, double after) {
+  const double denominator = before - 2 * at + after;
+  if (std::abs(denominator) < 1e-12) return 0;
+  return std::clamp(0.5 * (before - after) / denominator, -0.5, 0.5);
+}
+
+struct Frame2 {
+  Eigen::Vector2d origin;
+  Eigen::Vector2d along;
+  Eigen::Vector2d across;
+  Eigen::Vector2d At(double t, double s) const { return origin + t * along + s * across; }
+};
+
+// Both silhouette edges on the profile across the pen at t: offsets (px) from the seed line.
+std::optional<std::pair<double, double>> SilhouetteEdges(const cv::Mat& image,
+                                                         const Frame2& frame,
+                                                         double t,
+                                                         double half_width,
+                                                         double min_gradient) {
+  const int reach = static_cast<int>(std::ceil(1.8 * half_width)) + 1;
+  std::vector<float> sum(2 * reach + 1);
+  for (int i = 0; i <= 2 * reach; ++i) {
+    float bgr[3];
+    const Eigen::Vector2d p = frame.At(t, i - reach);
+    if (!SampleBgr(image, p.x(), p.y(), bgr)) return std::nullopt;
+    sum[i] = bgr[0] + bgr[1] + bgr[2];
+  }
+  // Dark pen on a brighter surface: falling into the pen on the left, rising out on the right.
+  auto gradient = [&](int i) { return 0.5 * (sum[i + 1] - sum[i - 1]); };
+  const int inner = std::max(1, static_cast<int>(0.4 * half_width));
+  const int outer = std::min(reach - 1, static_cast<int>(std::ceil(1.6 * half_width)));
+  int left = -1, right = -1;
+  double left_g = 0, right_g = 0;
+  for (int s = inner; s <= outer; ++s) {
+    const double gl = -gradient(reach - s);
+    const double gr = gradient(reach + s);
+    if (gl > left_g) left_g = gl, left = reach - s;
+    if (gr > right_g) right_g = gr, right = reach + s;
+  }
+  if (left < 0 || right < 0 || left_g < min_gradient || right_g < min_gradient) return std::nullopt;
+  const double l = left - reach + ParabolaPeak(-gradient(left - 1), left_g, -gradient(left + 1));
+  const double r = right - reach + ParabolaPeak(gradient(right - 1), right_g, gradient(right + 1));
+  return std::make_pair(l, r);
+}
+
+// Total least squares line through points: (centroid, unit direction, rms distance).
+struct LineFit {
+  Eigen::Vector2d centroid;
+  Eigen::Vector2d direction;
+  double rms = 0;
+};
+LineFit FitLine(const std::vector<Eigen::Vector2d>& points) {
+  LineFit fit;
+  fit.centroid = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : points) fit.centroid += p;
+  fit.centroid /= static_cast<double>(points.size());
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (const Eigen::Vector2d& p : points) {
+    scatter += (p - fit.centroid) * (p - fit.centroid).transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
+  fit.direction = solver.eigenvectors().col(1);
+  fit.rms = std::sqrt(std::max(0.0, solver.eigenvalues()(0)) / points.size());
+  return fit;
+}
+
+double Distance(const LineFit& line, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d d = p - line.centroid;
+  return std::abs(d.x() * line.direction.y() - d.y() * line.direction.x());
+}
+
+bool SampleAt(const cv::Mat& image, const Eigen::Vector2d& p, Eigen::Vector3f* bgr) {
+  return SampleBgr(image, p.x(), p.y(), bgr->data());
+}
+
+}  // namespace
+
+PenImageMeasurement MeasurePen(const cv::Mat& bgr,
+                               const Camera& camera,
+                               const ColourLut& lut,
+                               const PenImageSeed& seed,
+                               const PenMeasureOptions& options) {
+  PenImageMeasurement result;
+  result.seed = seed;
+  const Frame2 frame{seed.origin, seed.direction, Eigen::Vector2d(-seed.direction.y(),
+                                                                  seed.direction.x())};
+  const std::array<double, 4>& e = seed.edges_t;
+  const double green_len = e[1] - e[0], yellow_len = e[3] - e[2];
+  if (!(green_len > 1 && yellow_len > 1 && e[2] >= e[1] && seed.half_width_px > 1.5)) {
+    result.message = "degenerate seed";
+    return result;
+  }
+
+  // --- Silhouette midpoints, over the bands and the body around them.
+  std::vector<Eigen::Vector2d> midpoints_px;
+  std::vector<double> widths;
+  const double t0 = e[0] - 0.4 * green_len, t1 = e[3] + 0.8 * yellow_len;
+  for (double t = t0; t <= t1; t += options.profile_spacing_px) {
+    const auto edges =
+        SilhouetteEdges(bgr, frame, t, seed.half_width_px, options.min_edge_gradient);
+    if (!edges) continue;
+    midpoints_px.push_back(frame.At(t, 0.5 * (edges->first + edges->second)));
+    widths.push_back(edges->second - edges->first);
+  }
+  if (static_cast<int>(midpoints_px.size()) < options.min_axis_points) {
+    result.message = "too few silhouette edges";
+    return result;
+  }
+  // Reject midpoints far from a first fit (a hand, a crossing line), then refit.
+  LineFit raw_fit = FitLine(midpoints_px);
+  {
+    std::vector<double> residuals;
+    for (const Eigen::Vector2d& p : midpoints_px) residuals.push_back(Distance(raw_fit, p));
+    const double limit = std::max(0.5, 4 * Median(residuals));
+    std::vector<Eigen::Vector2d> kept;
+    std::vector<double> kept_widths;
+    for (size_t i = 0; i < midpoints_px.size(); ++i) {
+      if (residuals[i] <= limit) kept.push_back(midpoints_px[i]), kept_widths.push_back(widths[i]);
+    }
+    if (static_cast<int>(kept.size()) < options.min_axis_points) {
+      result.message = "silhouette is not straight";
+      return result;
+    }
+    midpoints_px = std::move(kept);
+    widths = std::move(kept_widths);
+    raw_fit = FitLine(midpoints_px);
+  }
+  std::vector<Eigen::Vector2d> normalised;
+  for (const Eigen::Vector2d& p : midpoints_px) normalised.push_back(camera.UndistortPoint(p));
+  const LineFit fit = FitLine(normalised);
+  result.axis_line = Eigen::Vector3d(-fit.direction.y(), fit.direction.x(), 0);
+  result.axis_line.z() = -result.axis_line.head<2>().dot(fit.centroid);
+  result.axis_points = static_cast<int>(midpoints_px.size());
+  result.axis_rms_px = raw_fit.rms;
+
+  // The refined frame in raw pixels: the fitted line, oriented as the seed, with the origin
+  // at the seed origin's foot on it.
+  Frame2 refined = frame;
+  refined.along = raw_fit.direction.dot(seed.direction) >= 0 ? raw_fit.direction
+                                                              : Eigen::Vector2d(-raw_fit.direction);
+  refined.across = Eigen::Vector2d(-refined.along.y(), refined.along.x());
+  refined.origin = raw_fit.centroid + (seed.origin - raw_fit.centroid).dot(refined.along) *
+                                          refined.along;
+  const double half_width = 0.5 * Median(widths);
+
+  // --- Band edges on profiles along the pen.
+  const double gaps[5] = {e[0] - t0, green_len, e[2] - e[1], yellow_len, t1 - e[3]};
+  const uint8_t band_bits[2] = {kGreenBit, kYellowBit};
+  std::array<std::vector<double>, 4> edge_t;
+  const double step = 0.5;
+  for (int k = 0; k < options.edge_profiles; ++k) {
+    const double s = options.edge_profiles == 1
+                         ? 0.0
+                         : half_width * (-0.5 + static_cast<double>(k) / (options.edge_profiles - 1));
+    for (int band = 0; band < 2; ++band) {
+      const double start = e[2 * band], end = e[2 * band + 1];
+      const double middle = 0.5 * (start + end);
+      Eigen::Vector3f inside;
+      if (!SampleAt(bgr, refined.At(middle, s), &inside)) continue;
+      const cv::Vec3b inside8(static_cast<uint8_t>(inside[0]),
+                              static_cast<uint8_t>(inside[1]),
+                              static_cast<uint8_t>(inside[2]));
+      if (!(lut.Classes(&inside8[0]) & band_bits[band])) continue;
+      for (int side = 0; side < 2; ++side) {
+        const int edge = 2 * band + side;
+        const double edge_at = side == 0 ? start : end;
+        // The neighbour's colour half way across the gap beyond this edge.
+        const double gap = gaps[edge + side];
+        const double sign = side == 0 ? -1.0 : 1.0;
+        Eigen::Vector3f outside;
+        if (!SampleAt(bgr, refined.At(edge_at + sign * 0.5 * gap, s), &outside)) continue;
+        const Eigen::Vector3f contrast = inside - outside;
+        if (contrast.norm() < options.min_colour_contrast) continue;
+        const float inverse = 1.0f / contrast.squaredNorm();
+        // Walk outwards from the band's middle; the first sample below 1/2 ends the band.
+        const double reach = 0.5 * (end - start) + 0.45 * gap;
+        double previous_score = 1.0;
+        for (double d = 0; d <= reach; d += step) {
+          Eigen::Vector3f p;
+          const double t = middle + sign * d;
+          if (!SampleAt(bgr, refined.At(t, s), &p)) break;
+          const double score = (p - outside).dot(contrast) * inverse;
+          if (score < 0.5) {
+            const double back = d == 0 ? 0 : step * (0.5 - score) / (previous_score - score);
+            edge_t[edge].push_back(t - sign * back);
+            result.edge_pixels[edge].push_back(refined.At(t - sign * back, s));
+            break;
+          }
+          previous_score = score;
+        }
+      }
+    }
+  }
+  int edges_seen = 0;
+  for (int k = 0; k < 4; ++k) edges_seen += !edge_t[k].empty();
+  if (edges_seen < 2) {
+    result.message = "band edges not seen";
+    return result;
+  }
+  // The next seed: the refined line, the edges where seen (else shifted with the others).
+  result.seed.origin = refined.origin;
+  result.seed.direction = refined.along;
+  result.seed.half_width_px = half_width;
+  double shift = 0;
+  int shifts = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (edge_t[k].empty()) continue;
+    shift += Median(edge_t[k]) - e[k];
+    ++shifts;
+  }
+  shift /= shifts;
+  for (int k = 0; k < 4; ++k) {
+    result.seed.edges_t[k] = edge_t[k].empty() ? e[k] + shift : Median(edge_t[k]);
+  }
+  result.found = true;
+  return result;
+}
+
+}  // namespace stereotrack

@@ -1,0 +1,7 @@
+stereotrack_add_library(pipeline
+  SRCS pen_baseline.cc pen_pipeline.cc pen_tracker.cc writing_surface.cc
+  DEPS stereotrack::detect stereotrack::estimate stereotrack::imgproc)
+
+stereotrack_add_test(pipeline_test
+  SRCS pen_tracker_test.cc
+  DEPS stereotrack::pipeline stereotrack::sim stereotrack::eval)

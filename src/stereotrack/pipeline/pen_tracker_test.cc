@@ -1,0 +1,157 @@
+// The pen pipeline on rendered scenes (default realism of `stereotrack simulate pen`): the
+// figures the issue asks of the default method, and the baseline as the yardstick.
+
+#include "stereotrack/pipeline/pen_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stereotrack/eval/evaluation.h"
+#include "stereotrack/pipeline/pen_pipeline.h"
+#include "stereotrack/pipeline/writing_surface.h"
+#include "stereotrack/sim/default_rig.h"
+#include "stereotrack/sim/pen_scene.h"
+#include "stereotrack/sim/renderer.h"
+#include "stereotrack/util/random.h"
+
+namespace stereotrack {
+namespace {
+
+struct PenRun {
+  ErrorStats tip_mm;
+  ErrorStats altitude_deg;
+  ErrorStats azimuth_deg;
+  int truth_frames = 0;
+  int found = 0;
+  /// Frames reported found although the bands are not both in view.
+  int false_reports = 0;
+};
+
+PenDescription DescriptionOf(const sim::PenModel& model) {
+  PenDescription pen;
+  pen.diameter_mm = model.diameter_mm;
+  pen.green_start_mm = model.green_start_mm;
+  pen.green_end_mm = model.green_end_mm;
+  pen.yellow_start_mm = model.yellow_start_mm;
+  pen.yellow_end_mm = model.yellow_end_mm;
+  return pen;
+}
+
+// Renders `frames` frames at 30 fps of the pen scene and runs `method` over them.
+PenRun RunPen(const std::string& method,
+           const sim::PenSceneOptions& options,
+           int frames,
+           int first_frame = 0) {
+  const StereoRig rig = sim::DefaultStereoRig();
+  const sim::PenScene scene(rig, sim::BuiltInHandwriting(), options);
+  const sim::Renderer left(rig.left(), sim::RenderOptions());
+  const sim::Renderer right(rig.right(), sim::RenderOptions());
+  std::unique_ptr<PenPipeline> pipeline =
+      CreatePenPipeline(method, rig, DescriptionOf(options.pen));
+  WritingSurface surface;
+  std::vector<HandwritingRow> rows;
+  std::vector<sim::PenState> truth;
+  for (int i = 0; i < frames; ++i) {
+    const int frame = first_frame + i;
+    const double time_s = frame / 30.0;
+    const sim::SceneAt scene_at = [&](double t) { return scene.SceneAt(t); };
+    StereoFrame stereo;
+    stereo.index = frame;
+    stereo.time_s = time_s;
+    stereo.left = left.Render(scene_at, time_s, Rigid3d(), Random::Mix(options.seed, 2 * frame));
+    stereo.right = right.Render(
+        scene_at, time_s, rig.left_from_right(), Random::Mix(options.seed, 2 * frame + 1));
+    for (const HandwritingRow& row : surface.Add(pipeline->Process(stereo))) rows.push_back(row);
+    truth.push_back(scene.StateAt(time_s));
+  }
+  for (const HandwritingRow& row : surface.Flush()) rows.push_back(row);
+  PenRun run;
+  std::vector<double> tip, altitude, azimuth;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const bool visible = scene.BandsInView(truth[i]);
+    run.truth_frames += visible;
+    if (!rows[i].pen.found) continue;
+    if (!visible) {
+      ++run.false_reports;
+      continue;
+    }
+    ++run.found;
+    tip.push_back((rows[i].pen.tip_mm - scene.RigFromDesk() * truth[i].tip_in_desk).norm());
+    altitude.push_back(std::abs(rows[i].altitude_deg - truth[i].altitude_deg));
+    azimuth.push_back(std::abs(std::remainder(rows[i].azimuth_deg - truth[i].azimuth_deg, 360.0)));
+  }
+  run.tip_mm = Summarise(tip);
+  run.altitude_deg = Summarise(altitude);
+  run.azimuth_deg = Summarise(azimuth);
+  return run;
+}
+
+TEST(PenTracker, MeetsTheIssueFiguresOnHandwritingAt320mm) {
+  sim::PenSceneOptions options;
+  options.seed = 11;
+  const PenRun run = RunPen("default", options, 30);
+  ASSERT_EQ(run.truth_frames, 30);
+  EXPECT_EQ(run.found, 30);
+  EXPECT_LE(run.tip_mm.rms, 0.3);
+  EXPECT_LE(run.tip_mm.p95, 0.6);
+  EXPECT_LE(run.altitude_deg.rms, 1.0);
+  EXPECT_LE(run.azimuth_deg.rms, 1.0);
+  RecordProperty("tip_rms_mm", std::to_string(run.tip_mm.rms));
+}
+
+TEST(PenTracker, HoldsTheTipAtTheNearAndFarEndsOfTheRange) {
+  for (double distance : {250.0, 400.0}) {
+    sim::PenSceneOptions options;
+    options.distance_mm = distance;
+    options.seed = 12;
+    const PenRun run = RunPen("default", options, 15, 40);
+    EXPECT_EQ(run.found, run.truth_frames) << distance;
+    EXPECT_LE(run.tip_mm.rms, 0.3) << distance;
+    EXPECT_LE(run.tip_mm.max, 0.6) << distance;
+  }
+}
+
+TEST(PenTracker, SameColouredDistractorsDoNotCaptureTheTrack) {
+  sim::PenSceneOptions options;
+  options.distractors = 4;  // green, yellow, red and blue patches beside the writing
+  options.seed = 13;
+  const PenRun run = RunPen("default", options, 20, 90);
+  EXPECT_EQ(run.found, run.truth_frames);
+  EXPECT_LE(run.tip_mm.max, 0.6);
+}
+
+TEST(PenBaseline, IsTheReferenceAlgorithmAndFarLessAccurate) {
+  sim::PenSceneOptions options;
+  options.seed = 11;
+  const PenRun baseline = RunPen("baseline", options, 10);
+  const PenRun ours = RunPen("default", options, 10);
+  EXPECT_EQ(baseline.found, 10);
+  // The reference reports about 1 mm; its centroid-and-disparity steps give that here too.
+  EXPECT_GT(baseline.tip_mm.rms, 0.5);
+  EXPECT_LT(baseline.tip_mm.rms, 5.0);
+  EXPECT_LT(ours.tip_mm.rms, baseline.tip_mm.rms / 5);
+}
+
+TEST(PenTracker, BadFramesAreNotFoundWithAReason) {
+  const StereoRig rig = sim::DefaultStereoRig();
+  PenTracker tracker(rig, PenDescription());
+  StereoFrame frame;
+  frame.left = cv::Mat(720, 1280, CV_8UC3, cv::Scalar(200, 205, 210));
+  PenResult result = tracker.Process(frame);
+  EXPECT_FALSE(result.found);
+  EXPECT_EQ(result.message, "missing right frame");
+  frame.right = cv::Mat(480, 640, CV_8UC3, cv::Scalar(200, 205, 210));
+  result = tracker.Process(frame);
+  EXPECT_FALSE(result.found);
+  EXPECT_NE(result.message.find("640x480"), std::string::npos);
+  // An empty desk: nothing found, nothing reported.
+  frame.right = frame.left.clone();
+  cv::randn(frame.left, cv::Scalar(200, 205, 210), cv::Scalar(3, 3, 3));
+  result = tracker.Process(frame);
+  EXPECT_FALSE(result.found);
+  EXPECT_EQ(result.message, "pen not found");
+}
+
+}  // namespace
+}  // namespace stereotrack
