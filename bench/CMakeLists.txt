@@ -5,3 +5,7 @@ target_compile_options(camera_bench PRIVATE ${STEREOTRACK_WARNINGS})
 add_executable(render_bench render_bench.cc)
 target_link_libraries(render_bench PRIVATE stereotrack::sim benchmark::benchmark)
 target_compile_options(render_bench PRIVATE ${STEREOTRACK_WARNINGS})
+
+add_executable(pen_bench pen_bench.cc)
+target_link_libraries(pen_bench PRIVATE stereotrack::pipeline stereotrack::sim benchmark::benchmark)
+target_compile_options(pen_bench PRIVATE ${STEREOTRACK_WARNINGS})

@@ -85,6 +85,7 @@ std::vector<PenImageSeed> FindPenSeeds(const cv::Mat& bgr,
       seed.origin = g.centroid;
       seed.direction = along;
       seed.half_width_px = 0.5 * width;
+      seed.search_px = std::max(4.0, 0.6 * seed.half_width_px);
       seed.edges_t = {-0.5 * green_length,
                       0.5 * green_length,
                       distance - 0.5 * yellow_length,

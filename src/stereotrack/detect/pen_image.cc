@@ -33,33 +33,43 @@ struct Frame2 {
   Eigen::Vector2d At(double t, double s) const { return origin + t * along + s * across; }
 };
 
-// Both silhouette edges on the profile across the pen at t: offsets (px) from the seed line.
+// Both silhouette edges on the profile across the pen at t: offsets (px) from the seed line,
+// each searched within `search` of ±half_width.
 std::optional<std::pair<double, double>> SilhouetteEdges(const cv::Mat& image,
                                                          const Frame2& frame,
                                                          double t,
                                                          double half_width,
+                                                         double search,
                                                          double min_gradient) {
-  const int reach = static_cast<int>(std::ceil(1.8 * half_width)) + 1;
-  std::vector<float> sum(2 * reach + 1);
-  for (int i = 0; i <= 2 * reach; ++i) {
-    float bgr[3];
-    const Eigen::Vector2d p = frame.At(t, i - reach);
-    if (!SampleBgr(image, p.x(), p.y(), bgr)) return std::nullopt;
-    sum[i] = bgr[0] + bgr[1] + bgr[2];
+  // Samples at s = -reach..reach (1 px apart); only the two windows around the edges are read.
+  constexpr int kMaxReach = 200;
+  const int reach = static_cast<int>(std::ceil(half_width + search)) + 1;
+  const int inner = std::max(1, static_cast<int>(std::floor(half_width - search)));
+  if (reach > kMaxReach) return std::nullopt;
+  std::array<float, 2 * kMaxReach + 1> sum;
+  for (int side = -1; side <= 1; side += 2) {
+    for (int s = inner - 1; s <= reach; ++s) {
+      float bgr[3];
+      const Eigen::Vector2d p = frame.At(t, side * s);
+      if (!SampleBgr(image, p.x(), p.y(), bgr)) return std::nullopt;
+      sum[reach + side * s] = bgr[0] + bgr[1] + bgr[2];
+    }
   }
   // Dark pen on a brighter surface: falling into the pen on the left, rising out on the right.
   auto gradient = [&](int i) { return 0.5 * (sum[i + 1] - sum[i - 1]); };
-  const int inner = std::max(1, static_cast<int>(0.4 * half_width));
-  const int outer = std::min(reach - 1, static_cast<int>(std::ceil(1.6 * half_width)));
   int left = -1, right = -1;
   double left_g = 0, right_g = 0;
-  for (int s = inner; s <= outer; ++s) {
+  for (int s = inner; s < reach; ++s) {
     const double gl = -gradient(reach - s);
     const double gr = gradient(reach + s);
     if (gl > left_g) left_g = gl, left = reach - s;
     if (gr > right_g) right_g = gr, right = reach + s;
   }
   if (left < 0 || right < 0 || left_g < min_gradient || right_g < min_gradient) return std::nullopt;
+  // A peak on the window's border is not a peak.
+  if (left == reach - inner || left == 1 || right == reach + inner || right == 2 * reach - 1) {
+    return std::nullopt;
+  }
   const double l = left - reach + ParabolaPeak(-gradient(left - 1), left_g, -gradient(left + 1));
   const double r = right - reach + ParabolaPeak(gradient(right - 1), right_g, gradient(right + 1));
   return std::make_pair(l, r);
@@ -118,8 +128,8 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
   std::vector<double> widths;
   const double t0 = e[0] - 0.4 * green_len, t1 = e[3] + 0.8 * yellow_len;
   for (double t = t0; t <= t1; t += options.profile_spacing_px) {
-    const auto edges =
-        SilhouetteEdges(bgr, frame, t, seed.half_width_px, options.min_edge_gradient);
+    const auto edges = SilhouetteEdges(
+        bgr, frame, t, seed.half_width_px, seed.search_px, options.min_edge_gradient);
     if (!edges) continue;
     midpoints_px.push_back(frame.At(t, 0.5 * (edges->first + edges->second)));
     widths.push_back(edges->second - edges->first);
@@ -128,16 +138,21 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
     result.message = "too few silhouette edges";
     return result;
   }
-  // Reject midpoints far from a first fit (a hand, a crossing line), then refit.
+  // Reject profiles whose width is off (one edge taken from something else: the paper's
+  // border, a hand) or whose midpoint is far from a first fit, then refit.
   LineFit raw_fit = FitLine(midpoints_px);
   {
     std::vector<double> residuals;
     for (const Eigen::Vector2d& p : midpoints_px) residuals.push_back(Distance(raw_fit, p));
     const double limit = std::max(0.5, 4 * Median(residuals));
+    const double median_width = Median(widths);
+    const double width_limit = std::max(1.0, 0.08 * median_width);
     std::vector<Eigen::Vector2d> kept;
     std::vector<double> kept_widths;
     for (size_t i = 0; i < midpoints_px.size(); ++i) {
-      if (residuals[i] <= limit) kept.push_back(midpoints_px[i]), kept_widths.push_back(widths[i]);
+      if (residuals[i] <= limit && std::abs(widths[i] - median_width) <= width_limit) {
+        kept.push_back(midpoints_px[i]), kept_widths.push_back(widths[i]);
+      }
     }
     if (static_cast<int>(kept.size()) < options.min_axis_points) {
       result.message = "silhouette is not straight";
@@ -147,14 +162,34 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
     widths = std::move(kept_widths);
     raw_fit = FitLine(midpoints_px);
   }
+  // The midline as a parabola across the fitted line (the lens bends straight lines), sampled
+  // at a few points that are undistorted and fitted with the axis line.
+  const Eigen::Vector2d along = raw_fit.direction;
+  const Eigen::Vector2d across(-along.y(), along.x());
+  Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  double t_min = 1e300, t_max = -1e300;
+  for (const Eigen::Vector2d& p : midpoints_px) {
+    const double t = (p - raw_fit.centroid).dot(along);
+    const double s = (p - raw_fit.centroid).dot(across);
+    const Eigen::Vector3d basis(1, t, t * t);
+    normal_matrix += basis * basis.transpose();
+    rhs += basis * s;
+    t_min = std::min(t_min, t), t_max = std::max(t_max, t);
+  }
+  const Eigen::Vector3d parabola = normal_matrix.ldlt().solve(rhs);
   std::vector<Eigen::Vector2d> normalised;
-  for (const Eigen::Vector2d& p : midpoints_px) normalised.push_back(camera.UndistortPoint(p));
+  const int samples = std::max(2, options.axis_samples);
+  for (int i = 0; i < samples; ++i) {
+    const double t = t_min + (t_max - t_min) * i / (samples - 1);
+    const double s = parabola(0) + parabola(1) * t + parabola(2) * t * t;
+    normalised.push_back(camera.UndistortPoint(raw_fit.centroid + t * along + s * across));
+  }
   const LineFit fit = FitLine(normalised);
   result.axis_line = Eigen::Vector3d(-fit.direction.y(), fit.direction.x(), 0);
   result.axis_line.z() = -result.axis_line.head<2>().dot(fit.centroid);
   result.axis_points = static_cast<int>(midpoints_px.size());
   result.axis_rms_px = raw_fit.rms;
-
   // The refined frame in raw pixels: the fitted line, oriented as the seed, with the origin
   // at the seed origin's foot on it.
   Frame2 refined = frame;
@@ -194,18 +229,27 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
         const Eigen::Vector3f contrast = inside - outside;
         if (contrast.norm() < options.min_colour_contrast) continue;
         const float inverse = 1.0f / contrast.squaredNorm();
-        // Walk outwards from the band's middle; the first sample below 1/2 ends the band.
+        // Walk outwards, from just inside the predicted edge (or from the band's middle if
+        // that is not inside the band); the first sample below 1/2 ends the band.
         const double reach = 0.5 * (end - start) + 0.45 * gap;
-        double previous_score = 1.0;
-        for (double d = 0; d <= reach; d += step) {
+        auto score_at = [&](double d, double* score) {
           Eigen::Vector3f p;
-          const double t = middle + sign * d;
-          if (!SampleAt(bgr, refined.At(t, s), &p)) break;
-          const double score = (p - outside).dot(contrast) * inverse;
+          if (!SampleAt(bgr, refined.At(middle + sign * d, s), &p)) return false;
+          *score = (p - outside).dot(contrast) * inverse;
+          return true;
+        };
+        double d = std::max(0.0, 0.5 * (end - start) - seed.search_px);
+        double previous_score = 1.0;
+        if (d > 0 && (!score_at(d, &previous_score) || previous_score < 0.5)) {
+          d = 0, previous_score = 1.0;
+        }
+        for (d += step; d <= reach; d += step) {
+          double score;
+          if (!score_at(d, &score)) break;
           if (score < 0.5) {
-            const double back = d == 0 ? 0 : step * (0.5 - score) / (previous_score - score);
-            edge_t[edge].push_back(t - sign * back);
-            result.edge_pixels[edge].push_back(refined.At(t - sign * back, s));
+            const double t = middle + sign * (d - step * (0.5 - score) / (previous_score - score));
+            edge_t[edge].push_back(t);
+            result.edge_pixels[edge].push_back(refined.At(t, s));
             break;
           }
           previous_score = score;
@@ -223,6 +267,7 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
   result.seed.origin = refined.origin;
   result.seed.direction = refined.along;
   result.seed.half_width_px = half_width;
+  result.seed.search_px = std::max(3.0, 0.3 * half_width);
   double shift = 0;
   int shifts = 0;
   for (int k = 0; k < 4; ++k) {

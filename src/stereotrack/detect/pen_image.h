@@ -32,6 +32,9 @@ struct PenImageSeed {
   Eigen::Vector2d direction = Eigen::Vector2d::UnitX();
   /// Half the apparent width of the body (px).
   double half_width_px = 10;
+  /// How far the silhouette edges may lie from origin ± half_width (px): small when tracking
+  /// from a good prediction, large from a coarse acquisition blob.
+  double search_px = 4;
   /// The band edges along `direction` from `origin` (px): green start, green end, yellow start,
   /// yellow end.
   std::array<double, 4> edges_t{0, 10, 20, 30};
@@ -39,7 +42,7 @@ struct PenImageSeed {
 
 struct PenMeasureOptions {
   /// Spacing of the profiles across the pen (px).
-  double profile_spacing_px = 2.0;
+  double profile_spacing_px = 3.0;
   /// Profiles along the pen for the band edges, spread over the middle of its width.
   int edge_profiles = 5;
   /// Smallest gradient of the summed B+G+R at a silhouette edge (DN per px).
@@ -48,6 +51,9 @@ struct PenMeasureOptions {
   double min_colour_contrast = 30;
   /// Fewest silhouette midpoints for an axis.
   int min_axis_points = 6;
+  /// Points of the fitted silhouette midline that are undistorted to give the axis line (the
+  /// midline is fitted in raw pixels as a parabola, which follows the lens's bending of it).
+  int axis_samples = 7;
 };
 
 struct PenImageMeasurement {

@@ -26,6 +26,18 @@ double Median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
+// Whether a measurement found the pen far from its seed: the axis moved across itself by more
+// than half the silhouette search window, or a band edge along it by most of the window (the
+// edge walk starts that far inside the predicted edge).
+bool FarFromSeed(const PenImageSeed& before, const PenImageSeed& after) {
+  const Eigen::Vector2d across(-before.direction.y(), before.direction.x());
+  if (std::abs((after.origin - before.origin).dot(across)) > 0.5 * before.search_px) return true;
+  for (int k = 0; k < 4; ++k) {
+    if (std::abs(after.edges_t[k] - before.edges_t[k]) > 0.8 * before.search_px) return true;
+  }
+  return false;
+}
+
 std::string CheckFrame(const StereoFrame& frame, cv::Size size) {
   for (const cv::Mat* image : {&frame.left, &frame.right}) {
     const char* side = image == &frame.left ? "left" : "right";
@@ -152,9 +164,19 @@ PenImageSeed PenTracker::SeedFromPose(int side,
   const Eigen::Vector2d back = project(pen_.yellow_end_mm);
   seed.direction = (back - seed.origin).normalized();
   seed.half_width_px = half_width_px;
+  seed.search_px = std::max(3.0, 0.3 * half_width_px);
+  // A band edge is seen where its circle comes nearest the camera: the axis point pushed
+  // out by the radius towards the camera centre (several pixels from the axis point itself
+  // when the pen is seen at a slant).
+  const Eigen::Vector3d centre = side == 0 ? Eigen::Vector3d::Zero()
+                                           : rig_.left_from_right().translation;
   const std::array<double, 4> edges_mm = pen_.Edges();
   for (int k = 0; k < 4; ++k) {
-    seed.edges_t[k] = (project(edges_mm[k]) - seed.origin).dot(seed.direction);
+    const Eigen::Vector3d on_axis = tip + edges_mm[k] * axis;
+    Eigen::Vector3d towards = centre - on_axis;
+    towards -= towards.dot(axis) * axis;
+    const Eigen::Vector3d front = on_axis + 0.5 * pen_.diameter_mm * towards.normalized();
+    seed.edges_t[k] = (camera.Project(cam_from_rig * front) - seed.origin).dot(seed.direction);
   }
   return seed;
 }
@@ -163,20 +185,31 @@ std::optional<PenTracker::Solution> PenTracker::Track(const StereoFrame& frame, 
   if (!last_) return std::nullopt;
   // Constant velocity of the tip and the axis from the last two frames.
   Eigen::Vector3d tip = last_->tip, axis = last_->axis;
+  // Without a velocity yet, the pen may have moved anywhere near: search as widely as after
+  // acquisition.
+  bool predicted = false;
   if (before_last_ && last_->time_s > before_last_->time_s) {
     const double w = (time_s - last_->time_s) / (last_->time_s - before_last_->time_s);
     if (w > 0 && w < 4) {
       tip += w * (last_->tip - before_last_->tip);
       axis = (axis + w * (last_->axis - before_last_->axis)).normalized();
+      predicted = true;
     }
   }
   std::array<PenImageMeasurement, 2> measured;
   for (int side = 0; side < 2; ++side) {
     const cv::Mat& image = side == 0 ? frame.left : frame.right;
     const Camera& camera = side == 0 ? rig_.left() : rig_.right();
-    const PenImageSeed seed = SeedFromPose(side, tip, axis, last_->half_width_px[side]);
+    PenImageSeed seed = SeedFromPose(side, tip, axis, last_->half_width_px[side]);
+    if (!predicted) seed.search_px = std::max(4.0, 0.6 * seed.half_width_px);
     measured[side] = MeasurePen(image, camera, lut_, seed, options_.measure);
     if (!measured[side].found) return std::nullopt;
+    // A prediction that was far off (a sudden stroke or landing) leaves the edges near the
+    // borders of their search windows: measure again from where they were found.
+    if (FarFromSeed(seed, measured[side].seed)) {
+      measured[side] = MeasurePen(image, camera, lut_, measured[side].seed, options_.measure);
+      if (!measured[side].found) return std::nullopt;
+    }
   }
   return Solve(measured[0], measured[1]);
 }

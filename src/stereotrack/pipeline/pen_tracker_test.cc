@@ -12,8 +12,7 @@
 #include "stereotrack/pipeline/writing_surface.h"
 #include "stereotrack/sim/default_rig.h"
 #include "stereotrack/sim/pen_scene.h"
-#include "stereotrack/sim/renderer.h"
-#include "stereotrack/util/random.h"
+#include "stereotrack/sim/stereo_sequence.h"
 
 namespace stereotrack {
 namespace {
@@ -45,25 +44,16 @@ PenRun RunPen(const std::string& method,
            int first_frame = 0) {
   const StereoRig rig = sim::DefaultStereoRig();
   const sim::PenScene scene(rig, sim::BuiltInHandwriting(), options);
-  const sim::Renderer left(rig.left(), sim::RenderOptions());
-  const sim::Renderer right(rig.right(), sim::RenderOptions());
   std::unique_ptr<PenPipeline> pipeline =
       CreatePenPipeline(method, rig, DescriptionOf(options.pen));
   WritingSurface surface;
   std::vector<HandwritingRow> rows;
   std::vector<sim::PenState> truth;
-  for (int i = 0; i < frames; ++i) {
-    const int frame = first_frame + i;
-    const double time_s = frame / 30.0;
-    const sim::SceneAt scene_at = [&](double t) { return scene.SceneAt(t); };
-    StereoFrame stereo;
-    stereo.index = frame;
-    stereo.time_s = time_s;
-    stereo.left = left.Render(scene_at, time_s, Rigid3d(), Random::Mix(options.seed, 2 * frame));
-    stereo.right = right.Render(
-        scene_at, time_s, rig.left_from_right(), Random::Mix(options.seed, 2 * frame + 1));
+  const std::vector<StereoFrame> sequence = sim::RenderStereoSequence(
+      rig, [&](double t) { return scene.SceneAt(t); }, 30.0, first_frame, frames, options.seed);
+  for (const StereoFrame& stereo : sequence) {
     for (const HandwritingRow& row : surface.Add(pipeline->Process(stereo))) rows.push_back(row);
-    truth.push_back(scene.StateAt(time_s));
+    truth.push_back(scene.StateAt(stereo.time_s));
   }
   for (const HandwritingRow& row : surface.Flush()) rows.push_back(row);
   PenRun run;

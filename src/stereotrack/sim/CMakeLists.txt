@@ -1,6 +1,7 @@
 stereotrack_add_library(sim
   SRCS ball_scene.cc calibration_scene.cc clutter.cc default_rig.cc markerpen_scene.cc
-       pen_scene.cc planes_scene.cc polyhedra.cc renderer.cc scene.cc shapes.cc textures.cc
+       pen_scene.cc planes_scene.cc polyhedra.cc renderer.cc scene.cc shapes.cc stereo_sequence.cc
+       textures.cc
   DEPS stereotrack::core stereotrack::calib opencv_imgproc opencv_imgcodecs)
 
 stereotrack_add_test(sim_test

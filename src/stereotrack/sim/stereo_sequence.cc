@@ -1,0 +1,29 @@
+#include "stereotrack/sim/stereo_sequence.h"
+
+#include "stereotrack/util/random.h"
+
+namespace stereotrack::sim {
+
+std::vector<StereoFrame> RenderStereoSequence(const StereoRig& rig,
+                                              const SceneAt& scene_at,
+                                              double fps,
+                                              int first_frame,
+                                              int frames,
+                                              uint64_t seed,
+                                              const RenderOptions& options) {
+  const Renderer left(rig.left(), options);
+  const Renderer right(rig.right(), options);
+  std::vector<StereoFrame> sequence;
+  for (int frame = first_frame; frame < first_frame + frames; ++frame) {
+    StereoFrame stereo;
+    stereo.index = frame;
+    stereo.time_s = frame / fps;
+    stereo.left = left.Render(scene_at, stereo.time_s, Rigid3d(), Random::Mix(seed, 2 * frame));
+    stereo.right = right.Render(
+        scene_at, stereo.time_s, rig.left_from_right(), Random::Mix(seed, 2 * frame + 1));
+    sequence.push_back(std::move(stereo));
+  }
+  return sequence;
+}
+
+}  // namespace stereotrack::sim

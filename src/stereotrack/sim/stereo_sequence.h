@@ -1,0 +1,25 @@
+#pragma once
+
+// Renders a stereo sequence into memory (for tests and benchmarks; `stereotrack simulate`
+// writes files instead): frame i at i / fps, left camera = rig frame, noise seeded per frame and
+// side exactly as the simulate command seeds it, so the images are the same bytes.
+
+#include <functional>
+#include <vector>
+
+#include "stereotrack/core/frame.h"
+#include "stereotrack/core/stereo_rig.h"
+#include "stereotrack/sim/renderer.h"
+
+namespace stereotrack::sim {
+
+// Frames first_frame .. first_frame + frames - 1 of `scene_at` (a function of time).
+std::vector<StereoFrame> RenderStereoSequence(const StereoRig& rig,
+                                              const SceneAt& scene_at,
+                                              double fps,
+                                              int first_frame,
+                                              int frames,
+                                              uint64_t seed,
+                                              const RenderOptions& options = {});
+
+}  // namespace stereotrack::sim
