@@ -51,6 +51,8 @@ void RunEval(const EvalArgs& args) {
                   {"false_detections", e.false_detections}};
   if (e.position_mm.count > 0) summary["position_mm"] = StatsJson(e.position_mm);
   if (e.rotation_deg.count > 0) summary["rotation_deg"] = StatsJson(e.rotation_deg);
+  if (e.axis_deg.count > 0) summary["axis_deg"] = StatsJson(e.axis_deg);
+  if (e.azimuth_frames_upright > 0) summary["azimuth_frames_upright"] = e.azimuth_frames_upright;
   for (const auto& [column, stats] : e.angles_deg) summary["angles"][column] = StatsJson(stats);
   for (const auto& [column, stats] : e.events) {
     summary["events"][column] = {{"precision", stats.Precision()},
@@ -59,6 +61,13 @@ void RunEval(const EvalArgs& args) {
                                  {"true_positives", stats.true_positives},
                                  {"false_positives", stats.false_positives},
                                  {"false_negatives", stats.false_negatives}};
+  }
+  for (const Evaluation::StrokeLength& stroke : e.strokes) {
+    summary["strokes"].push_back({{"first_frame", stroke.first_frame},
+                                  {"last_frame", stroke.last_frame},
+                                  {"truth_length_mm", stroke.truth_mm},
+                                  {"estimate_length_mm", stroke.estimate_mm},
+                                  {"length_error_mm", stroke.estimate_mm - stroke.truth_mm}});
   }
   if (!args.plot.empty()) {
     std::vector<TrajectoryPoint> points;
@@ -85,6 +94,12 @@ void RunEval(const EvalArgs& args) {
   if (e.position_mm.count > 0) text += StatsText("3D position", "mm", e.position_mm);
   if (e.rotation_deg.count > 0) text += StatsText("rotation", "deg", e.rotation_deg);
   for (const auto& [column, stats] : e.angles_deg) text += StatsText(column, "deg", stats);
+  if (e.azimuth_frames_upright > 0) {
+    text += fmt::format("  (azimuth leaves out {} frames with the pen within {} degrees of upright)\n",
+                        e.azimuth_frames_upright,
+                        90 - kMaxAzimuthAltitudeDeg);
+  }
+  if (e.axis_deg.count > 0) text += StatsText("pen axis", "deg", e.axis_deg);
   for (const auto& [column, stats] : e.events) {
     text += fmt::format("  {:<16} precision {:.4f}, recall {:.4f}, F1 {:.4f} ({} false, {} missed)\n",
                         column,
@@ -93,6 +108,18 @@ void RunEval(const EvalArgs& args) {
                         stats.F1(),
                         stats.false_positives,
                         stats.false_negatives);
+  }
+  if (!e.strokes.empty() && e.strokes.size() <= 10) {
+    for (const Evaluation::StrokeLength& stroke : e.strokes) {
+      text += fmt::format("  stroke {:>4}-{:<4}   length {:.3f} mm, estimate {:.3f} mm ({:+.3f})\n",
+                          stroke.first_frame,
+                          stroke.last_frame,
+                          stroke.truth_mm,
+                          stroke.estimate_mm,
+                          stroke.estimate_mm - stroke.truth_mm);
+    }
+  } else if (!e.strokes.empty()) {
+    text += fmt::format("  {} strokes (see --json for their lengths)\n", e.strokes.size());
   }
   if (!args.plot.empty()) text += "wrote " + args.plot + "\n";
   std::cout << text;

@@ -1,5 +1,6 @@
 #include "stereotrack/eval/evaluation.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -27,6 +28,53 @@ Eigen::Quaterniond QuaternionAt(const CsvTable& table, int row) {
                             table.Number(row, "qy"),
                             table.Number(row, "qz"))
       .normalized();
+}
+
+// The unit axis of altitude (above the plane) and azimuth (from +y towards +x), degrees.
+Eigen::Vector3d AxisOf(double altitude_deg, double azimuth_deg) {
+  const double a = altitude_deg * M_PI / 180, z = azimuth_deg * M_PI / 180;
+  return Eigen::Vector3d(std::cos(a) * std::sin(z), std::cos(a) * std::cos(z), std::sin(a));
+}
+
+// Pen-down runs of found rows, in frame order: each stroke's frames and positions.
+struct Stroke {
+  std::vector<int> frames;
+  std::vector<Eigen::Vector3d> points;
+};
+std::vector<Stroke> Strokes(const CsvTable& table) {
+  std::map<int, int> rows;
+  for (int r = 0; r < table.NumRows(); ++r) rows[static_cast<int>(table.Number(r, "frame"))] = r;
+  std::vector<Stroke> strokes;
+  bool down = false;
+  for (const auto& [frame, r] : rows) {
+    const bool now = Found(table, r) && table.Number(r, "pen_down") != 0.0;
+    if (now && !down) strokes.emplace_back();
+    if (now) {
+      strokes.back().frames.push_back(frame);
+      strokes.back().points.emplace_back(
+          table.Number(r, "x_mm"), table.Number(r, "y_mm"), table.Number(r, "z_mm"));
+    }
+    down = now;
+  }
+  return strokes;
+}
+
+// Extent of the points along their principal direction.
+double Extent(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) centroid += p;
+  centroid /= static_cast<double>(points.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points) scatter += (p - centroid) * (p - centroid).transpose();
+  const Eigen::Vector3d direction = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter)
+                                        .eigenvectors()
+                                        .col(2);
+  double low = 0, high = 0;
+  for (const Eigen::Vector3d& p : points) {
+    low = std::min(low, (p - centroid).dot(direction));
+    high = std::max(high, (p - centroid).dot(direction));
+  }
+  return high - low;
 }
 
 double Percentile(const std::vector<double>& sorted, double fraction) {
@@ -92,6 +140,7 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
   }
   std::vector<double> position_errors;
   std::vector<double> rotation_errors;
+  std::vector<double> axis_errors;
   std::map<std::string, std::vector<double>> angle_errors;
   for (int e = 0; e < estimate.NumRows(); ++e) {
     if (!Found(estimate, e)) continue;
@@ -114,8 +163,23 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
           m.truth[0] - m.estimate[0], m.truth[1] - m.estimate[1], m.truth[2] - m.estimate[2]));
       result.matches.push_back(m);
     }
+    const bool axes = truth.Has("altitude_deg") && truth.Has("azimuth_deg") &&
+                      estimate.Has("altitude_deg") && estimate.Has("azimuth_deg");
+    if (axes && !estimate.Text(e, "altitude_deg").empty() &&
+        !estimate.Text(e, "azimuth_deg").empty()) {
+      const Eigen::Vector3d a =
+          AxisOf(truth.Number(t, "altitude_deg"), truth.Number(t, "azimuth_deg"));
+      const Eigen::Vector3d b =
+          AxisOf(estimate.Number(e, "altitude_deg"), estimate.Number(e, "azimuth_deg"));
+      axis_errors.push_back(std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / M_PI);
+    }
     for (const std::string& column : angle_columns) {
       if (estimate.Text(e, column).empty()) continue;
+      if (column == "azimuth_deg" && truth.Has("altitude_deg") &&
+          truth.Number(t, "altitude_deg") > kMaxAzimuthAltitudeDeg) {
+        ++result.azimuth_frames_upright;
+        continue;
+      }
       const double difference =
           std::remainder(estimate.Number(e, column) - truth.Number(t, column), 360.0);
       angle_errors[column].push_back(std::abs(difference));
@@ -125,8 +189,27 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
                                 180.0 / M_PI);
     }
   }
+  if (positions && truth.Has("pen_down") && estimate.Has("pen_down")) {
+    const std::vector<Stroke> estimated = Strokes(estimate);
+    for (const Stroke& stroke : Strokes(truth)) {
+      const Stroke* best = nullptr;
+      size_t best_overlap = 0;
+      for (const Stroke& candidate : estimated) {
+        size_t overlap = 0;
+        for (int frame : candidate.frames) {
+          overlap += std::binary_search(stroke.frames.begin(), stroke.frames.end(), frame);
+        }
+        if (overlap > best_overlap) best_overlap = overlap, best = &candidate;
+      }
+      result.strokes.push_back({stroke.frames.front(),
+                                stroke.frames.back(),
+                                Extent(stroke.points),
+                                best ? Extent(best->points) : std::nan("")});
+    }
+  }
   result.position_mm = Summarise(std::move(position_errors));
   result.rotation_deg = Summarise(std::move(rotation_errors));
+  result.axis_deg = Summarise(std::move(axis_errors));
   for (auto& [column, errors] : angle_errors)
     result.angles_deg[column] = Summarise(std::move(errors));
   return result;

@@ -26,6 +26,8 @@ struct ErrorStats {
 // Statistics of `errors` (empty: all zero, count 0).
 ErrorStats Summarise(std::vector<double> errors);
 
+constexpr double kMaxAzimuthAltitudeDeg = 85.0;
+
 // Agreement of a 0/1 event column (pen_down) over the frames both files have, the truth's
 // value as reference.
 struct BinaryStats {
@@ -60,8 +62,14 @@ struct Evaluation {
   /// 3D distance between estimate and truth over detected frames (mm); count 0 if the files
   /// have no x_mm,y_mm,z_mm.
   ErrorStats position_mm;
-  /// Per *_deg column: absolute difference wrapped to [0, 180].
+  /// Per *_deg column: absolute difference wrapped to [0, 180]. azimuth_deg leaves out frames
+  /// whose true altitude_deg is above kMaxAzimuthAltitudeDeg (a nearly upright pen has no
+  /// defined azimuth: at 89 degrees, a 0.1 degree tilt of the axis turns it by 6).
   std::map<std::string, ErrorStats> angles_deg;
+  int azimuth_frames_upright = 0;
+  /// Where both files have altitude_deg and azimuth_deg: the angle between the two axes they
+  /// describe (degrees), defined at every altitude.
+  ErrorStats axis_deg;
   /// Per 0/1 event column both files have (pen_down), over truth frames with found = 1
   /// (a frame the estimate missed counts as 0 there).
   std::map<std::string, BinaryStats> events;
@@ -75,6 +83,17 @@ struct Evaluation {
     double estimate[3];
   };
   std::vector<Match> matches;
+  /// Per pen-down stroke of the truth (where both files have positions and pen_down): its
+  /// length and that of the estimate's stroke that shares most frames with it, each the extent
+  /// of the stroke's points along their principal direction (the ruler test's straight lines).
+  struct StrokeLength {
+    int first_frame;
+    int last_frame;
+    double truth_mm;
+    /// NaN when the estimate has no stroke over these frames.
+    double estimate_mm;
+  };
+  std::vector<StrokeLength> strokes;
 
   double DetectionRate() const { return truth_frames ? double(detected) / truth_frames : 0.0; }
 };

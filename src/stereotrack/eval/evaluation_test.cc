@@ -66,6 +66,45 @@ TEST(Evaluate, PenDownPrecisionRecallAndEmptyAngleCells) {
   EXPECT_DOUBLE_EQ(e.angles_deg.at("altitude_deg").max, 2.0);
 }
 
+TEST(Evaluate, AxisAngleEverywhereAzimuthOnlyAwayFromUpright) {
+  TestFolder folder;
+  std::ofstream(folder / "truth.csv") << "frame,altitude_deg,azimuth_deg\n0,50,10\n1,89,0\n";
+  std::ofstream(folder / "estimate.csv") << "frame,altitude_deg,azimuth_deg\n0,52,10\n1,89,90\n";
+  const Evaluation e =
+      Evaluate(CsvTable::Read(folder / "truth.csv"), CsvTable::Read(folder / "estimate.csv"));
+  EXPECT_EQ(e.azimuth_frames_upright, 1);
+  EXPECT_EQ(e.angles_deg.at("azimuth_deg").count, 1);
+  EXPECT_EQ(e.angles_deg.at("altitude_deg").count, 2);
+  ASSERT_EQ(e.axis_deg.count, 2);
+  EXPECT_NEAR(e.axis_deg.median, 0.5 * (2.0 + std::acos(std::sin(89 * M_PI / 180) *
+                                                            std::sin(89 * M_PI / 180)) *
+                                                  180 / M_PI),
+              1e-9);
+}
+
+TEST(Evaluate, StrokeLengthsAlongTheirLine) {
+  TestFolder folder;
+  // A 30 mm stroke (frames 0-3), a lift, and a 10 mm stroke (frames 5-6).
+  std::ofstream(folder / "truth.csv") << "frame,found,x_mm,y_mm,z_mm,pen_down\n"
+                                         "0,1,0,0,300,1\n1,1,10,0,300,1\n2,1,20,0,300,1\n"
+                                         "3,1,30,0,300,1\n4,1,30,5,300,0\n5,1,0,10,300,1\n"
+                                         "6,1,0,20,300,1\n";
+  // The estimate misses frame 3 (pen up) and jitters across the line.
+  std::ofstream(folder / "estimate.csv") << "frame,found,x_mm,y_mm,z_mm,pen_down\n"
+                                            "0,1,0,0.1,300,1\n1,1,10,-0.1,300,1\n"
+                                            "2,1,20,0,300,1\n3,1,30,0,300,0\n"
+                                            "4,1,30,5,300,0\n5,1,0,10,300,0\n6,1,0,20,300,0\n";
+  const Evaluation e =
+      Evaluate(CsvTable::Read(folder / "truth.csv"), CsvTable::Read(folder / "estimate.csv"));
+  ASSERT_EQ(e.strokes.size(), 2u);
+  EXPECT_EQ(e.strokes[0].first_frame, 0);
+  EXPECT_EQ(e.strokes[0].last_frame, 3);
+  EXPECT_NEAR(e.strokes[0].truth_mm, 30.0, 1e-9);
+  EXPECT_NEAR(e.strokes[0].estimate_mm, 20.0, 0.01);
+  EXPECT_NEAR(e.strokes[1].truth_mm, 10.0, 1e-9);
+  EXPECT_TRUE(std::isnan(e.strokes[1].estimate_mm));
+}
+
 TEST(Evaluate, QuaternionsGiveTheRotationAngle) {
   TestFolder folder;
   std::ofstream(folder / "t.csv") << "frame,qw,qx,qy,qz\n0,1,0,0,0\n";

@@ -21,28 +21,63 @@ WritingSurface::WritingSurface(const WritingSurfaceOptions& options) : options_(
   options_.Check();
 }
 
-void WritingSurface::Refit() {
+namespace {
+
+// RANSAC's plane of `points` if its inliers cover an area, not a line: enough of them (a
+// fifth, and at least ten) lie min_spread_mm or more off their principal line. Oriented with
+// the rig origin on its positive side.
+std::optional<Plane> FitAreaPlane(const std::vector<Eigen::Vector3d>& points,
+                                  const WritingSurfaceOptions& options,
+                                  int* num_inliers) {
   RansacOptions ransac;
-  ransac.max_residual = options_.inlier_mm;
-  ransac.seed = options_.seed;
-  const std::vector<Eigen::Vector3d> points(tips_.begin(), tips_.end());
+  ransac.max_residual = options.inlier_mm;
+  ransac.seed = options.seed;
   const RansacReport<Plane> report = Ransac(PlaneEstimator(), points, ransac);
-  if (!report.success) return;
-  // The inliers must cover an area, not a line.
+  if (!report.success) return std::nullopt;
+  std::vector<Eigen::Vector3d> inliers;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (report.inlier_mask[i]) inliers.push_back(points[i]);
+  }
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < points.size(); ++i) {
-    if (report.inlier_mask[i]) centroid += points[i];
-  }
-  centroid /= report.num_inliers;
+  for (const Eigen::Vector3d& p : inliers) centroid += p;
+  centroid /= static_cast<double>(inliers.size());
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (size_t i = 0; i < points.size(); ++i) {
-    if (report.inlier_mask[i]) scatter += (points[i] - centroid) * (points[i] - centroid).transpose();
+  for (const Eigen::Vector3d& p : inliers) scatter += (p - centroid) * (p - centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  const Eigen::Vector3d principal = solver.eigenvectors().col(2);
+  int off_line = 0;
+  for (const Eigen::Vector3d& p : inliers) {
+    off_line += (p - centroid).cross(principal).norm() >= options.min_spread_mm;
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter / report.num_inliers);
-  if (std::sqrt(std::max(0.0, solver.eigenvalues()(1))) < options_.min_spread_mm) return;
+  if (off_line < std::max(10, static_cast<int>(inliers.size()) / 5)) return std::nullopt;
   Plane plane = report.model;
-  // Normal towards the cameras (the rig origin is on the positive side).
   if (plane.d < 0) plane.normal = -plane.normal, plane.d = -plane.d;
+  *num_inliers = report.num_inliers;
+  return plane;
+}
+
+}  // namespace
+
+void WritingSurface::Refit() {
+  // The surface is the lowest plane the tip keeps to: a long hover can hold more tips than the
+  // writing did, so while enough tips lie below the best plane, look for one among them.
+  std::vector<Eigen::Vector3d> points(tips_.begin(), tips_.end());
+  int inliers = 0;
+  std::optional<Plane> plane = FitAreaPlane(points, options_, &inliers);
+  if (!plane) return;
+  const int enough = std::max(3, options_.min_points / 3);
+  for (int level = 0; level < 5; ++level) {
+    std::vector<Eigen::Vector3d> below;
+    for (const Eigen::Vector3d& p : points) {
+      if (plane->SignedDistance(p) < -3 * options_.inlier_mm) below.push_back(p);
+    }
+    if (static_cast<int>(below.size()) < enough) break;
+    int below_inliers = 0;
+    const std::optional<Plane> lower = FitAreaPlane(below, options_, &below_inliers);
+    if (!lower || below_inliers < enough) break;
+    plane = lower;
+    points = std::move(below);
+  }
   plane_ = plane;
 }
 

@@ -25,14 +25,14 @@ namespace stereotrack {
 struct WritingSurfaceOptions {
   /// Tips needed before the plane is fitted.
   int min_points = 45;
-  /// The inlier tips must spread at least this far in their second direction (mm, standard
-  /// deviation), so a single straight stroke does not fix a plane tilted about it.
+  /// A fifth of the inlier tips (and at least ten) must lie this far off their principal line
+  /// (mm), so a single straight stroke does not fix a plane tilted about it.
   double min_spread_mm = 2.0;
   /// Refit after this many more tips; keep at most max_points of the latest.
   int refit_every = 30;
   int max_points = 900;
   /// A tip within this of the plane supports it (mm).
-  double inlier_mm = 1.0;
+  double inlier_mm = 0.3;
   /// Pen-down below down_mm, pen-up above up_mm (mm above the plane).
   double down_mm = 1.5;
   double up_mm = 2.5;
