@@ -3,7 +3,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 
 namespace stereotrack {
 namespace {
@@ -14,24 +13,60 @@ struct Blob {
   int cells = 0;
 };
 
-std::vector<Blob> Blobs(const cv::Mat& mask, int step, int min_cells) {
-  cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  std::vector<Blob> blobs(count);
-  for (int y = 0; y < labels.rows; ++y) {
-    const int* row = labels.ptr<int>(y);
-    for (int x = 0; x < labels.cols; ++x) {
-      if (row[x] == 0) continue;
-      Blob& b = blobs[row[x]];
-      const Eigen::Vector2d p(x * step, y * step);
-      ++b.cells;
-      b.centroid += p;
-      b.covariance += p * p.transpose();
+int Root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// 8-connected blobs of the grid cells whose class has `bit`. The band colours cover a tiny
+// share of a frame, so the cells are gathered first and joined by union-find over the few of
+// them: on this machine cv::connectedComponentsWithStats over the whole grid, twice per image,
+// took most of the acquisition time.
+std::vector<Blob> Blobs(const cv::Mat& grid, uint8_t bit, int step, int min_cells) {
+  std::vector<cv::Point> cells;
+  for (int y = 0; y < grid.rows; ++y) {
+    const uint8_t* row = grid.ptr<uint8_t>(y);
+    for (int x = 0; x < grid.cols; ++x) {
+      if (row[x] & bit) cells.emplace_back(x, y);
     }
   }
+  // Cells are in raster order: a cell's earlier neighbours (left, and the three above) are
+  // found by binary search in the previous row's run and by looking one back.
+  std::vector<int> parent(cells.size());
+  for (size_t i = 0; i < cells.size(); ++i) parent[i] = static_cast<int>(i);
+  auto unite = [&](int a, int b) {
+    a = Root(parent, a), b = Root(parent, b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  };
+  size_t row_start = 0, previous_start = 0, previous_end = 0;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (i > 0 && cells[i].y != cells[i - 1].y) {
+      const bool adjacent_row = cells[i].y == cells[i - 1].y + 1;
+      previous_start = adjacent_row ? row_start : i;
+      previous_end = adjacent_row ? i : i;
+      row_start = i;
+    }
+    if (i > row_start && cells[i - 1].x == cells[i].x - 1) unite(static_cast<int>(i - 1), i);
+    const auto first = std::lower_bound(
+        cells.begin() + previous_start, cells.begin() + previous_end, cells[i].x - 1,
+        [](const cv::Point& c, int x) { return c.x < x; });
+    for (auto it = first; it != cells.begin() + previous_end && it->x <= cells[i].x + 1; ++it) {
+      unite(static_cast<int>(it - cells.begin()), static_cast<int>(i));
+    }
+  }
+  std::vector<int> index(cells.size(), -1);
+  std::vector<Blob> blobs;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const int root = Root(parent, static_cast<int>(i));
+    if (index[root] < 0) index[root] = static_cast<int>(blobs.size()), blobs.emplace_back();
+    Blob& b = blobs[index[root]];
+    const Eigen::Vector2d p(cells[i].x * step, cells[i].y * step);
+    ++b.cells;
+    b.centroid += p;
+    b.covariance += p * p.transpose();
+  }
   std::vector<Blob> kept;
-  for (int i = 1; i < count; ++i) {
-    Blob b = blobs[i];
+  for (Blob b : blobs) {
     if (b.cells < min_cells) continue;
     b.centroid /= b.cells;
     b.covariance = b.covariance / b.cells - b.centroid * b.centroid.transpose();
@@ -49,11 +84,8 @@ std::vector<PenImageSeed> FindPenSeeds(const cv::Mat& bgr,
                                        const PenDescription& pen,
                                        const PenAcquisitionOptions& options) {
   const cv::Mat grid = lut.ClassifyGrid(bgr, options.grid_step);
-  cv::Mat green, yellow;
-  cv::bitwise_and(grid, cv::Scalar(1), green);
-  cv::bitwise_and(grid, cv::Scalar(2), yellow);
-  const std::vector<Blob> greens = Blobs(green, options.grid_step, options.min_cells);
-  const std::vector<Blob> yellows = Blobs(yellow, options.grid_step, options.min_cells);
+  const std::vector<Blob> greens = Blobs(grid, 1, options.grid_step, options.min_cells);
+  const std::vector<Blob> yellows = Blobs(grid, 2, options.grid_step, options.min_cells);
   const double centre_gap_mm = 0.5 * (pen.yellow_start_mm + pen.yellow_end_mm) -
                                0.5 * (pen.green_start_mm + pen.green_end_mm);
   struct Scored {

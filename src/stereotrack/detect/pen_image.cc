@@ -33,46 +33,54 @@ struct Frame2 {
   Eigen::Vector2d At(double t, double s) const { return origin + t * along + s * across; }
 };
 
-// Both silhouette edges on the profile across the pen at t: offsets (px) from the seed line,
-// each searched within `search` of ±half_width.
-std::optional<std::pair<double, double>> SilhouetteEdges(const cv::Mat& image,
-                                                         const Frame2& frame,
-                                                         double t,
-                                                         double half_width,
-                                                         double search,
-                                                         double min_gradient) {
-  // Samples at s = -reach..reach (1 px apart); only the two windows around the edges are read.
-  constexpr int kMaxReach = 200;
-  const int reach = static_cast<int>(std::ceil(half_width + search)) + 1;
-  const int inner = std::max(1, static_cast<int>(std::floor(half_width - search)));
-  if (reach > kMaxReach) return std::nullopt;
-  std::array<float, 2 * kMaxReach + 1> sum;
-  for (int side = -1; side <= 1; side += 2) {
-    for (int s = inner - 1; s <= reach; ++s) {
-      float bgr[3];
-      const Eigen::Vector2d p = frame.At(t, side * s);
-      if (!SampleBgr(image, p.x(), p.y(), bgr)) return std::nullopt;
-      sum[reach + side * s] = bgr[0] + bgr[1] + bgr[2];
-    }
-  }
+// Both silhouette edges on one image row (or column) that crosses the pen: the centre line
+// crosses it at `centre` (px along the row), and the edges lie within `search` of
+// centre ± half_chord. Pixels are read where they are, one cache line after another; an edge is
+// the peak of the summed B+G+R gradient, refined by a parabola. Returns the two edge positions
+// along the row.
+std::optional<std::pair<double, double>> ChordEdges(const cv::Mat& image,
+                                                    bool along_rows,
+                                                    int line,
+                                                    double centre,
+                                                    double half_chord,
+                                                    double search,
+                                                    double min_gradient) {
+  const int length = along_rows ? image.cols : image.rows;
+  const int lines = along_rows ? image.rows : image.cols;
+  if (line < 0 || line >= lines) return std::nullopt;
+  const uint8_t* base = along_rows ? image.ptr<uint8_t>(line) : image.data + 3 * line;
+  const ptrdiff_t stride = along_rows ? 3 : static_cast<ptrdiff_t>(image.step[0]);
+  auto sum = [&](int u) {
+    const uint8_t* p = base + u * stride;
+    return static_cast<float>(p[0] + p[1] + p[2]);
+  };
   // Dark pen on a brighter surface: falling into the pen on the left, rising out on the right.
-  auto gradient = [&](int i) { return 0.5 * (sum[i + 1] - sum[i - 1]); };
-  int left = -1, right = -1;
-  double left_g = 0, right_g = 0;
-  for (int s = inner; s < reach; ++s) {
-    const double gl = -gradient(reach - s);
-    const double gr = gradient(reach + s);
-    if (gl > left_g) left_g = gl, left = reach - s;
-    if (gr > right_g) right_g = gr, right = reach + s;
-  }
-  if (left < 0 || right < 0 || left_g < min_gradient || right_g < min_gradient) return std::nullopt;
-  // A peak on the window's border is not a peak.
-  if (left == reach - inner || left == 1 || right == reach + inner || right == 2 * reach - 1) {
+  auto find = [&](double expected, double sign, double* edge) {
+    const int first = static_cast<int>(std::floor(expected - search));
+    const int last = static_cast<int>(std::ceil(expected + search));
+    if (first < 2 || last > length - 3) return false;
+    float g[64];
+    const int n = last - first + 3;
+    if (n > 64) return false;
+    for (int i = 0; i < n; ++i) {
+      const int u = first - 1 + i;
+      g[i] = static_cast<float>(sign) * 0.5f * (sum(u + 1) - sum(u - 1));
+    }
+    int best = -1;
+    float best_g = static_cast<float>(min_gradient);
+    for (int i = 1; i + 1 < n; ++i) {
+      if (g[i] > best_g) best_g = g[i], best = i;
+    }
+    // A peak on the window's border is not a peak.
+    if (best < 0 || best == 1 || best == n - 2) return false;
+    *edge = first - 1 + best + ParabolaPeak(g[best - 1], g[best], g[best + 1]);
+    return true;
+  };
+  double left, right;
+  if (!find(centre - half_chord, -1.0, &left) || !find(centre + half_chord, 1.0, &right)) {
     return std::nullopt;
   }
-  const double l = left - reach + ParabolaPeak(-gradient(left - 1), left_g, -gradient(left + 1));
-  const double r = right - reach + ParabolaPeak(gradient(right - 1), right_g, gradient(right + 1));
-  return std::make_pair(l, r);
+  return std::make_pair(left, right);
 }
 
 // Total least squares line through points: (centroid, unit direction, rms distance).
@@ -123,16 +131,41 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
     return result;
   }
 
-  // --- Silhouette midpoints, over the bands and the body around them.
-  std::vector<Eigen::Vector2d> midpoints_px;
+  // --- Silhouette midpoints, over the bands and the body around them, from the image rows
+  // that cross the pen (its columns when it lies nearer horizontal). The midpoint of a chord of
+  // a straight strip lies on its centre line; widths are made perpendicular to the axis.
+  std::vector<Eigen::Vector2d> midpoints_px, lefts_px, rights_px;
   std::vector<double> widths;
   const double t0 = e[0] - 0.4 * green_len, t1 = e[3] + 0.8 * yellow_len;
-  for (double t = t0; t <= t1; t += options.profile_spacing_px) {
-    const auto edges = SilhouetteEdges(
-        bgr, frame, t, seed.half_width_px, seed.search_px, options.min_edge_gradient);
+  const bool along_rows = std::abs(seed.direction.y()) >= std::abs(seed.direction.x());
+  const double du = along_rows ? seed.direction.x() : seed.direction.y();
+  const double dv = along_rows ? seed.direction.y() : seed.direction.x();
+  const double slope = du / dv;  // change along the row per line
+  const double chord_scale = 1.0 / std::abs(dv);
+  const Eigen::Vector2d p0 = frame.At(t0, 0), p1 = frame.At(t1, 0);
+  const double v0 = along_rows ? p0.y() : p0.x(), v1 = along_rows ? p1.y() : p1.x();
+  const double u_at_v0 = along_rows ? p0.x() : p0.y();
+  const int line_step =
+      std::max(1, static_cast<int>(std::lround(options.profile_spacing_px * std::abs(dv))));
+  const int first_line = static_cast<int>(std::ceil(std::min(v0, v1)));
+  const int last_line = static_cast<int>(std::floor(std::max(v0, v1)));
+  for (int line = first_line; line <= last_line; line += line_step) {
+    const double centre = u_at_v0 + (line - v0) * slope;
+    const auto edges = ChordEdges(bgr,
+                                  along_rows,
+                                  line,
+                                  centre,
+                                  seed.half_width_px * chord_scale,
+                                  seed.search_px * chord_scale,
+                                  options.min_edge_gradient);
     if (!edges) continue;
-    midpoints_px.push_back(frame.At(t, 0.5 * (edges->first + edges->second)));
-    widths.push_back(edges->second - edges->first);
+    auto at = [&](double u) {
+      return along_rows ? Eigen::Vector2d(u, line) : Eigen::Vector2d(line, u);
+    };
+    midpoints_px.push_back(at(0.5 * (edges->first + edges->second)));
+    lefts_px.push_back(at(edges->first));
+    rights_px.push_back(at(edges->second));
+    widths.push_back((edges->second - edges->first) / chord_scale);
   }
   if (static_cast<int>(midpoints_px.size()) < options.min_axis_points) {
     result.message = "too few silhouette edges";
@@ -147,11 +180,12 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
     const double limit = std::max(0.5, 4 * Median(residuals));
     const double median_width = Median(widths);
     const double width_limit = std::max(1.0, 0.08 * median_width);
-    std::vector<Eigen::Vector2d> kept;
+    std::vector<Eigen::Vector2d> kept, kept_lefts, kept_rights;
     std::vector<double> kept_widths;
     for (size_t i = 0; i < midpoints_px.size(); ++i) {
       if (residuals[i] <= limit && std::abs(widths[i] - median_width) <= width_limit) {
         kept.push_back(midpoints_px[i]), kept_widths.push_back(widths[i]);
+        kept_lefts.push_back(lefts_px[i]), kept_rights.push_back(rights_px[i]);
       }
     }
     if (static_cast<int>(kept.size()) < options.min_axis_points) {
@@ -159,25 +193,37 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
       return result;
     }
     midpoints_px = std::move(kept);
+    lefts_px = std::move(kept_lefts);
+    rights_px = std::move(kept_rights);
     widths = std::move(kept_widths);
     raw_fit = FitLine(midpoints_px);
   }
-  // The midline as a parabola across the fitted line (the lens bends straight lines), sampled
-  // at a few points that are undistorted and fitted with the axis line.
+  // Each silhouette edge as a parabola across the fitted line (the lens bends straight lines),
+  // and the axis half way between them at each point along it: a row crosses the two edges at
+  // different places along a pen whose image narrows with depth, so the chords' own midpoints
+  // are off the axis by a fraction of a pixel.
   const Eigen::Vector2d along = raw_fit.direction;
   const Eigen::Vector2d across(-along.y(), along.x());
-  Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   double t_min = 1e300, t_max = -1e300;
   for (const Eigen::Vector2d& p : midpoints_px) {
-    const double t = (p - raw_fit.centroid).dot(along);
-    const double s = (p - raw_fit.centroid).dot(across);
-    const Eigen::Vector3d basis(1, t, t * t);
-    normal_matrix += basis * basis.transpose();
-    rhs += basis * s;
-    t_min = std::min(t_min, t), t_max = std::max(t_max, t);
+    t_min = std::min(t_min, (p - raw_fit.centroid).dot(along));
+    t_max = std::max(t_max, (p - raw_fit.centroid).dot(along));
   }
-  const Eigen::Vector3d parabola = normal_matrix.ldlt().solve(rhs);
+  // Over a short (foreshortened) stretch the bend is nil and a parabola only adds noise.
+  const bool bend = t_max - t_min > options.min_bend_length_px;
+  auto fit_parabola = [&](const std::vector<Eigen::Vector2d>& points) {
+    Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector2d& p : points) {
+      const double t = (p - raw_fit.centroid).dot(along);
+      const Eigen::Vector3d basis(1, t, bend ? t * t : 0.0);
+      normal_matrix += basis * basis.transpose();
+      rhs += basis * (p - raw_fit.centroid).dot(across);
+    }
+    if (!bend) normal_matrix(2, 2) = 1;
+    return Eigen::Vector3d(normal_matrix.ldlt().solve(rhs));
+  };
+  const Eigen::Vector3d parabola = 0.5 * (fit_parabola(lefts_px) + fit_parabola(rights_px));
   std::vector<Eigen::Vector2d> normalised;
   const int samples = std::max(2, options.axis_samples);
   for (int i = 0; i < samples; ++i) {

@@ -54,6 +54,9 @@ struct PenMeasureOptions {
   /// Points of the fitted silhouette midline that are undistorted to give the axis line (the
   /// midline is fitted in raw pixels as a parabola, which follows the lens's bending of it).
   int axis_samples = 7;
+  /// Shortest stretch of silhouette (px along the axis) over which the parabola's bend is
+  /// fitted; shorter ones are fitted with straight lines.
+  double min_bend_length_px = 80;
 };
 
 struct PenImageMeasurement {

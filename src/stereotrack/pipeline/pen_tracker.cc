@@ -60,8 +60,8 @@ std::string CheckFrame(const StereoFrame& frame, cv::Size size) {
 void PenTrackerOptions::Check() const {
   THROW_CHECK(min_plane_angle_deg > 0 && min_plane_angle_deg < 90,
               "pen tracker: min_plane_angle_deg must be in (0, 90)");
-  THROW_CHECK(max_edge_deviation_mm > 0 && max_stereo_disagreement_mm > 0,
-              "pen tracker: edge deviation and stereo disagreement limits must be positive");
+  THROW_CHECK(max_edge_deviation_mm > 0 && max_stereo_disagreement_mm > 0 && max_tip_spread_mm > 0,
+              "pen tracker: edge deviation, stereo disagreement and spread limits must be positive");
   THROW_CHECK(0 < min_depth_mm && min_depth_mm < max_depth_mm,
               "pen tracker: expected 0 < min_depth_mm < max_depth_mm");
   THROW_CHECK(acquisition.grid_step >= 1 && measure.edge_profiles >= 1,
@@ -143,7 +143,10 @@ std::optional<PenTracker::Solution> PenTracker::Solve(const PenImageMeasurement&
   solution.spread_mm = std::sqrt(squares / solution.edges_used);
   solution.disagreement_mm = std::abs(sum[0] / count[0] - sum[1] / count[1]);
   solution.seeds = {left.seed, right.seed};
-  if (solution.disagreement_mm > options_.max_stereo_disagreement_mm) return std::nullopt;
+  if (solution.disagreement_mm > options_.max_stereo_disagreement_mm ||
+      solution.spread_mm > options_.max_tip_spread_mm) {
+    return std::nullopt;
+  }
   if (solution.tip.z() < options_.min_depth_mm || solution.tip.z() > options_.max_depth_mm) {
     return std::nullopt;
   }

@@ -28,8 +28,11 @@ struct PenTrackerOptions {
   double min_plane_angle_deg = 2.0;
   /// Tip estimates further than this from their median are left out (mm).
   double max_edge_deviation_mm = 1.5;
-  /// Largest disagreement of the left and right tip estimates along the axis (mm).
-  double max_stereo_disagreement_mm = 2.0;
+  /// Largest disagreement of the left and right tip estimates along the axis (mm), and largest
+  /// RMS of the kept per-edge estimates about their mean: beyond either, the frame is measured
+  /// again from a full-frame search (a tracked seed that was far off gives both).
+  double max_stereo_disagreement_mm = 0.5;
+  double max_tip_spread_mm = 0.35;
   /// Nearest and farthest tip accepted (mm from the left camera).
   double min_depth_mm = 50;
   double max_depth_mm = 3000;
