@@ -1,5 +1,6 @@
 add_executable(stereotrack
   stereotrack.cc
+  bench_command.cc
   board_command.cc
   calibrate_command.cc
   calibration_job.cc

@@ -24,17 +24,10 @@ const std::vector<StereoFrame>& Frames() {
   static const std::vector<StereoFrame> frames = [] {
     const sim::PenScene scene(
         sim::DefaultStereoRig(), sim::BuiltInHandwriting(), sim::PenSceneOptions());
-    std::vector<StereoFrame> forwards = sim::RenderStereoSequence(
-        sim::DefaultStereoRig(), [&](double t) { return scene.SceneAt(t); }, 30.0, 0, 30, 1);
-    // Back again, with times running on, so the motion reverses smoothly.
-    std::vector<StereoFrame> all = forwards;
-    for (int i = static_cast<int>(forwards.size()) - 1; i >= 0; --i) {
-      StereoFrame f = forwards[i];
-      f.index = static_cast<int>(all.size());
-      f.time_s = f.index / 30.0;
-      all.push_back(f);
-    }
-    return all;
+    return sim::ForwardsAndBack(
+        sim::RenderStereoSequence(
+            sim::DefaultStereoRig(), [&](double t) { return scene.SceneAt(t); }, 30.0, 0, 30, 1),
+        30.0);
   }();
   return frames;
 }

@@ -15,3 +15,8 @@ stereotrack_add_test(simulated_calibration_long_test
   DEPS stereotrack::sim nlohmann_json::nlohmann_json
   LABELS long)
 add_dependencies(simulated_calibration_long_test stereotrack)
+
+stereotrack_add_test(pen_cli_test
+  SRCS pen_cli_test.cc
+  DEPS stereotrack::io nlohmann_json::nlohmann_json)
+add_dependencies(pen_cli_test stereotrack)

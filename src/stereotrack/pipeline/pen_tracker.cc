@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core/utility.hpp>
 
 #include "stereotrack/estimate/line_geometry.h"
 #include "stereotrack/util/error.h"
@@ -200,26 +201,39 @@ std::optional<PenTracker::Solution> PenTracker::Track(const StereoFrame& frame, 
     }
   }
   std::array<PenImageMeasurement, 2> measured;
-  for (int side = 0; side < 2; ++side) {
+  ForEachCamera([&](int side) {
     const cv::Mat& image = side == 0 ? frame.left : frame.right;
     const Camera& camera = side == 0 ? rig_.left() : rig_.right();
     PenImageSeed seed = SeedFromPose(side, tip, axis, last_->half_width_px[side]);
     if (!predicted) seed.search_px = std::max(4.0, 0.6 * seed.half_width_px);
     measured[side] = MeasurePen(image, camera, lut_, seed, options_.measure);
-    if (!measured[side].found) return std::nullopt;
     // A prediction that was far off (a sudden stroke or landing) leaves the edges near the
     // borders of their search windows: measure again from where they were found.
-    if (FarFromSeed(seed, measured[side].seed)) {
+    if (measured[side].found && FarFromSeed(seed, measured[side].seed)) {
       measured[side] = MeasurePen(image, camera, lut_, measured[side].seed, options_.measure);
-      if (!measured[side].found) return std::nullopt;
     }
-  }
+  });
+  if (!measured[0].found || !measured[1].found) return std::nullopt;
   return Solve(measured[0], measured[1]);
+}
+
+void PenTracker::ForEachCamera(const std::function<void(int)>& work) const {
+  if (!options_.parallel_cameras) {
+    work(0);
+    work(1);
+    return;
+  }
+  cv::parallel_for_(
+      cv::Range(0, 2),
+      [&](const cv::Range& range) {
+        for (int side = range.start; side < range.end; ++side) work(side);
+      },
+      2);
 }
 
 std::optional<PenTracker::Solution> PenTracker::Acquire(const StereoFrame& frame) {
   std::array<std::vector<PenImageMeasurement>, 2> candidates;
-  for (int side = 0; side < 2; ++side) {
+  ForEachCamera([&](int side) {
     const cv::Mat& image = side == 0 ? frame.left : frame.right;
     const Camera& camera = side == 0 ? rig_.left() : rig_.right();
     for (const PenImageSeed& seed : FindPenSeeds(image, lut_, pen_, options_.acquisition)) {
@@ -228,7 +242,7 @@ std::optional<PenTracker::Solution> PenTracker::Acquire(const StereoFrame& frame
       if (m.found) m = MeasurePen(image, camera, lut_, m.seed, options_.measure);
       if (m.found) candidates[side].push_back(std::move(m));
     }
-  }
+  });
   std::optional<Solution> best;
   double best_score = 1e300;
   for (const PenImageMeasurement& left : candidates[0]) {

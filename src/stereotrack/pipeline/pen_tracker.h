@@ -8,6 +8,7 @@
 // a cylinder seen at an angle is thereby modelled, not ignored). Edges from the left and right
 // images must agree, which rejects a wrong pairing with a distractor.
 
+#include <functional>
 #include <optional>
 
 #include "stereotrack/core/frame.h"
@@ -36,6 +37,8 @@ struct PenTrackerOptions {
   /// Nearest and farthest tip accepted (mm from the left camera).
   double min_depth_mm = 50;
   double max_depth_mm = 3000;
+  /// Measure the two images at once on OpenCV's thread pool (one camera per thread).
+  bool parallel_cameras = false;
 
   void Check() const;
 };
@@ -60,6 +63,8 @@ class PenTracker : public PenPipeline {
                             double half_width_px) const;
   std::optional<Solution> Track(const StereoFrame& frame, double time_s);
   std::optional<Solution> Acquire(const StereoFrame& frame);
+  // work(0) and work(1), on two threads when options_.parallel_cameras.
+  void ForEachCamera(const std::function<void(int)>& work) const;
 
   StereoRig rig_;
   PenDescription pen_;

@@ -24,7 +24,7 @@ WritingSurface::WritingSurface(const WritingSurfaceOptions& options) : options_(
 namespace {
 
 // RANSAC's plane of `points` if its inliers cover an area, not a line: enough of them (a
-// fifth, and at least ten) lie min_spread_mm or more off their principal line. Oriented with
+// fifth, and at least five) lie min_spread_mm or more off their principal line. Oriented with
 // the rig origin on its positive side.
 std::optional<Plane> FitAreaPlane(const std::vector<Eigen::Vector3d>& points,
                                   const WritingSurfaceOptions& options,
@@ -49,7 +49,7 @@ std::optional<Plane> FitAreaPlane(const std::vector<Eigen::Vector3d>& points,
   for (const Eigen::Vector3d& p : inliers) {
     off_line += (p - centroid).cross(principal).norm() >= options.min_spread_mm;
   }
-  if (off_line < std::max(10, static_cast<int>(inliers.size()) / 5)) return std::nullopt;
+  if (off_line < std::max(5, static_cast<int>(inliers.size()) / 5)) return std::nullopt;
   Plane plane = report.model;
   if (plane.d < 0) plane.normal = -plane.normal, plane.d = -plane.d;
   *num_inliers = report.num_inliers;

@@ -25,7 +25,7 @@ namespace stereotrack {
 struct WritingSurfaceOptions {
   /// Tips needed before the plane is fitted.
   int min_points = 45;
-  /// A fifth of the inlier tips (and at least ten) must lie this far off their principal line
+  /// A fifth of the inlier tips (and at least five) must lie this far off their principal line
   /// (mm), so a single straight stroke does not fix a plane tilted about it.
   double min_spread_mm = 2.0;
   /// Refit after this many more tips; keep at most max_points of the latest.

@@ -26,4 +26,15 @@ std::vector<StereoFrame> RenderStereoSequence(const StereoRig& rig,
   return sequence;
 }
 
+std::vector<StereoFrame> ForwardsAndBack(const std::vector<StereoFrame>& frames, double fps) {
+  std::vector<StereoFrame> all = frames;
+  for (int i = static_cast<int>(frames.size()) - 1; i >= 0; --i) {
+    StereoFrame f = frames[i];
+    f.index = static_cast<int>(all.size());
+    f.time_s = f.index / fps;
+    all.push_back(f);
+  }
+  return all;
+}
+
 }  // namespace stereotrack::sim

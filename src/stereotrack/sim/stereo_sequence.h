@@ -22,4 +22,8 @@ std::vector<StereoFrame> RenderStereoSequence(const StereoRig& rig,
                                               uint64_t seed,
                                               const RenderOptions& options = {});
 
+// The sequence played forwards and then backwards, indices and times running on, so that a
+// tracker benchmarked over it repeatedly never sees a jump (only a reversal).
+std::vector<StereoFrame> ForwardsAndBack(const std::vector<StereoFrame>& frames, double fps);
+
 }  // namespace stereotrack::sim

@@ -1,0 +1,208 @@
+// stereotrack bench <pipeline>: the baseline and the default method on the same frames in one
+// process, alternating, the median frame rate of each over repeated runs and their ratio
+// (DESIGN.md "Performance habits"). Frames come from --input DIR or are rendered in memory.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/core/utility.hpp>
+
+#include "commands.h"
+#include "stereotrack/io/pen_file.h"
+#include "stereotrack/io/rig_file.h"
+#include "stereotrack/io/stereo_source.h"
+#include "stereotrack/pipeline/pen_baseline.h"
+#include "stereotrack/pipeline/pen_tracker.h"
+#include "stereotrack/sim/default_rig.h"
+#include "stereotrack/sim/pen_scene.h"
+#include "stereotrack/sim/stereo_sequence.h"
+#include "stereotrack/util/error.h"
+
+namespace stereotrack::apps {
+namespace {
+
+struct BenchArgs {
+  std::string pipeline;
+  std::string input;
+  int frames = 30;
+  int threads = 1;
+  int repeats = 5;
+  bool json = false;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+double Median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+struct PenFrames {
+  StereoRig rig;
+  PenDescription pen;
+  std::vector<StereoFrame> frames;
+};
+
+PenFrames LoadPenFrames(const BenchArgs& args) {
+  PenFrames loaded;
+  std::vector<StereoFrame> frames;
+  if (args.input.empty()) {
+    loaded.rig = sim::DefaultStereoRig();
+    const sim::PenScene scene(loaded.rig, sim::BuiltInHandwriting(), sim::PenSceneOptions());
+    frames = sim::RenderStereoSequence(
+        loaded.rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 0, args.frames, 1);
+  } else {
+    const std::string dir = args.input + "/";
+    loaded.rig = ReadRig(dir + "rig.yaml");
+    loaded.pen = ReadPenFile(dir + "pen.yaml");
+    std::unique_ptr<StereoSource> source = OpenStereoSource(dir + "left", dir + "right");
+    StereoFrame frame;
+    while (static_cast<int>(frames.size()) < args.frames && source->Read(&frame)) {
+      frames.push_back(frame);
+    }
+    THROW_CHECK(!frames.empty(), "bench: no frames in {}", args.input);
+  }
+  loaded.frames = sim::ForwardsAndBack(frames, 30.0);
+  return loaded;
+}
+
+// Reading both frames of every pair once: the rate no method can beat.
+double MemoryFloorFps(const std::vector<StereoFrame>& frames) {
+  const auto start = Clock::now();
+  uint64_t sum = 0;
+  for (const StereoFrame& f : frames) {
+    for (const cv::Mat* image : {&f.left, &f.right}) {
+      const uint64_t* p = reinterpret_cast<const uint64_t*>(image->data);
+      const size_t n = image->total() * image->elemSize() / 8;
+      for (size_t k = 0; k < n; ++k) sum += p[k];
+    }
+  }
+  const double seconds = Seconds(start);
+  if (sum == 42) std::cerr << "";  // keeps the loop from being optimised away
+  return frames.size() / seconds;
+}
+
+struct RunTimes {
+  double fps = 0;
+  /// Frames per second over the frames that were tracked (not searched in full).
+  double tracking_fps = 0;
+  int found = 0;
+};
+
+RunTimes TimePipeline(PenPipeline& pipeline,
+                      const std::vector<StereoFrame>& frames,
+                      bool reset_each_frame) {
+  pipeline.Reset();
+  RunTimes times;
+  double tracked_seconds = 0;
+  int tracked = 0;
+  const auto start = Clock::now();
+  for (const StereoFrame& f : frames) {
+    const auto frame_start = Clock::now();
+    if (reset_each_frame) pipeline.Reset();
+    const PenResult result = pipeline.Process(f);
+    if (!result.acquired) tracked_seconds += Seconds(frame_start), ++tracked;
+    times.found += result.found;
+  }
+  times.fps = frames.size() / Seconds(start);
+  times.tracking_fps = tracked > 0 ? tracked / tracked_seconds : 0;
+  return times;
+}
+
+nlohmann::json BenchPen(const BenchArgs& args) {
+  const PenFrames loaded = LoadPenFrames(args);
+  cv::setNumThreads(args.threads);
+  PenTrackerOptions options;
+  options.parallel_cameras = args.threads >= 2;
+  PenTracker tracker(loaded.rig, loaded.pen, options);
+  PenBaseline baseline(loaded.rig, loaded.pen);
+  std::vector<double> baseline_fps, default_fps, tracking_fps, acquisition_fps, floor_fps;
+  int found_default = 0, found_baseline = 0;
+  for (int r = 0; r < args.repeats; ++r) {
+    floor_fps.push_back(MemoryFloorFps(loaded.frames));
+    const RunTimes b = TimePipeline(baseline, loaded.frames, false);
+    const RunTimes d = TimePipeline(tracker, loaded.frames, false);
+    const RunTimes a = TimePipeline(tracker, loaded.frames, true);
+    baseline_fps.push_back(b.fps);
+    default_fps.push_back(d.fps);
+    tracking_fps.push_back(d.tracking_fps);
+    acquisition_fps.push_back(a.fps);
+    found_default = d.found, found_baseline = b.found;
+  }
+  const cv::Size size = loaded.rig.image_size();
+  const double ratio = Median(default_fps) / Median(baseline_fps);
+  return {{"pipeline", "pen"},
+          {"width", size.width},
+          {"height", size.height},
+          {"frames", loaded.frames.size()},
+          {"threads", args.threads},
+          {"repeats", args.repeats},
+          {"baseline_fps", Median(baseline_fps)},
+          {"default_fps", Median(default_fps)},
+          {"ratio", ratio},
+          {"memory_floor_fps", Median(floor_fps)},
+          {"tracking_fps", Median(tracking_fps)},
+          {"acquisition_fps", Median(acquisition_fps)},
+          {"found_default", found_default},
+          {"found_baseline", found_baseline}};
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* command = app.add_subcommand(
+      "bench", "Baseline against default method on the same frames, in one process");
+  command->add_option("pipeline", args->pipeline, "Pipeline: pen")
+      ->required()
+      ->check(CLI::IsMember({"pen", "ball", "markerpen", "planes"}));
+  command->add_option("--input", args->input, "Scene folder (default: render one in memory)");
+  command->add_option("--frames", args->frames, "Frames to use (played forwards and back)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--threads", args->threads, "Threads (2: one camera per thread)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  command->add_option("--repeats", args->repeats, "Runs per method; the median is reported")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_flag("--json", args->json, "Print one JSON object on stdout");
+  command->callback([args] {
+    if (args->pipeline != "pen") {
+      throw UsageError(fmt::format("bench: the {} pipeline does not exist yet", args->pipeline));
+    }
+    const nlohmann::json r = BenchPen(*args);
+    if (args->json) {
+      std::cout << r.dump(2) << std::endl;
+      return;
+    }
+    std::cout << fmt::format(
+        "pen: {} stereo pairs of {}x{}, {} thread(s), median of {} runs\n"
+        "  baseline      {:10.1f} pairs/s\n"
+        "  default       {:10.1f} pairs/s  ({:.1f}x the baseline)\n"
+        "    tracking    {:10.1f} pairs/s\n"
+        "    acquisition {:10.1f} pairs/s  (full-frame search every frame)\n"
+        "  memory floor  {:10.1f} pairs/s  (reading both frames once)\n",
+        r["frames"].get<size_t>(),
+        r["width"].get<int>(),
+        r["height"].get<int>(),
+        args->threads,
+        args->repeats,
+        r["baseline_fps"].get<double>(),
+        r["default_fps"].get<double>(),
+        r["ratio"].get<double>(),
+        r["tracking_fps"].get<double>(),
+        r["acquisition_fps"].get<double>(),
+        r["memory_floor_fps"].get<double>());
+  });
+}
+
+}  // namespace stereotrack::apps

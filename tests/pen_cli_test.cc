@@ -1,0 +1,125 @@
+// `stereotrack pen` end to end: a simulated pen scene, the trace and strokes it writes, the
+// score `stereotrack eval` gives it, the benchmark's keys, and bad input.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run_binary.h"
+#include "stereotrack/io/csv.h"
+
+namespace stereotrack {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+class PenCommand : public testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = (fs::temp_directory_path() / ("stereotrack_pen_" + std::to_string(::getpid())))
+                  .string();
+    fs::remove_all(folder_);
+    // 12 frames at 10 fps: 1.1 s of writing, enough of it for the writing surface.
+    const RunResult r =
+        RunStereotrack("simulate pen --frames 12 --fps 10 --seed 4 --out " + folder_);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  std::string folder_;
+};
+
+TEST_F(PenCommand, WritesATraceThatEvalScoresWithinTheIssueFigures) {
+  const std::string trace = folder_ + "/trace.csv";
+  RunResult r = RunStereotrack("pen --input " + folder_ + " --fps 10 --out " + trace + " --svg " +
+                               folder_ + "/strokes.svg --inkml " + folder_ + "/strokes.inkml --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["frames"], 12);
+  EXPECT_EQ(summary["found"], 12);
+  const CsvTable table = CsvTable::Read(trace);
+  EXPECT_EQ(table.NumRows(), 12);
+  for (const char* column : {"frame", "time_s", "found", "x_mm", "y_mm", "z_mm", "altitude_deg",
+                             "azimuth_deg", "pen_down"}) {
+    EXPECT_TRUE(table.Has(column)) << column;
+  }
+  EXPECT_NE(ReadAll(folder_ + "/strokes.svg").find("<polyline points=\""), std::string::npos);
+  EXPECT_NE(ReadAll(folder_ + "/strokes.inkml").find("<trace contextRef=\"#ctx0\">"),
+            std::string::npos);
+  r = RunStereotrack("eval --truth " + folder_ + "/truth.csv --estimate " + trace + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json score = nlohmann::json::parse(r.out);
+  EXPECT_EQ(score["detected"], 12);
+  EXPECT_EQ(score["false_detections"], 0);
+  EXPECT_LE(score["position_mm"]["rms"].get<double>(), 0.3);
+  EXPECT_LE(score["position_mm"]["p95"].get<double>(), 0.6);
+  EXPECT_LE(score["angles"]["altitude_deg"]["rms"].get<double>(), 1.0);
+  EXPECT_LE(score["angles"]["azimuth_deg"]["rms"].get<double>(), 1.0);
+  EXPECT_GE(score["events"]["pen_down"]["f1"].get<double>(), 0.98);
+}
+
+TEST_F(PenCommand, BenchPrintsTheDesignKeys) {
+  const RunResult r =
+      RunStereotrack("bench pen --input " + folder_ + " --frames 6 --repeats 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"pipeline", "width", "height", "frames", "threads", "baseline_fps",
+                          "default_fps", "ratio", "memory_floor_fps", "tracking_fps",
+                          "acquisition_fps"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["frames"], 12);  // six forwards and six back
+  EXPECT_EQ(j["found_default"], 12);
+  EXPECT_GT(j["ratio"].get<double>(), 1.0);
+}
+
+TEST_F(PenCommand, BadInputIsAClearMessageAndKeepsTheRowsAlreadyWritten) {
+  // A rig for other cameras.
+  std::ofstream(folder_ + "/small.yaml")
+      << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n" << [&] {
+           std::string rig = ReadAll(folder_ + "/rig.yaml");
+           return rig.substr(rig.find("M1:"));
+         }();
+  RunResult r = RunStereotrack("pen --input " + folder_ + " --rig " + folder_ +
+                               "/small.yaml --out " + folder_ + "/a.csv");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("small.yaml is for 640x480 images"), std::string::npos) << r.err;
+  // A colour box that is empty.
+  std::ofstream(folder_ + "/bad_pen.yaml")
+      << "%YAML:1.0\n---\ndiameter_mm: 10\ngreen_start_mm: 25\ngreen_end_mm: 40\n"
+         "yellow_start_mm: 48\nyellow_end_mm: 63\ngreen_hsv_min: [90, 100, 50]\n"
+         "green_hsv_max: [45, 255, 255]\n";
+  r = RunStereotrack("pen --input " + folder_ + " --pen " + folder_ + "/bad_pen.yaml --out " +
+                     folder_ + "/b.csv");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad_pen.yaml"), std::string::npos) << r.err;
+  // A corrupt frame in the middle: the rows before it stay in the CSV.
+  std::ofstream(folder_ + "/left/000006.png", std::ios::trunc) << "not a png";
+  r = RunStereotrack("pen --input " + folder_ + " --out " + folder_ + "/c.csv");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("000006.png"), std::string::npos) << r.err;
+  EXPECT_EQ(CsvTable::Read(folder_ + "/c.csv").NumRows(), 6);
+  // A missing right frame: reported, the pair skipped, the run goes on.
+  fs::remove(folder_ + "/left/000006.png");
+  fs::remove(folder_ + "/right/000003.png");
+  r = RunStereotrack("pen --input " + folder_ + " --out " + folder_ + "/d.csv");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("000003.png"), std::string::npos) << r.err;
+  EXPECT_EQ(CsvTable::Read(folder_ + "/d.csv").NumRows(), 10);
+  // Usage errors exit 2.
+  EXPECT_EQ(RunStereotrack("pen --out x.csv").exit_code, 2);
+  EXPECT_EQ(RunStereotrack("pen --input " + folder_ + " --out x.csv --method fast").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace stereotrack
