@@ -3,5 +3,5 @@ stereotrack_add_library(detect
   DEPS stereotrack::core stereotrack::imgproc opencv_aruco opencv_imgproc)
 
 stereotrack_add_test(detect_test
-  SRCS aruco_test.cc
+  SRCS aruco_test.cc pen_acquisition_test.cc
   DEPS stereotrack::detect opencv_imgcodecs)
