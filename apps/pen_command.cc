@@ -10,27 +10,66 @@
 
 namespace stereotrack::apps {
 
-void AddPenCommand(CLI::App& app) {
-  auto job = std::make_shared<PenJob>();
-  auto json_output = std::make_shared<bool>(false);
-  CLI::App* command = app.add_subcommand(
-      "pen", "Track a pen with a green and a yellow band in stereo and capture handwriting");
+namespace {
+
+// The options `pen` and `pen tune` share: where the rig, pen and frames come from.
+void AddInputOptions(CLI::App* command, PenJob* job) {
   command->add_option("--input", job->input, "Folder with rig.yaml, pen.yaml, left/, right/");
   command->add_option("--rig", job->rig, "Rig file (default: INPUT/rig.yaml)");
   command->add_option("--pen", job->pen, "Pen description (default: INPUT/pen.yaml)");
   command->add_option("--left", job->left, "Left frames (folder, 'glob', video, v4l2:, gst:)");
   command->add_option("--right", job->right, "Right frames");
-  command->add_option("--method", job->method, "default or baseline (the reference algorithm)")
-      ->check(CLI::IsMember({"default", "baseline"}))
-      ->capture_default_str();
   command->add_option("--fps", job->fps, "Frame rate of image sequences (they carry no times)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command->add_option("--out", job->out, "Trace CSV, one row per frame")->required();
+}
+
+}  // namespace
+
+void AddPenCommand(CLI::App& app) {
+  auto job = std::make_shared<PenJob>();
+  auto json_output = std::make_shared<bool>(false);
+  CLI::App* command = app.add_subcommand(
+      "pen", "Track a pen with a green and a yellow band in stereo and capture handwriting");
+  AddInputOptions(command, job.get());
+  command->add_option("--method", job->method, "default or baseline (the reference algorithm)")
+      ->check(CLI::IsMember({"default", "baseline"}))
+      ->capture_default_str();
+  command->add_option("--out", job->out, "Trace CSV, one row per frame (required)");
   command->add_option("--svg", job->svg, "Strokes as SVG (mm on the writing surface)");
   command->add_option("--inkml", job->inkml, "Strokes as InkML (X, Y, T, azimuth, elevation)");
   command->add_flag("--json", *json_output, "Print the summary as JSON on stdout");
-  command->callback([job, json_output] {
+
+  auto tune = std::make_shared<PenJob>();
+  auto tune_frames = std::make_shared<int>(10);
+  auto tune_json = std::make_shared<bool>(false);
+  CLI::App* tune_command = command->add_subcommand(
+      "tune", "Learn the bands' colour boxes from frames that show the pen; write pen.yaml");
+  AddInputOptions(tune_command, tune.get());
+  tune_command->add_option("--frames", *tune_frames, "Frames to learn from (the first N)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  tune_command->add_option("--out", tune->out, "pen.yaml to write")->required();
+  tune_command->add_flag("--json", *tune_json, "Print the summary as JSON on stdout");
+  tune_command->callback([tune, tune_frames, tune_json] {
+    const nlohmann::json summary = RunPenTune(*tune, *tune_frames);
+    if (*tune_json) {
+      std::cout << summary.dump(2) << std::endl;
+      return;
+    }
+    std::cout << fmt::format("learned from {} of {} frames: green HSV {} .. {}, yellow {} .. {}; "
+                             "wrote {}\n",
+                             summary["frames_used"].get<int>(),
+                             summary["frames"].get<size_t>(),
+                             summary["green_hsv"]["min"].dump(),
+                             summary["green_hsv"]["max"].dump(),
+                             summary["yellow_hsv"]["min"].dump(),
+                             summary["yellow_hsv"]["max"].dump(),
+                             tune->out);
+  });
+
+  command->callback([command, job, json_output] {
+    if (command->got_subcommand("tune")) return;
     const nlohmann::json summary = RunPen(*job);
     if (*json_output) {
       std::cout << summary.dump(2) << std::endl;

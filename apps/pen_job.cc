@@ -11,6 +11,7 @@
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/stereo_source.h"
 #include "stereotrack/io/stroke_files.h"
+#include "stereotrack/pipeline/pen_colour_tuning.h"
 #include "stereotrack/pipeline/pen_pipeline.h"
 #include "stereotrack/pipeline/writing_surface.h"
 #include "stereotrack/util/error.h"
@@ -43,17 +44,8 @@ std::vector<std::string> TraceCells(const HandwritingRow& row) {
           p.acquired ? "1" : "0"};
 }
 
-}  // namespace
-
-const std::vector<std::string>& PenTraceColumns() {
-  static const std::vector<std::string> columns = {
-      "frame",    "time_s",  "found",   "x_mm",    "y_mm",          "z_mm",
-      "altitude_deg", "azimuth_deg", "pen_down", "height_mm", "stroke", "axis_x",
-      "axis_y",   "axis_z",  "tip_spread_mm", "edges", "stereo_disagreement_mm", "acquired"};
-  return columns;
-}
-
-nlohmann::json RunPen(const PenJob& given) {
+// Fills the rig, pen and frame paths from --input DIR where they were not given.
+PenJob ResolveInput(const PenJob& given) {
   PenJob job = given;
   if (!job.input.empty()) {
     const std::filesystem::path input(job.input);
@@ -66,18 +58,58 @@ nlohmann::json RunPen(const PenJob& given) {
   if (job.rig.empty() || job.left.empty() || job.right.empty()) {
     throw UsageError("pen: give --input DIR, or --rig, --left and --right");
   }
-  if (job.out.empty()) throw UsageError("pen: give --out trace.csv");
-  const StereoRig rig = ReadRig(job.rig);
-  PenDescription pen;
-  if (!job.pen.empty()) {
-    pen = ReadPenFile(job.pen);
-  } else {
-    spdlog::warn("pen: no --pen file; using the default pen description (see README)");
-  }
-  std::unique_ptr<PenPipeline> pipeline = CreatePenPipeline(job.method, rig, pen);
+  if (job.out.empty()) throw UsageError("pen: give --out FILE");
+  return job;
+}
+
+PenDescription ReadPenOrDefault(const PenJob& job) {
+  if (!job.pen.empty()) return ReadPenFile(job.pen);
+  spdlog::warn("pen: no --pen file; using the default pen description (see README)");
+  return PenDescription();
+}
+
+std::unique_ptr<StereoSource> OpenFrames(const PenJob& job) {
   FrameSourceOptions source_options;
   source_options.fps = job.fps;
-  std::unique_ptr<StereoSource> source = OpenStereoSource(job.left, job.right, source_options);
+  return OpenStereoSource(job.left, job.right, source_options);
+}
+
+}  // namespace
+
+const std::vector<std::string>& PenTraceColumns() {
+  static const std::vector<std::string> columns = {
+      "frame",    "time_s",  "found",   "x_mm",    "y_mm",          "z_mm",
+      "altitude_deg", "azimuth_deg", "pen_down", "height_mm", "stroke", "axis_x",
+      "axis_y",   "axis_z",  "tip_spread_mm", "edges", "stereo_disagreement_mm", "acquired"};
+  return columns;
+}
+
+nlohmann::json RunPenTune(const PenJob& given, int frames) {
+  const PenJob job = ResolveInput(given);
+  const StereoRig rig = ReadRig(job.rig);
+  const PenDescription pen = ReadPenOrDefault(job);
+  std::unique_ptr<StereoSource> source = OpenFrames(job);
+  std::vector<StereoFrame> pairs;
+  StereoFrame frame;
+  while (static_cast<int>(pairs.size()) < frames && source->Read(&frame)) pairs.push_back(frame);
+  const PenColourTuning tuning = TunePenColours(rig, pen, pairs);
+  WritePenFile(job.out, tuning.pen);
+  auto box = [](const HsvBox& b) { return nlohmann::json{{"min", b.min}, {"max", b.max}}; };
+  return {{"frames", pairs.size()},
+          {"frames_used", tuning.frames_used},
+          {"green_pixels", tuning.green_pixels},
+          {"yellow_pixels", tuning.yellow_pixels},
+          {"green_hsv", box(tuning.pen.green)},
+          {"yellow_hsv", box(tuning.pen.yellow)},
+          {"output", job.out}};
+}
+
+nlohmann::json RunPen(const PenJob& given) {
+  const PenJob job = ResolveInput(given);
+  const StereoRig rig = ReadRig(job.rig);
+  const PenDescription pen = ReadPenOrDefault(job);
+  std::unique_ptr<PenPipeline> pipeline = CreatePenPipeline(job.method, rig, pen);
+  std::unique_ptr<StereoSource> source = OpenFrames(job);
 
   CsvWriter trace(job.out, PenTraceColumns());
   WritingSurface surface;

@@ -23,6 +23,14 @@ struct PenJob {
   std::string inkml;
 };
 
+// `pen tune`: the colour boxes learned from the first `frames` pairs, written with the rest of
+// the pen description (from job.pen, or the defaults) to `out`. Returns the summary.
+nlohmann::json RunPenTune(const PenJob& job, int frames);
+
+// `pen tune`: the colour boxes learned from the first `frames` pairs, written with the rest of
+// the pen description (from job.pen, or the defaults) to job.out. Returns the summary.
+nlohmann::json RunPenTune(const PenJob& job, int frames);
+
 // The trace CSV's columns (the first nine are those of a pen scene's truth.csv).
 const std::vector<std::string>& PenTraceColumns();
 

@@ -68,6 +68,36 @@ TEST_F(PenCommand, WritesATraceThatEvalScoresWithinTheIssueFigures) {
   EXPECT_GE(score["events"]["pen_down"]["f1"].get<double>(), 0.98);
 }
 
+TEST_F(PenCommand, TuneWritesColourBoxesThatFindThePen) {
+  RunResult r = RunStereotrack("pen tune --input " + folder_ + " --frames 3 --out " + folder_ +
+                               "/tuned.yaml --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["frames_used"], 3);
+  // The simulated tape's hues: green about 60, yellow about 24 (OpenCV units).
+  EXPECT_LE(summary["green_hsv"]["min"][0].get<int>(), 60);
+  EXPECT_GE(summary["green_hsv"]["max"][0].get<int>(), 60);
+  EXPECT_LE(summary["yellow_hsv"]["min"][0].get<int>(), 24);
+  EXPECT_GE(summary["yellow_hsv"]["max"][0].get<int>(), 24);
+  r = RunStereotrack("pen --input " + folder_ + " --fps 10 --pen " + folder_ +
+                     "/tuned.yaml --out " + folder_ + "/tuned.csv --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["found"], 12);
+  // Left and right swapped: the bands are seen but no pen geometry fits both views, so it is
+  // never found; a clear error, nothing written.
+  fs::create_directories(folder_ + "/swapped/left");
+  fs::create_directories(folder_ + "/swapped/right");
+  for (const char* side : {"left", "right"}) {
+    fs::copy_file(folder_ + "/" + side + "/000000.png", folder_ + "/swapped/" + side + "/0.png");
+  }
+  r = RunStereotrack("pen tune --rig " + folder_ + "/rig.yaml --left " + folder_ +
+                     "/swapped/right --right " + folder_ + "/swapped/left --out " + folder_ +
+                     "/never.yaml");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("pen tune: the pen was found in 0 of 1 frames"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder_ + "/never.yaml"));
+}
+
 TEST_F(PenCommand, BenchPrintsTheDesignKeys) {
   const RunResult r =
       RunStereotrack("bench pen --input " + folder_ + " --frames 6 --repeats 1 --json");

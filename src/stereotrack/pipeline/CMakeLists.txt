@@ -1,5 +1,5 @@
 stereotrack_add_library(pipeline
-  SRCS pen_baseline.cc pen_pipeline.cc pen_tracker.cc writing_surface.cc
+  SRCS pen_baseline.cc pen_colour_tuning.cc pen_pipeline.cc pen_tracker.cc writing_surface.cc
   DEPS stereotrack::detect stereotrack::estimate stereotrack::imgproc)
 
 stereotrack_add_test(pipeline_test

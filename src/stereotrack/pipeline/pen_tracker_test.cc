@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "stereotrack/eval/evaluation.h"
+#include "stereotrack/pipeline/pen_colour_tuning.h"
 #include "stereotrack/pipeline/pen_pipeline.h"
 #include "stereotrack/pipeline/writing_surface.h"
 #include "stereotrack/sim/default_rig.h"
@@ -39,13 +40,14 @@ PenDescription DescriptionOf(const sim::PenModel& model) {
 
 // Renders `frames` frames at 30 fps of the pen scene and runs `method` over them.
 PenRun RunPen(const std::string& method,
-           const sim::PenSceneOptions& options,
-           int frames,
-           int first_frame = 0) {
+              const sim::PenSceneOptions& options,
+              int frames,
+              int first_frame = 0,
+              std::optional<PenDescription> description = std::nullopt) {
   const StereoRig rig = sim::DefaultStereoRig();
   const sim::PenScene scene(rig, sim::BuiltInHandwriting(), options);
   std::unique_ptr<PenPipeline> pipeline =
-      CreatePenPipeline(method, rig, DescriptionOf(options.pen));
+      CreatePenPipeline(method, rig, description.value_or(DescriptionOf(options.pen)));
   WritingSurface surface;
   std::vector<HandwritingRow> rows;
   std::vector<sim::PenState> truth;
@@ -121,6 +123,27 @@ TEST(PenBaseline, IsTheReferenceAlgorithmAndFarLessAccurate) {
   EXPECT_GT(baseline.tip_mm.rms, 0.5);
   EXPECT_LT(baseline.tip_mm.rms, 5.0);
   EXPECT_LT(ours.tip_mm.rms, baseline.tip_mm.rms / 5);
+}
+
+TEST(PenColourTuning, LearnsTapeColoursTheReferenceRuleMisses) {
+  // Orange tape (hue about 15, outside the reference's yellow 20..30) and a teal green.
+  sim::PenSceneOptions options;
+  options.pen.yellow = sim::Colour(0.10f, 0.50f, 0.90f);
+  options.pen.green = sim::Colour(0.45f, 0.60f, 0.10f);
+  options.seed = 14;
+  const PenRun untuned = RunPen("default", options, 6);
+  EXPECT_EQ(untuned.found, 0);
+  const StereoRig rig = sim::DefaultStereoRig();
+  const sim::PenScene scene(rig, sim::BuiltInHandwriting(), options);
+  const std::vector<StereoFrame> frames = sim::RenderStereoSequence(
+      rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 100, 4, options.seed);
+  const PenColourTuning tuning = TunePenColours(rig, DescriptionOf(options.pen), frames);
+  EXPECT_EQ(tuning.frames_used, 4);
+  EXPECT_LT(tuning.pen.yellow.min[0], 20);
+  // The learned boxes find the pen in other frames, as accurately as the reference colours do.
+  const PenRun tuned = RunPen("default", options, 10, 0, tuning.pen);
+  EXPECT_EQ(tuned.found, 10);
+  EXPECT_LE(tuned.tip_mm.rms, 0.3);
 }
 
 TEST(PenTracker, BadFramesAreNotFoundWithAReason) {
