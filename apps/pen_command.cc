@@ -68,8 +68,33 @@ void AddPenCommand(CLI::App& app) {
                              tune->out);
   });
 
+  auto pivot = std::make_shared<PenJob>();
+  auto pivot_json = std::make_shared<bool>(false);
+  CLI::App* pivot_command = command->add_subcommand(
+      "pivot",
+      "Measure the tip offset from frames with the tip held on one point while the pen turns");
+  AddInputOptions(pivot_command, pivot.get());
+  pivot_command->add_option("--out", pivot->out, "pen.yaml to write")->required();
+  pivot_command->add_flag("--json", *pivot_json, "Print the summary as JSON on stdout");
+  pivot_command->callback([pivot, pivot_json] {
+    const nlohmann::json summary = RunPenPivot(*pivot);
+    if (*pivot_json) {
+      std::cout << summary.dump(2) << std::endl;
+      return;
+    }
+    std::cout << fmt::format(
+        "tip offset {:+.3f} mm ({:+.3f} mm from the pen file), pivot RMS {:.3f} mm over {} "
+        "frames, axis turned {:.1f} degrees RMS; wrote {}\n",
+        summary["tip_offset_mm"].get<double>(),
+        summary["correction_mm"].get<double>(),
+        summary["rms_mm"].get<double>(),
+        summary["frames_used"].get<int>(),
+        summary["axis_spread_deg"].get<double>(),
+        pivot->out);
+  });
+
   command->callback([command, job, json_output] {
-    if (command->got_subcommand("tune")) return;
+    if (command->got_subcommand("tune") || command->got_subcommand("pivot")) return;
     const nlohmann::json summary = RunPen(*job);
     if (*json_output) {
       std::cout << summary.dump(2) << std::endl;

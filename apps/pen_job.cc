@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "stereotrack/estimate/pivot.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/pen_file.h"
 #include "stereotrack/io/rig_file.h"
@@ -101,6 +102,40 @@ nlohmann::json RunPenTune(const PenJob& given, int frames) {
           {"yellow_pixels", tuning.yellow_pixels},
           {"green_hsv", box(tuning.pen.green)},
           {"yellow_hsv", box(tuning.pen.yellow)},
+          {"output", job.out}};
+}
+
+nlohmann::json RunPenPivot(const PenJob& given) {
+  const PenJob job = ResolveInput(given);
+  const StereoRig rig = ReadRig(job.rig);
+  PenDescription pen = ReadPenOrDefault(job);
+  std::unique_ptr<PenPipeline> pipeline = CreatePenPipeline("default", rig, pen);
+  std::unique_ptr<StereoSource> source = OpenFrames(job);
+  std::vector<Eigen::Vector3d> tips, axes;
+  int frames = 0;
+  StereoFrame frame;
+  while (source->Read(&frame)) {
+    const PenResult result = pipeline->Process(frame);
+    ++frames;
+    if (!result.found) continue;
+    tips.push_back(result.tip_mm);
+    axes.push_back(result.axis);
+  }
+  const std::optional<AxisPivotResult> pivot = CalibrateAxisPivot(tips, axes);
+  THROW_CHECK(pivot.has_value(),
+              "pen pivot: the pen was found in {} of {} frames and its axis must turn by 10 "
+              "degrees or more about the still tip; turn it further",
+              tips.size(),
+              frames);
+  pen.tip_offset_mm += pivot->offset_mm;
+  WritePenFile(job.out, pen);
+  return {{"frames", frames},
+          {"frames_used", pivot->frames_used},
+          {"tip_offset_mm", pen.tip_offset_mm},
+          {"correction_mm", pivot->offset_mm},
+          {"pivot_mm", {pivot->pivot.x(), pivot->pivot.y(), pivot->pivot.z()}},
+          {"rms_mm", pivot->rms_mm},
+          {"axis_spread_deg", pivot->axis_spread_deg},
           {"output", job.out}};
 }
 

@@ -31,6 +31,10 @@ nlohmann::json RunPenTune(const PenJob& job, int frames);
 // the pen description (from job.pen, or the defaults) to job.out. Returns the summary.
 nlohmann::json RunPenTune(const PenJob& job, int frames);
 
+// `pen pivot`: the tip offset from frames where the tip rests on one point while the pen turns,
+// added to job.pen's tip_offset_mm and written with the rest of it to job.out.
+nlohmann::json RunPenPivot(const PenJob& job);
+
 // The trace CSV's columns (the first nine are those of a pen scene's truth.csv).
 const std::vector<std::string>& PenTraceColumns();
 

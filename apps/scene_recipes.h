@@ -47,6 +47,8 @@ struct PenSceneArgs {
   std::string trajectory;
   /// The ruler test's two 50 mm lines instead of a recording.
   bool ruler = false;
+  /// A pivot about the tip (for tip calibration) instead of a recording.
+  bool pivot = false;
 };
 
 struct BallSceneArgs {

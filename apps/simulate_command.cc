@@ -56,6 +56,8 @@ void AddSimulateCommand(CLI::App& app) {
   command->add_flag("--ruler",
                     args->pen.ruler,
                     "The ruler test: 50 mm lines along x and y (pen; vary --distance-mm)");
+  command->add_flag(
+      "--pivot", args->pen.pivot, "The pen turning about its still tip, for tip calibration (pen)");
   command
       ->add_option(
           "--distractors", p.distractors, "Coloured patches on the desk, band colours first (pen)")

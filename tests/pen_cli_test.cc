@@ -151,5 +151,29 @@ TEST_F(PenCommand, BadInputIsAClearMessageAndKeepsTheRowsAlreadyWritten) {
   EXPECT_EQ(RunStereotrack("pen --input " + folder_ + " --out x.csv --method fast").exit_code, 2);
 }
 
+TEST(PenPivot, MeasuresTheTipOffsetOfAPenFileThatIsTwoMillimetresOff) {
+  const std::string folder =
+      (fs::temp_directory_path() / ("stereotrack_pivot_" + std::to_string(::getpid()))).string();
+  fs::remove_all(folder);
+  RunResult r = RunStereotrack("simulate pen --pivot --frames 20 --fps 5 --seed 23 --out " + folder);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Band positions measured from a point 2 mm behind the real tip.
+  std::ofstream(folder + "/off.yaml")
+      << "%YAML:1.0\n---\ndiameter_mm: 10\ngreen_start_mm: 27\ngreen_end_mm: 42\n"
+         "yellow_start_mm: 50\nyellow_end_mm: 65\n";
+  r = RunStereotrack("pen pivot --input " + folder + " --fps 5 --pen " + folder + "/off.yaml --out " +
+                     folder + "/fixed.yaml --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(summary["tip_offset_mm"].get<double>(), -2.0, 0.1);
+  EXPECT_LT(summary["rms_mm"].get<double>(), 0.2);
+  r = RunStereotrack("pen --input " + folder + " --fps 5 --pen " + folder + "/fixed.yaml --out " +
+                     folder + "/t.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunStereotrack("eval --truth " + folder + "/truth.csv --estimate " + folder + "/t.csv --json");
+  EXPECT_LE(nlohmann::json::parse(r.out)["position_mm"]["rms"].get<double>(), 0.3);
+  fs::remove_all(folder);
+}
+
 }  // namespace
 }  // namespace stereotrack

@@ -93,6 +93,20 @@ std::vector<HandwritingSample> RulerLines() {
   return samples;
 }
 
+std::vector<HandwritingSample> PivotMotion() {
+  std::vector<HandwritingSample> samples;
+  for (int i = 0; i <= 500; ++i) {
+    HandwritingSample s;
+    s.time_s = i / 125.0;
+    s.pen_down = true;
+    const double phase = 2 * M_PI * s.time_s / 4.0;
+    s.altitude_deg = 60 - 15 * std::cos(phase);
+    s.azimuth_deg = 45 - 45 * std::cos(2 * phase);
+    samples.push_back(s);
+  }
+  return samples;
+}
+
 PenScene::PenScene(const StereoRig& rig,
                    std::vector<HandwritingSample> recording,
                    const PenSceneOptions& options)

@@ -79,6 +79,10 @@ std::vector<HandwritingSample> BuiltInHandwriting();
 // its y axis (4 s at 125 Hz). Render it at each distance the test needs (--distance-mm).
 std::vector<HandwritingSample> RulerLines();
 
+// A pivot for tip calibration: the tip held still on the paper while the pen circles round it
+// (4 s at 125 Hz: altitude 45..75 degrees, azimuth swinging 0..90 degrees and back).
+std::vector<HandwritingSample> PivotMotion();
+
 class PenScene {
  public:
   // The recording is centred on the desk origin. Throws Error for a recording of fewer than
