@@ -106,9 +106,9 @@ std::string RunSimulation(const SimulationJob& args) {
         continue;
       }
       // The right camera may expose a little later than the left (unsynchronised triggers).
-      const double exposure_start = time_s + (v == 1 ? args.right_time_offset_s : 0.0);
+      const double exposure_time = time_s + (v == 1 ? args.right_time_offset_s : 0.0);
       const cv::Mat image = views[v].renderer->Render(scene_at,
-                                                      exposure_start,
+                                                      exposure_time,
                                                       views[v].world_from_camera,
                                                       Random::Mix(args.seed, frame * 2 + v));
       WriteImageFile((out / views[v].folder / fmt::format("{:06d}.png", frame)).string(), image);

@@ -171,7 +171,7 @@ cv::Mat Renderer::Render(const SceneAt& scene_at,
   cv::Mat radiance;
   const int steps = options_.exposure_s > 0 ? options_.motion_samples : 1;
   for (int i = 0; i < steps; ++i) {
-    const double t = time_s + options_.exposure_s * (i + 0.5) / steps;
+    const double t = time_s + options_.exposure_s * ((i + 0.5) / steps - 0.5);
     const cv::Mat instant = RenderRadiance(scene_at(steps == 1 ? time_s : t), world_from_camera);
     if (radiance.empty()) {
       radiance = instant;

@@ -26,7 +26,7 @@ struct RenderOptions {
   /// Radiance difference to a neighbour (any channel) that makes a pixel an edge pixel: a
   /// step such as a printed edge, not the gentle gradient of a texture.
   float adaptive_contrast = 0.08f;
-  /// Exposure time for motion blur (s); 0 renders one instant.
+  /// Exposure time for motion blur (s), centred on the frame time; 0 renders one instant.
   double exposure_s = 0.0;
   /// Time samples within the exposure (range 1..32; used when exposure_s > 0).
   int motion_samples = 4;
@@ -62,8 +62,9 @@ class Renderer {
   // samples.
   cv::Mat RenderRadiance(const Scene& scene, const Rigid3d& world_from_camera) const;
 
-  // The 8-bit BGR camera image of the exposure that starts at time_s. Noise is drawn from
-  // `noise_seed` alone, so the same seed gives the same bytes.
+  // The 8-bit BGR camera image of the exposure centred on time_s (so a scene's truth at time_s
+  // is where a blurred object is on average). Noise is drawn from `noise_seed` alone, so the
+  // same seed gives the same bytes.
   cv::Mat Render(const SceneAt& scene_at,
                  double time_s,
                  const Rigid3d& world_from_camera,
