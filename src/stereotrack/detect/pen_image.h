@@ -44,7 +44,7 @@ struct PenMeasureOptions {
   /// Spacing of the profiles across the pen (px).
   double profile_spacing_px = 3.0;
   /// Profiles along the pen for the band edges, spread over the middle of its width.
-  int edge_profiles = 5;
+  int edge_profiles = 3;
   /// Smallest gradient of the summed B+G+R at a silhouette edge (DN per px).
   double min_edge_gradient = 20;
   /// Smallest difference between a band's colour and its neighbour's (Euclidean BGR, DN).
