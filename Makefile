@@ -33,6 +33,7 @@ demo: build
 bench: build
 	./$(BUILD_DIR)/bench/camera_bench
 	./$(BUILD_DIR)/bench/render_bench
+	./$(BUILD_DIR)/bench/pen_bench
 
 clean:
 	rm -rf $(BUILD_DIR)

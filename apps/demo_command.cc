@@ -1,7 +1,8 @@
 // stereotrack demo: what exists so far, end to end. (1) Calibrates OpenCV's sample stereo rig
 // from the reference data; (2) simulates a calibration scene of the default rig, calibrates it
-// and scores the result against the simulated truth; (3) renders a few frames of the pen scene.
-// The pipelines' issues extend it.
+// and scores the result against the simulated truth; (3) renders the pen scene from the tablet
+// recording, runs the pen pipeline (default and baseline) on it and scores both. The other
+// pipelines' issues extend it.
 
 #include <fmt/format.h>
 
@@ -13,7 +14,10 @@
 
 #include "calibration_job.h"
 #include "commands.h"
+#include "pen_job.h"
 #include "simulation_job.h"
+#include "stereotrack/eval/evaluation.h"
+#include "stereotrack/io/csv.h"
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/util/error.h"
 
@@ -26,6 +30,7 @@ struct DemoArgs {
   std::string data;
   std::string out = "demo_out";
   int frames = 20;
+  int pen_frames = 90;
 };
 
 std::string DefaultDataDir() {
@@ -107,16 +112,53 @@ void CalibrateSimulatedRig(const DemoArgs& args) {
       s["epipolar_px"].get<double>());
 }
 
-void RenderPenScene(const DemoArgs& args) {
+void RenderAndTrackPen(const DemoArgs& args) {
   SimulationJob simulation;
   simulation.scene = "pen";
   simulation.out = args.out + "/sim_pen";
-  simulation.frames = 10;
-  const std::string svc = args.data + "/bdalab_handwriting_svc/signal.svc";
+  simulation.frames = args.pen_frames;
+  // BDALab's recording in raw tablet units: its first stroke curves enough to fix the writing
+  // surface. (signal.svc opens with a nearly straight stroke and a long hover, which leave the
+  // surface's tilt about that stroke undetermined for its first 3 s.)
+  const std::string svc =
+      args.data + "/bdalab_handwriting_svc/jack_18-07-2014_M_0006_Doe_12-10-2020.svc";
   if (fs::exists(svc)) simulation.pen.trajectory = svc;
-  const auto start = std::chrono::steady_clock::now();
+  auto start = std::chrono::steady_clock::now();
   std::cout << "(3) " << RunSimulation(simulation) << fmt::format(" in {:.1f} s\n", Seconds(start));
-  std::cout << "    the pen pipeline that reads it is not built yet\n";
+  const CsvTable truth = CsvTable::Read(simulation.out + "/truth.csv");
+  for (const char* method : {"default", "baseline"}) {
+    PenJob job;
+    job.input = simulation.out;
+    job.method = method;
+    job.out = fmt::format("{}/pen_{}.csv", args.out, method);
+    if (job.method == "default") {
+      job.svg = args.out + "/pen_strokes.svg";
+      job.inkml = args.out + "/pen_strokes.inkml";
+    }
+    start = std::chrono::steady_clock::now();
+    const nlohmann::json summary = RunPen(job);
+    const double seconds = Seconds(start);
+    const Evaluation e = Evaluate(truth, CsvTable::Read(job.out));
+    const auto angle = [&](const char* column) {
+      const auto it = e.angles_deg.find(column);
+      return it == e.angles_deg.end() ? std::nan("") : it->second.rms;
+    };
+    const auto down = e.events.find("pen_down");
+    std::cout << fmt::format(
+        "    pen --method {:<8}: tip RMS {:.3f} mm (95% {:.3f}), altitude {:.2f} deg, azimuth "
+        "{:.2f} deg RMS, pen-down F1 {:.3f}, found {} of {}; {:.0f} pairs/s with PNG reading\n",
+        method,
+        e.position_mm.rms,
+        e.position_mm.p95,
+        angle("altitude_deg"),
+        angle("azimuth_deg"),
+        down == e.events.end() ? 0.0 : down->second.F1(),
+        e.detected,
+        e.truth_frames,
+        summary["frames"].get<int>() / seconds);
+  }
+  std::cout << "    (targets: tip RMS <= 0.3 mm, angles <= 1 deg, F1 >= 0.98; strokes in "
+               "pen_strokes.svg / .inkml)\n";
 }
 
 void RunDemo(const DemoArgs& args) {
@@ -124,7 +166,7 @@ void RunDemo(const DemoArgs& args) {
   std::cout << "stereotrack demo\n\n";
   CalibrateOpenCvSample(args);
   CalibrateSimulatedRig(args);
-  RenderPenScene(args);
+  RenderAndTrackPen(args);
   std::cout << fmt::format("\nfiles in {}/\n", args.out);
 }
 

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <Eigen/Geometry>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -75,6 +76,25 @@ std::unique_ptr<StereoSource> OpenFrames(const PenJob& job) {
   return OpenStereoSource(job.left, job.right, source_options);
 }
 
+// The plane z = 0 of the first found board pose in a pose CSV (rig frame).
+Plane SurfaceFromBoard(const std::string& path) {
+  const CsvTable poses = CsvTable::Read(path);
+  for (int r = 0; r < poses.NumRows(); ++r) {
+    if (poses.Has("found") && poses.Number(r, "found") == 0) continue;
+    const Eigen::Quaterniond rotation(poses.Number(r, "qw"),
+                                      poses.Number(r, "qx"),
+                                      poses.Number(r, "qy"),
+                                      poses.Number(r, "qz"));
+    const Eigen::Vector3d origin(
+        poses.Number(r, "x_mm"), poses.Number(r, "y_mm"), poses.Number(r, "z_mm"));
+    Plane plane;
+    plane.normal = rotation.normalized() * Eigen::Vector3d::UnitZ();
+    plane.d = -plane.normal.dot(origin);
+    return plane;
+  }
+  throw Error(fmt::format("--surface {}: no row with found = 1", path));
+}
+
 }  // namespace
 
 const std::vector<std::string>& PenTraceColumns() {
@@ -146,8 +166,10 @@ nlohmann::json RunPen(const PenJob& given) {
   std::unique_ptr<PenPipeline> pipeline = CreatePenPipeline(job.method, rig, pen);
   std::unique_ptr<StereoSource> source = OpenFrames(job);
 
+  WritingSurfaceOptions surface_options;
+  if (!job.surface.empty()) surface_options.fixed_plane = SurfaceFromBoard(job.surface);
   CsvWriter trace(job.out, PenTraceColumns());
-  WritingSurface surface;
+  WritingSurface surface(surface_options);
   std::vector<Stroke> strokes;
   int frames = 0, found = 0, pen_down = 0;
   auto write = [&](const std::vector<HandwritingRow>& rows) {

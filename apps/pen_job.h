@@ -21,6 +21,9 @@ struct PenJob {
   std::string out;
   std::string svg;
   std::string inkml;
+  /// A pose CSV (frame,time_s,x_mm,...,qw..qz,found, as `calibrate --poses` writes) whose first
+  /// found row is a board lying on the writing surface; empty: fit the surface to the tips.
+  std::string surface;
 };
 
 // `pen tune`: the colour boxes learned from the first `frames` pairs, written with the rest of

@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <sstream>
 
 #include "run_binary.h"
@@ -66,6 +69,37 @@ TEST_F(PenCommand, WritesATraceThatEvalScoresWithinTheIssueFigures) {
   EXPECT_LE(score["angles"]["altitude_deg"]["rms"].get<double>(), 1.0);
   EXPECT_LE(score["angles"]["azimuth_deg"]["rms"].get<double>(), 1.0);
   EXPECT_GE(score["events"]["pen_down"]["f1"].get<double>(), 0.98);
+}
+
+TEST_F(PenCommand, AKnownSurfaceFromABoardPoseGivesTheAngles) {
+  // The desk's pose from the scene, as `calibrate --poses` would give it for a board lying there.
+  cv::FileStorage scene(folder_ + "/scene.yaml", cv::FileStorage::READ);
+  cv::Mat rig_from_desk;
+  scene["rig_from_desk"] >> rig_from_desk;
+  ASSERT_EQ(rig_from_desk.rows, 4);
+  Eigen::Matrix3d rotation;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) rotation(r, c) = rig_from_desk.at<double>(r, c);
+  }
+  const Eigen::Quaterniond q(rotation);
+  std::ofstream(folder_ + "/desk.csv")
+      << std::setprecision(17) << "frame,time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz,found\n0,0,"
+      << rig_from_desk.at<double>(0, 3) << "," << rig_from_desk.at<double>(1, 3) << ","
+      << rig_from_desk.at<double>(2, 3) << "," << q.w() << "," << q.x() << "," << q.y() << ","
+      << q.z() << ",1\n";
+  RunResult r = RunStereotrack("pen --input " + folder_ + " --fps 10 --surface " + folder_ +
+                               "/desk.csv --out " + folder_ + "/t.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunStereotrack("eval --truth " + folder_ + "/truth.csv --estimate " + folder_ +
+                     "/t.csv --json");
+  const nlohmann::json score = nlohmann::json::parse(r.out);
+  EXPECT_LE(score["angles"]["altitude_deg"]["rms"].get<double>(), 0.3);
+  EXPECT_LE(score["angles"]["azimuth_deg"]["rms"].get<double>(), 0.5);
+  EXPECT_GE(score["events"]["pen_down"]["f1"].get<double>(), 0.98);
+  EXPECT_NE(RunStereotrack("pen --input " + folder_ + " --surface " + folder_ +
+                           "/missing.csv --out " + folder_ + "/u.csv")
+                .err.find("missing.csv"),
+            std::string::npos);
 }
 
 TEST_F(PenCommand, TuneWritesColourBoxesThatFindThePen) {

@@ -19,9 +19,27 @@ void WritingSurfaceOptions::Check() const {
 
 WritingSurface::WritingSurface(const WritingSurfaceOptions& options) : options_(options) {
   options_.Check();
+  if (options_.fixed_plane) {
+    plane_ = options_.fixed_plane;
+    plane_->normal.normalize();
+    if (plane_->d < 0) plane_->normal = -plane_->normal, plane_->d = -plane_->d;
+  }
 }
 
 namespace {
+
+// A plane for the tips to write on: the pen cannot go through the paper, so a hypothesis with
+// tips well below it (on the side away from the cameras) pays for each of them, three times an
+// inlier's worth. Without this, a plane tilted about a nearly straight first stroke so as to
+// take in some hover points outscores the paper.
+struct WritingPlaneEstimator : PlaneEstimator {
+  double below_mm = 1.0;
+  double Penalty(const Plane& plane, const Eigen::Vector3d& tip) const {
+    // Oriented towards the cameras (the rig origin on the positive side).
+    const double height = plane.d >= 0 ? plane.SignedDistance(tip) : -plane.SignedDistance(tip);
+    return height < -below_mm ? 3.0 : 0.0;
+  }
+};
 
 // RANSAC's plane of `points` if its inliers cover an area, not a line: enough of them (a
 // fifth, and at least five) lie min_spread_mm or more off their principal line. Oriented with
@@ -32,7 +50,9 @@ std::optional<Plane> FitAreaPlane(const std::vector<Eigen::Vector3d>& points,
   RansacOptions ransac;
   ransac.max_residual = options.inlier_mm;
   ransac.seed = options.seed;
-  const RansacReport<Plane> report = Ransac(PlaneEstimator(), points, ransac);
+  WritingPlaneEstimator estimator;
+  estimator.below_mm = 3 * options.inlier_mm;
+  const RansacReport<Plane> report = Ransac(estimator, points, ransac);
   if (!report.success) return std::nullopt;
   std::vector<Eigen::Vector3d> inliers;
   for (size_t i = 0; i < points.size(); ++i) {
@@ -59,6 +79,7 @@ std::optional<Plane> FitAreaPlane(const std::vector<Eigen::Vector3d>& points,
 }  // namespace
 
 void WritingSurface::Refit() {
+  if (options_.fixed_plane) return;
   // The surface is the lowest plane the tip keeps to: a long hover can hold more tips than the
   // writing did, so while enough tips lie below the best plane, look for one among them.
   std::vector<Eigen::Vector3d> points(tips_.begin(), tips_.end());

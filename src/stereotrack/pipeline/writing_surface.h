@@ -39,6 +39,8 @@ struct WritingSurfaceOptions {
   /// Rows held back at most this many frames waiting for a plane (then released without one).
   int max_held = 300;
   uint64_t seed = 1;
+  /// A known surface (e.g. from a board lying on the desk) instead of the fitted one.
+  std::optional<Plane> fixed_plane;
 
   void Check() const;
 };
