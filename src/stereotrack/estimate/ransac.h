@@ -7,11 +7,7 @@
 //   std::vector<Model> Estimate(const std::vector<Sample>& minimal) const;
 //   double Residual(const Model& model, const Sample& sample) const;
 //   std::optional<Model> Refine(const std::vector<Sample>& inliers) const;  // least squares
-// and optionally
-//   double Penalty(const Model& model, const Sample& sample) const;
-// which is subtracted from a hypothesis's inlier count for each sample (a point that a model
-// says is impossible, e.g. below a writing surface). Seeded: the same samples and seed give
-// the same model.
+// Seeded: the same samples and seed give the same model.
 
 #include <algorithm>
 #include <cmath>
@@ -72,16 +68,7 @@ RansacReport<typename Estimator::Model> Ransac(
     }
     return count;
   };
-  // The score of a hypothesis: its inliers less the estimator's penalties, if it has any.
-  auto score = [&](const Model& model) {
-    double total = count_inliers(model, nullptr);
-    if constexpr (requires { estimator.Penalty(model, samples[0]); }) {
-      for (int i = 0; i < n; ++i) total -= estimator.Penalty(model, samples[i]);
-    }
-    return total;
-  };
-  double best = -1e300;
-  int best_inliers = 0;
+  int best = -1;
   Model best_model{};
   int needed = options.max_trials;
   std::vector<typename Estimator::Sample> minimal(k);
@@ -98,11 +85,9 @@ RansacReport<typename Estimator::Model> Ransac(
       minimal[j] = samples[chosen[j]];
     }
     for (const Model& model : estimator.Estimate(minimal)) {
-      const double model_score = score(model);
-      if (model_score > best) {
-        best = model_score;
-        const int inliers = count_inliers(model, nullptr);
-        best_inliers = inliers;
+      const int inliers = count_inliers(model, nullptr);
+      if (inliers > best) {
+        best = inliers;
         best_model = model;
         const double ratio = static_cast<double>(inliers) / n;
         const double all_inlier = std::pow(ratio, k);
@@ -115,7 +100,7 @@ RansacReport<typename Estimator::Model> Ransac(
       }
     }
   }
-  if (best_inliers < k) return report;
+  if (best < k) return report;
   // Refine on the inliers until the inlier set stops growing (at most a few rounds).
   std::vector<char> mask(n, 0);
   count_inliers(best_model, &mask);

@@ -28,19 +28,6 @@ WritingSurface::WritingSurface(const WritingSurfaceOptions& options) : options_(
 
 namespace {
 
-// A plane for the tips to write on: the pen cannot go through the paper, so a hypothesis with
-// tips well below it (on the side away from the cameras) pays for each of them, three times an
-// inlier's worth. Without this, a plane tilted about a nearly straight first stroke so as to
-// take in some hover points outscores the paper.
-struct WritingPlaneEstimator : PlaneEstimator {
-  double below_mm = 1.0;
-  double Penalty(const Plane& plane, const Eigen::Vector3d& tip) const {
-    // Oriented towards the cameras (the rig origin on the positive side).
-    const double height = plane.d >= 0 ? plane.SignedDistance(tip) : -plane.SignedDistance(tip);
-    return height < -below_mm ? 3.0 : 0.0;
-  }
-};
-
 // RANSAC's plane of `points` if its inliers cover an area, not a line: enough of them (a
 // fifth, and at least five) lie min_spread_mm or more off their principal line. Oriented with
 // the rig origin on its positive side.
@@ -50,9 +37,7 @@ std::optional<Plane> FitAreaPlane(const std::vector<Eigen::Vector3d>& points,
   RansacOptions ransac;
   ransac.max_residual = options.inlier_mm;
   ransac.seed = options.seed;
-  WritingPlaneEstimator estimator;
-  estimator.below_mm = 3 * options.inlier_mm;
-  const RansacReport<Plane> report = Ransac(estimator, points, ransac);
+  const RansacReport<Plane> report = Ransac(PlaneEstimator(), points, ransac);
   if (!report.success) return std::nullopt;
   std::vector<Eigen::Vector3d> inliers;
   for (size_t i = 0; i < points.size(); ++i) {
