@@ -38,6 +38,7 @@ void AddPenCommand(CLI::App& app) {
   command->add_option("--out", job->out, "Trace CSV, one row per frame (required)");
   command->add_option("--svg", job->svg, "Strokes as SVG (mm on the writing surface)");
   command->add_option("--inkml", job->inkml, "Strokes as InkML (X, Y, T, azimuth, elevation)");
+  command->add_option("--overlay", job->overlay, "Left camera with the overlay, as a video (.avi)");
   command->add_option("--surface",
                       job->surface,
                       "Writing surface from a board on the desk: a pose CSV (calibrate --poses); "

@@ -4,6 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <chrono>
+#include <deque>
+#include <map>
+#include <opencv2/videoio.hpp>
 #include <filesystem>
 #include <memory>
 
@@ -18,6 +21,7 @@
 #include "stereotrack/pipeline/writing_surface.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/progress_bar.h"
+#include "stereotrack/viz/pen_overlay.h"
 
 namespace stereotrack::apps {
 namespace {
@@ -170,11 +174,37 @@ nlohmann::json RunPen(const PenJob& given) {
   if (!job.surface.empty()) surface_options.fixed_plane = SurfaceFromBoard(job.surface);
   CsvWriter trace(job.out, PenTraceColumns());
   WritingSurface surface(surface_options);
+  // The overlay is drawn when a row is released (the surface may hold rows back at the start),
+  // so the frames wait beside their rows.
+  cv::VideoWriter overlay;
+  std::map<int, cv::Mat> overlay_frames;
+  std::deque<Eigen::Vector3d> trail;
   std::vector<Stroke> strokes;
   int frames = 0, found = 0, pen_down = 0;
+  auto draw = [&](const HandwritingRow& row) {
+    const auto image = overlay_frames.find(row.pen.frame);
+    if (image == overlay_frames.end()) return;
+    if (row.pen.found) trail.push_back(row.pen.tip_mm);
+    if (trail.size() > 90 || (!trail.empty() && !row.pen.found)) trail.pop_front();
+    PenOverlay picture;
+    picture.found = row.pen.found;
+    picture.pen_down = row.pen_down;
+    picture.tip = row.pen.tip_mm;
+    picture.axis = row.pen.axis;
+    picture.trail.assign(trail.begin(), trail.end());
+    picture.status = fmt::format("frame {}  {:.2f} s  {}", row.pen.frame, row.pen.time_s, job.method);
+    const cv::Mat canvas = DrawPenOverlay(image->second, rig.left(), pen, picture);
+    if (!overlay.isOpened()) {
+      overlay.open(job.overlay, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), job.fps, canvas.size());
+      THROW_CHECK(overlay.isOpened(), "--overlay {}: cannot be written", job.overlay);
+    }
+    overlay.write(canvas);
+    overlay_frames.erase(image);
+  };
   auto write = [&](const std::vector<HandwritingRow>& rows) {
     for (const HandwritingRow& row : rows) {
       trace.Row(TraceCells(row));
+      if (!job.overlay.empty()) draw(row);
       found += row.pen.found;
       pen_down += row.pen_down;
       if (row.stroke < 0) continue;
@@ -206,6 +236,7 @@ nlohmann::json RunPen(const PenJob& given) {
                     rig.image_size().height);
         first = false;
       }
+      if (!job.overlay.empty()) overlay_frames[frame.index] = frame.left.clone();
       const PenResult result = pipeline->Process(frame);
       if (!result.found && result.message != "pen not found") {
         spdlog::warn("frame {}: {}", frame.index, result.message);
@@ -238,6 +269,10 @@ nlohmann::json RunPen(const PenJob& given) {
                             surface.plane()->normal.y(),
                             surface.plane()->normal.z()}},
                           {"d_mm", surface.plane()->d}};
+  }
+  if (overlay.isOpened()) {
+    overlay.release();
+    summary["overlay"] = job.overlay;
   }
   if (!job.svg.empty()) {
     WriteStrokesSvg(job.svg, strokes);

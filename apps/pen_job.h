@@ -24,6 +24,8 @@ struct PenJob {
   /// A pose CSV (frame,time_s,x_mm,...,qw..qz,found, as `calibrate --poses` writes) whose first
   /// found row is a board lying on the writing surface; empty: fit the surface to the tips.
   std::string surface;
+  /// A video of the left camera with the overlay (MJPEG AVI).
+  std::string overlay;
 };
 
 // `pen tune`: the colour boxes learned from the first `frames` pairs, written with the rest of

@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "run_binary.h"
@@ -45,7 +46,8 @@ class PenCommand : public testing::Test {
 TEST_F(PenCommand, WritesATraceThatEvalScoresWithinTheIssueFigures) {
   const std::string trace = folder_ + "/trace.csv";
   RunResult r = RunStereotrack("pen --input " + folder_ + " --fps 10 --out " + trace + " --svg " +
-                               folder_ + "/strokes.svg --inkml " + folder_ + "/strokes.inkml --json");
+                               folder_ + "/strokes.svg --inkml " + folder_ +
+                               "/strokes.inkml --overlay " + folder_ + "/overlay.avi --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json summary = nlohmann::json::parse(r.out);
   EXPECT_EQ(summary["frames"], 12);
@@ -59,6 +61,10 @@ TEST_F(PenCommand, WritesATraceThatEvalScoresWithinTheIssueFigures) {
   EXPECT_NE(ReadAll(folder_ + "/strokes.svg").find("<polyline points=\""), std::string::npos);
   EXPECT_NE(ReadAll(folder_ + "/strokes.inkml").find("<trace contextRef=\"#ctx0\">"),
             std::string::npos);
+  cv::VideoCapture video(folder_ + "/overlay.avi");
+  ASSERT_TRUE(video.isOpened());
+  EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_COUNT), 12);
+  EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_WIDTH), 1280);
   r = RunStereotrack("eval --truth " + folder_ + "/truth.csv --estimate " + trace + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json score = nlohmann::json::parse(r.out);

@@ -1,3 +1,3 @@
 stereotrack_add_library(viz
-  SRCS coverage_image.cc trajectory_plot.cc
+  SRCS coverage_image.cc pen_overlay.cc trajectory_plot.cc
   DEPS stereotrack::calib opencv_imgproc)
