@@ -38,6 +38,10 @@ void AddPenCommand(CLI::App& app) {
   command->add_option("--out", job->out, "Trace CSV, one row per frame (required)");
   command->add_option("--svg", job->svg, "Strokes as SVG (mm on the writing surface)");
   command->add_option("--inkml", job->inkml, "Strokes as InkML (X, Y, T, azimuth, elevation)");
+  command->add_option("--tcp", job->tcp_port, "Serve JSON lines to TCP clients on this port")
+      ->check(CLI::Range(0, 65535));
+  command->add_option("--tcp-host", job->tcp_host, "Address to serve on (0.0.0.0: all)")
+      ->capture_default_str();
   command->add_option("--overlay", job->overlay, "Left camera with the overlay, as a video (.avi)");
   command->add_option("--surface",
                       job->surface,

@@ -16,6 +16,7 @@
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/stereo_source.h"
 #include "stereotrack/io/stroke_files.h"
+#include "stereotrack/io/tcp_line_server.h"
 #include "stereotrack/pipeline/pen_colour_tuning.h"
 #include "stereotrack/pipeline/pen_pipeline.h"
 #include "stereotrack/pipeline/writing_surface.h"
@@ -100,6 +101,24 @@ Plane SurfaceFromBoard(const std::string& path) {
 }
 
 }  // namespace
+
+std::string PenJsonLine(const HandwritingRow& row) {
+  const PenResult& p = row.pen;
+  nlohmann::json line = {{"frame", p.frame}, {"time_s", p.time_s}, {"found", p.found}};
+  if (p.found) {
+    line["tip_mm"] = {p.tip_mm.x(), p.tip_mm.y(), p.tip_mm.z()};
+    line["axis"] = {p.axis.x(), p.axis.y(), p.axis.z()};
+  }
+  if (p.found && row.surface_known) {
+    line["altitude_deg"] = row.altitude_deg;
+    line["azimuth_deg"] = row.azimuth_deg;
+    line["height_mm"] = row.height_mm;
+    line["surface_mm"] = {row.on_surface_mm.x(), row.on_surface_mm.y()};
+  }
+  line["pen_down"] = row.pen_down;
+  line["stroke"] = row.stroke;
+  return line.dump();
+}
 
 const std::vector<std::string>& PenTraceColumns() {
   static const std::vector<std::string> columns = {
@@ -201,9 +220,15 @@ nlohmann::json RunPen(const PenJob& given) {
     overlay.write(canvas);
     overlay_frames.erase(image);
   };
+  std::unique_ptr<TcpLineServer> server;
+  if (job.tcp_port >= 0) {
+    server = std::make_unique<TcpLineServer>(job.tcp_port, job.tcp_host);
+    spdlog::info("pen: serving JSON lines on {}:{}", job.tcp_host, server->port());
+  }
   auto write = [&](const std::vector<HandwritingRow>& rows) {
     for (const HandwritingRow& row : rows) {
       trace.Row(TraceCells(row));
+      if (server) server->Broadcast(PenJsonLine(row));
       if (!job.overlay.empty()) draw(row);
       found += row.pen.found;
       pen_down += row.pen_down;
@@ -270,6 +295,7 @@ nlohmann::json RunPen(const PenJob& given) {
                             surface.plane()->normal.z()}},
                           {"d_mm", surface.plane()->d}};
   }
+  if (server) summary["tcp"] = {{"port", server->port()}, {"dropped_clients", server->dropped()}};
   if (overlay.isOpened()) {
     overlay.release();
     summary["overlay"] = job.overlay;

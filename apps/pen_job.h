@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "stereotrack/pipeline/writing_surface.h"
+
 namespace stereotrack::apps {
 
 struct PenJob {
@@ -26,7 +28,13 @@ struct PenJob {
   std::string surface;
   /// A video of the left camera with the overlay (MJPEG AVI).
   std::string overlay;
+  /// Serve each row as a JSON line to TCP clients on tcp_host:tcp_port (-1: off, 0: any port).
+  int tcp_port = -1;
+  std::string tcp_host = "127.0.0.1";
 };
+
+// The JSON line a row is streamed as (README shows an example).
+std::string PenJsonLine(const HandwritingRow& row);
 
 // `pen tune`: the colour boxes learned from the first `frames` pairs, written with the rest of
 // the pen description (from job.pen, or the defaults) to `out`. Returns the summary.
