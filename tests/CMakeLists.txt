@@ -20,3 +20,9 @@ stereotrack_add_test(pen_cli_test
   SRCS pen_cli_test.cc
   DEPS stereotrack::io nlohmann_json::nlohmann_json)
 add_dependencies(pen_cli_test stereotrack)
+
+stereotrack_add_test(pen_long_test
+  SRCS pen_long_test.cc
+  DEPS nlohmann_json::nlohmann_json
+  LABELS long)
+add_dependencies(pen_long_test stereotrack)

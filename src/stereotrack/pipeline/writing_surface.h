@@ -31,8 +31,9 @@ struct WritingSurfaceOptions {
   /// Refit after this many more tips; keep at most max_points of the latest.
   int refit_every = 30;
   int max_points = 900;
-  /// A tip within this of the plane supports it (mm).
-  double inlier_mm = 0.3;
+  /// A tip within this of the plane supports it (mm): 3 sigma of the default method's tip
+  /// noise. Wider bands let a plane tilted about a straight stroke take in hover points.
+  double inlier_mm = 0.12;
   /// Pen-down below down_mm, pen-up above up_mm (mm above the plane).
   double down_mm = 1.5;
   double up_mm = 2.5;
