@@ -146,6 +146,43 @@ TEST(PenColourTuning, LearnsTapeColoursTheReferenceRuleMisses) {
   EXPECT_LE(tuned.tip_mm.rms, 0.3);
 }
 
+TEST(PenTracker, NothingIsReportedWhileThePenIsGoneAndItIsFoundAgain) {
+  const StereoRig rig = sim::DefaultStereoRig();
+  sim::PenSceneOptions options;
+  options.seed = 15;
+  const sim::PenScene scene(rig, sim::BuiltInHandwriting(), options);
+  // Frames 4..6 show the desk without the pen (taken out of view).
+  auto scene_at = [&](double t) {
+    const sim::Scene full = scene.SceneAt(t);
+    const int frame = static_cast<int>(std::lround(t * 30));
+    if (frame < 4 || frame > 6) return full;
+    sim::Scene empty;
+    empty.lighting = full.lighting;
+    empty.background = full.background;
+    for (const sim::Object& object : full.objects()) {
+      if (object.name.rfind("pen", 0) != 0) empty.Add(object);
+    }
+    return empty;
+  };
+  const std::vector<StereoFrame> frames =
+      sim::RenderStereoSequence(rig, scene_at, 30.0, 0, 11, options.seed);
+  PenTracker tracker(rig, DescriptionOf(options.pen));
+  for (const StereoFrame& frame : frames) {
+    const PenResult result = tracker.Process(frame);
+    if (frame.index >= 4 && frame.index <= 6) {
+      EXPECT_FALSE(result.found) << frame.index;
+      continue;
+    }
+    ASSERT_TRUE(result.found) << frame.index;
+    const Eigen::Vector3d truth =
+        scene.RigFromDesk() * scene.StateAt(frame.time_s).tip_in_desk;
+    EXPECT_LT((result.tip_mm - truth).norm(), 0.6) << frame.index;
+    if (frame.index == 7) {
+      EXPECT_TRUE(result.acquired);
+    }
+  }
+}
+
 TEST(PenTracker, BadFramesAreNotFoundWithAReason) {
   const StereoRig rig = sim::DefaultStereoRig();
   PenTracker tracker(rig, PenDescription());
