@@ -191,7 +191,8 @@ void AddBenchCommand(CLI::App& app) {
   command->add_option("--repeats", args->repeats, "Runs per method; the median is reported")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command->add_option("--min-seconds", args->min_seconds, "Shortest timed run of the default method")
+  command
+      ->add_option("--min-seconds", args->min_seconds, "Shortest timed run of the default method")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command->add_flag("--json", args->json, "Print one JSON object on stdout");

@@ -95,19 +95,21 @@ void RunEval(const EvalArgs& args) {
   if (e.rotation_deg.count > 0) text += StatsText("rotation", "deg", e.rotation_deg);
   for (const auto& [column, stats] : e.angles_deg) text += StatsText(column, "deg", stats);
   if (e.azimuth_frames_upright > 0) {
-    text += fmt::format("  (azimuth leaves out {} frames with the pen within {} degrees of upright)\n",
-                        e.azimuth_frames_upright,
-                        90 - kMaxAzimuthAltitudeDeg);
+    text +=
+        fmt::format("  (azimuth leaves out {} frames with the pen within {} degrees of upright)\n",
+                    e.azimuth_frames_upright,
+                    90 - kMaxAzimuthAltitudeDeg);
   }
   if (e.axis_deg.count > 0) text += StatsText("pen axis", "deg", e.axis_deg);
   for (const auto& [column, stats] : e.events) {
-    text += fmt::format("  {:<16} precision {:.4f}, recall {:.4f}, F1 {:.4f} ({} false, {} missed)\n",
-                        column,
-                        stats.Precision(),
-                        stats.Recall(),
-                        stats.F1(),
-                        stats.false_positives,
-                        stats.false_negatives);
+    text +=
+        fmt::format("  {:<16} precision {:.4f}, recall {:.4f}, F1 {:.4f} ({} false, {} missed)\n",
+                    column,
+                    stats.Precision(),
+                    stats.Recall(),
+                    stats.F1(),
+                    stats.false_positives,
+                    stats.false_negatives);
   }
   if (!e.strokes.empty() && e.strokes.size() <= 10) {
     for (const Evaluation::StrokeLength& stroke : e.strokes) {

@@ -66,15 +66,16 @@ void AddPenCommand(CLI::App& app) {
       std::cout << summary.dump(2) << std::endl;
       return;
     }
-    std::cout << fmt::format("learned from {} of {} frames: green HSV {} .. {}, yellow {} .. {}; "
-                             "wrote {}\n",
-                             summary["frames_used"].get<int>(),
-                             summary["frames"].get<size_t>(),
-                             summary["green_hsv"]["min"].dump(),
-                             summary["green_hsv"]["max"].dump(),
-                             summary["yellow_hsv"]["min"].dump(),
-                             summary["yellow_hsv"]["max"].dump(),
-                             tune->out);
+    std::cout << fmt::format(
+        "learned from {} of {} frames: green HSV {} .. {}, yellow {} .. {}; "
+        "wrote {}\n",
+        summary["frames_used"].get<int>(),
+        summary["frames"].get<size_t>(),
+        summary["green_hsv"]["min"].dump(),
+        summary["green_hsv"]["max"].dump(),
+        summary["yellow_hsv"]["min"].dump(),
+        summary["yellow_hsv"]["max"].dump(),
+        tune->out);
   });
 
   auto pivot = std::make_shared<PenJob>();

@@ -5,10 +5,10 @@
 #include <Eigen/Geometry>
 #include <chrono>
 #include <deque>
-#include <map>
-#include <opencv2/videoio.hpp>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <opencv2/videoio.hpp>
 
 #include "stereotrack/estimate/pivot.h"
 #include "stereotrack/io/csv.h"
@@ -86,10 +86,8 @@ Plane SurfaceFromBoard(const std::string& path) {
   const CsvTable poses = CsvTable::Read(path);
   for (int r = 0; r < poses.NumRows(); ++r) {
     if (poses.Has("found") && poses.Number(r, "found") == 0) continue;
-    const Eigen::Quaterniond rotation(poses.Number(r, "qw"),
-                                      poses.Number(r, "qx"),
-                                      poses.Number(r, "qy"),
-                                      poses.Number(r, "qz"));
+    const Eigen::Quaterniond rotation(
+        poses.Number(r, "qw"), poses.Number(r, "qx"), poses.Number(r, "qy"), poses.Number(r, "qz"));
     const Eigen::Vector3d origin(
         poses.Number(r, "x_mm"), poses.Number(r, "y_mm"), poses.Number(r, "z_mm"));
     Plane plane;
@@ -121,10 +119,24 @@ std::string PenJsonLine(const HandwritingRow& row) {
 }
 
 const std::vector<std::string>& PenTraceColumns() {
-  static const std::vector<std::string> columns = {
-      "frame",    "time_s",  "found",   "x_mm",    "y_mm",          "z_mm",
-      "altitude_deg", "azimuth_deg", "pen_down", "height_mm", "stroke", "axis_x",
-      "axis_y",   "axis_z",  "tip_spread_mm", "edges", "stereo_disagreement_mm", "acquired"};
+  static const std::vector<std::string> columns = {"frame",
+                                                   "time_s",
+                                                   "found",
+                                                   "x_mm",
+                                                   "y_mm",
+                                                   "z_mm",
+                                                   "altitude_deg",
+                                                   "azimuth_deg",
+                                                   "pen_down",
+                                                   "height_mm",
+                                                   "stroke",
+                                                   "axis_x",
+                                                   "axis_y",
+                                                   "axis_z",
+                                                   "tip_spread_mm",
+                                                   "edges",
+                                                   "stereo_disagreement_mm",
+                                                   "acquired"};
   return columns;
 }
 
@@ -211,10 +223,12 @@ nlohmann::json RunPen(const PenJob& given) {
     picture.tip = row.pen.tip_mm;
     picture.axis = row.pen.axis;
     picture.trail.assign(trail.begin(), trail.end());
-    picture.status = fmt::format("frame {}  {:.2f} s  {}", row.pen.frame, row.pen.time_s, job.method);
+    picture.status =
+        fmt::format("frame {}  {:.2f} s  {}", row.pen.frame, row.pen.time_s, job.method);
     const cv::Mat canvas = DrawPenOverlay(image->second, rig.left(), pen, picture);
     if (!overlay.isOpened()) {
-      overlay.open(job.overlay, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), job.fps, canvas.size());
+      overlay.open(
+          job.overlay, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), job.fps, canvas.size());
       THROW_CHECK(overlay.isOpened(), "--overlay {}: cannot be written", job.overlay);
     }
     overlay.write(canvas);
@@ -289,11 +303,10 @@ nlohmann::json RunPen(const PenJob& given) {
                             {"trace", job.out},
                             {"seconds", seconds}};
   if (surface.plane()) {
-    summary["surface"] = {{"normal",
-                           {surface.plane()->normal.x(),
-                            surface.plane()->normal.y(),
-                            surface.plane()->normal.z()}},
-                          {"d_mm", surface.plane()->d}};
+    summary["surface"] = {
+        {"normal",
+         {surface.plane()->normal.x(), surface.plane()->normal.y(), surface.plane()->normal.z()}},
+        {"d_mm", surface.plane()->d}};
   }
   if (server) summary["tcp"] = {{"port", server->port()}, {"dropped_clients", server->dropped()}};
   if (overlay.isOpened()) {

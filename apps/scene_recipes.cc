@@ -124,10 +124,10 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
   options.seed = seed;
   THROW_CHECK(args.ruler + args.pivot + !args.trajectory.empty() <= 1,
               "simulate pen: give at most one of --ruler, --pivot and --trajectory");
-  std::vector<HandwritingSample> recording = args.ruler             ? sim::RulerLines()
-                                             : args.pivot           ? sim::PivotMotion()
+  std::vector<HandwritingSample> recording = args.ruler                 ? sim::RulerLines()
+                                             : args.pivot               ? sim::PivotMotion()
                                              : !args.trajectory.empty() ? ReadSvc(args.trajectory)
-                                                                    : sim::BuiltInHandwriting();
+                                                                        : sim::BuiltInHandwriting();
   auto scene = std::make_shared<sim::PenScene>(rig, std::move(recording), options);
   SceneRecipe recipe;
   recipe.rig = rig;
@@ -161,8 +161,8 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
     WritePenYaml((std::filesystem::path(folder) / "pen.yaml").string(), options.pen);
     const cv::Mat rig_from_desk = Matrix4(scene->RigFromDesk());
     fs << "trajectory"
-       << (args.ruler   ? std::string("ruler: 50 mm along x, then 50 mm along y")
-           : args.pivot ? std::string("pivot about the tip")
+       << (args.ruler                ? std::string("ruler: 50 mm along x, then 50 mm along y")
+           : args.pivot              ? std::string("pivot about the tip")
            : args.trajectory.empty() ? std::string("built-in loops")
                                      : args.trajectory)
        << "distance_mm" << options.distance_mm << "elevation_deg" << options.elevation_deg

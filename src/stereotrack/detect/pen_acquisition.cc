@@ -47,9 +47,10 @@ std::vector<Blob> Blobs(const cv::Mat& grid, uint8_t bit, int step, int min_cell
       row_start = i;
     }
     if (i > row_start && cells[i - 1].x == cells[i].x - 1) unite(static_cast<int>(i - 1), i);
-    const auto first = std::lower_bound(
-        cells.begin() + previous_start, cells.begin() + previous_end, cells[i].x - 1,
-        [](const cv::Point& c, int x) { return c.x < x; });
+    const auto first = std::lower_bound(cells.begin() + previous_start,
+                                        cells.begin() + previous_end,
+                                        cells[i].x - 1,
+                                        [](const cv::Point& c, int x) { return c.x < x; });
     for (auto it = first; it != cells.begin() + previous_end && it->x <= cells[i].x + 1; ++it) {
       unite(static_cast<int>(it - cells.begin()), static_cast<int>(i));
     }

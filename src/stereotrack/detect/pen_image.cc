@@ -122,8 +122,8 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
                                const PenMeasureOptions& options) {
   PenImageMeasurement result;
   result.seed = seed;
-  const Frame2 frame{seed.origin, seed.direction, Eigen::Vector2d(-seed.direction.y(),
-                                                                  seed.direction.x())};
+  const Frame2 frame{
+      seed.origin, seed.direction, Eigen::Vector2d(-seed.direction.y(), seed.direction.x())};
   const std::array<double, 4>& e = seed.edges_t;
   const double green_len = e[1] - e[0], yellow_len = e[3] - e[2];
   if (!(green_len > 1 && yellow_len > 1 && e[2] >= e[1] && seed.half_width_px > 1.5)) {
@@ -240,10 +240,10 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
   // at the seed origin's foot on it.
   Frame2 refined = frame;
   refined.along = raw_fit.direction.dot(seed.direction) >= 0 ? raw_fit.direction
-                                                              : Eigen::Vector2d(-raw_fit.direction);
+                                                             : Eigen::Vector2d(-raw_fit.direction);
   refined.across = Eigen::Vector2d(-refined.along.y(), refined.along.x());
-  refined.origin = raw_fit.centroid + (seed.origin - raw_fit.centroid).dot(refined.along) *
-                                          refined.along;
+  refined.origin =
+      raw_fit.centroid + (seed.origin - raw_fit.centroid).dot(refined.along) * refined.along;
   const double half_width = 0.5 * Median(widths);
 
   // --- Band edges on profiles along the pen.
@@ -252,9 +252,10 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
   std::array<std::vector<double>, 4> edge_t;
   const double step = 0.5;
   for (int k = 0; k < options.edge_profiles; ++k) {
-    const double s = options.edge_profiles == 1
-                         ? 0.0
-                         : half_width * (-0.5 + static_cast<double>(k) / (options.edge_profiles - 1));
+    const double s =
+        options.edge_profiles == 1
+            ? 0.0
+            : half_width * (-0.5 + static_cast<double>(k) / (options.edge_profiles - 1));
     for (int band = 0; band < 2; ++band) {
       const double start = e[2 * band], end = e[2 * band + 1];
       const double middle = 0.5 * (start + end);

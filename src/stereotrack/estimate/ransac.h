@@ -92,11 +92,11 @@ RansacReport<typename Estimator::Model> Ransac(
         const double ratio = static_cast<double>(inliers) / n;
         const double all_inlier = std::pow(ratio, k);
         needed = all_inlier >= 1.0 ? options.min_trials
-                 : all_inlier <= 0 ? options.max_trials
-                                   : std::max(options.min_trials,
-                                              static_cast<int>(std::ceil(
-                                                  std::log(1 - options.confidence) /
-                                                  std::log(1 - all_inlier))));
+                 : all_inlier <= 0
+                     ? options.max_trials
+                     : std::max(options.min_trials,
+                                static_cast<int>(std::ceil(std::log(1 - options.confidence) /
+                                                           std::log(1 - all_inlier))));
       }
     }
   }

@@ -66,9 +66,8 @@ double Extent(const std::vector<Eigen::Vector3d>& points) {
   centroid /= static_cast<double>(points.size());
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (const Eigen::Vector3d& p : points) scatter += (p - centroid) * (p - centroid).transpose();
-  const Eigen::Vector3d direction = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter)
-                                        .eigenvectors()
-                                        .col(2);
+  const Eigen::Vector3d direction =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(2);
   double low = 0, high = 0;
   for (const Eigen::Vector3d& p : points) {
     low = std::min(low, (p - centroid).dot(direction));

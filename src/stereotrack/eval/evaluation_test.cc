@@ -76,10 +76,10 @@ TEST(Evaluate, AxisAngleEverywhereAzimuthOnlyAwayFromUpright) {
   EXPECT_EQ(e.angles_deg.at("azimuth_deg").count, 1);
   EXPECT_EQ(e.angles_deg.at("altitude_deg").count, 2);
   ASSERT_EQ(e.axis_deg.count, 2);
-  EXPECT_NEAR(e.axis_deg.median, 0.5 * (2.0 + std::acos(std::sin(89 * M_PI / 180) *
-                                                            std::sin(89 * M_PI / 180)) *
-                                                  180 / M_PI),
-              1e-9);
+  EXPECT_NEAR(
+      e.axis_deg.median,
+      0.5 * (2.0 + std::acos(std::sin(89 * M_PI / 180) * std::sin(89 * M_PI / 180)) * 180 / M_PI),
+      1e-9);
 }
 
 TEST(Evaluate, StrokeLengthsAlongTheirLine) {

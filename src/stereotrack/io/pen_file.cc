@@ -49,9 +49,9 @@ PenDescription ReadPenFile(const std::string& path) {
 void WritePenFile(const std::string& path, const PenDescription& pen) {
   AtomicFileStorage file(path);
   cv::FileStorage& fs = file.storage();
-  fs << "diameter_mm" << pen.diameter_mm << "green_start_mm" << pen.green_start_mm
-     << "green_end_mm" << pen.green_end_mm << "yellow_start_mm" << pen.yellow_start_mm
-     << "yellow_end_mm" << pen.yellow_end_mm << "tip_offset_mm" << pen.tip_offset_mm;
+  fs << "diameter_mm" << pen.diameter_mm << "green_start_mm" << pen.green_start_mm << "green_end_mm"
+     << pen.green_end_mm << "yellow_start_mm" << pen.yellow_start_mm << "yellow_end_mm"
+     << pen.yellow_end_mm << "tip_offset_mm" << pen.tip_offset_mm;
   WriteBox(fs, "green", pen.green);
   WriteBox(fs, "yellow", pen.yellow);
   file.Commit();

@@ -75,8 +75,7 @@ PenBaseline::ImageResult PenBaseline::Detect(const cv::Mat& rectified) const {
   while (front < 2000 && On(closed[0], result.green + (front + 1) * towards_tip)) ++front;
   while (back < 2000 && On(closed[0], result.green - (back + 1) * towards_tip)) ++back;
   const double band_px = front + back;
-  const double beyond =
-      band_px * pen_.green_start_mm / (pen_.green_end_mm - pen_.green_start_mm);
+  const double beyond = band_px * pen_.green_start_mm / (pen_.green_end_mm - pen_.green_start_mm);
   result.tip = result.green + (front + beyond) * towards_tip;
   result.found = true;
   return result;

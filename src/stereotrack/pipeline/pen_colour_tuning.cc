@@ -67,20 +67,18 @@ PenColourTuning TunePenColours(const StereoRig& rig,
     ++tuning.frames_used;
     for (int side = 0; side < 2; ++side) {
       for (int band = 0; band < 2; ++band) {
-        CollectBand(side == 0 ? frame.left : frame.right,
-                    result.image_seeds[side],
-                    band,
-                    &samples[band]);
+        CollectBand(
+            side == 0 ? frame.left : frame.right, result.image_seeds[side], band, &samples[band]);
       }
     }
   }
-  THROW_CHECK(tuning.frames_used >= options.min_frames && !samples[0][0].empty() &&
-                  !samples[1][0].empty(),
-              "pen tune: the pen was found in {} of {} frames (needed {}), even with broad colour "
-              "boxes; show the whole pen, both bands, to both cameras",
-              tuning.frames_used,
-              frames.size(),
-              options.min_frames);
+  THROW_CHECK(
+      tuning.frames_used >= options.min_frames && !samples[0][0].empty() && !samples[1][0].empty(),
+      "pen tune: the pen was found in {} of {} frames (needed {}), even with broad colour "
+      "boxes; show the whole pen, both bands, to both cameras",
+      tuning.frames_used,
+      frames.size(),
+      options.min_frames);
   tuning.pen = pen;
   tuning.pen.green = BoxOf(samples[0], options);
   tuning.pen.yellow = BoxOf(samples[1], options);
