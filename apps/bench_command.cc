@@ -21,6 +21,7 @@
 #include "stereotrack/sim/pen_scene.h"
 #include "stereotrack/sim/stereo_sequence.h"
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/median.h"
 
 namespace stereotrack::apps {
 namespace {
@@ -40,11 +41,6 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-double Median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
 }
 
 struct PenFrames {

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "stereotrack/imgproc/bilinear.h"
+#include "stereotrack/util/median.h"
 
 namespace stereotrack {
 namespace {
@@ -13,11 +14,6 @@ namespace {
 // Class bits of the lookup table: 1 green, 2 yellow (the order PenTracker builds it in).
 constexpr uint8_t kGreenBit = 1;
 constexpr uint8_t kYellowBit = 2;
-
-double Median(std::vector<double> values) {
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
-}
 
 // The sub-sample offset of a peak from three samples (a parabola through them).
 double ParabolaPeak(double before, double at, double after) {

@@ -1,16 +1,18 @@
 #pragma once
 
 // Measures the banded pen in one raw (distorted) image around a hypothesis of where it lies:
-//  - the silhouette: profiles across the pen, each edge at the peak of the intensity gradient
-//    (subpixel by a parabola), the midpoints undistorted and fitted with a line — the image of
-//    the axis, as a line in normalised coordinates (the plane through the camera centre that
-//    holds the axis);
+//  - the silhouette: the image rows that cross the pen (its columns when it lies nearer
+//    horizontal) give both edges, each at the peak of the summed B+G+R gradient (subpixel by a
+//    parabola); each edge is fitted with a parabola across the pen (the lens bends it) and the
+//    axis taken half way between them; a few of its points, undistorted, give the image of the
+//    axis as a line in normalised coordinates (the plane through the camera centre that holds
+//    the axis);
 //  - the four band edges: profiles along the pen at several offsets from its middle, each edge
 //    where the colour, projected on the line from the neighbouring colour to the band's colour,
 //    crosses half way (an anti-aliased pixel mixes the two colours linearly, so this is the
 //    edge's subpixel position).
-// Only the few hundred samples on the profiles are read; nothing is converted or undistorted
-// over the frame.
+// Only the few hundred pixels on those rows and profiles are read; nothing is converted or
+// undistorted over the frame.
 
 #include <Eigen/Core>
 #include <array>
@@ -41,7 +43,7 @@ struct PenImageSeed {
 };
 
 struct PenMeasureOptions {
-  /// Spacing of the profiles across the pen (px).
+  /// Spacing along the axis of the rows (or columns) read across the pen (px).
   double profile_spacing_px = 3.0;
   /// Profiles along the pen for the band edges, spread over the middle of its width.
   int edge_profiles = 3;

@@ -5,6 +5,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "stereotrack/estimate/line_geometry.h"
+#include "stereotrack/util/median.h"
 #include "stereotrack/util/error.h"
 
 namespace stereotrack {
@@ -21,11 +22,6 @@ struct PenTracker::Solution {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-
-double Median(std::vector<double> values) {
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
-}
 
 // Whether a measurement found the pen far from its seed: the axis moved across itself by more
 // than half the silhouette search window, or a band edge along it by most of the window (the

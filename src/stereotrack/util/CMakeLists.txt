@@ -3,5 +3,5 @@ stereotrack_add_library(util
   DEPS fmt::fmt spdlog::spdlog)
 
 stereotrack_add_test(util_test
-  SRCS error_test.cc natural_sort_test.cc parse_test.cc random_test.cc
+  SRCS error_test.cc median_test.cc natural_sort_test.cc parse_test.cc random_test.cc
   DEPS stereotrack::util)
