@@ -167,7 +167,7 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
                                      : args.trajectory)
        << "distance_mm" << options.distance_mm << "elevation_deg" << options.elevation_deg
        << "hover_mm" << options.hover_mm << "lift_s" << options.lift_s << "distractors"
-       << options.distractors << "rig_from_desk" << rig_from_desk << "angles"
+       << options.distractors << "pen_clutter" << options.clutter << "rig_from_desk" << rig_from_desk << "angles"
        << "altitude: pen axis above the desk plane; azimuth: in the desk plane, "
           "0 towards desk +y, clockwise towards +x (the tablet's convention)";
   };

@@ -87,7 +87,7 @@ void AddSimulateCommand(CLI::App& app) {
   auto* clutter = command->add_option("--clutter",
                                       args->clutter,
                                       "Random objects in the background, half in the target's "
-                                      "colours (calibration, ball, markerpen)");
+                                      "colours (calibration, pen, ball, markerpen)");
   clutter->check(CLI::NonNegativeNumber)->capture_default_str();
   // camera effects
   command
@@ -118,6 +118,7 @@ void AddSimulateCommand(CLI::App& app) {
       args->calibration.options.clutter = args->clutter;
       args->ball.options.clutter = args->clutter;
       args->markerpen.options.clutter = args->clutter;
+      args->pen.options.clutter = args->clutter;
       args->render.Check();
       args->calibration.options.Check();
       args->pen.options.Check();

@@ -107,6 +107,7 @@ TEST(PenTracker, HoldsTheTipAtTheNearAndFarEndsOfTheRange) {
 TEST(PenTracker, SameColouredDistractorsDoNotCaptureTheTrack) {
   sim::PenSceneOptions options;
   options.distractors = 4;  // green, yellow, red and blue patches beside the writing
+  options.clutter = 10;     // boxes, balls and rods behind the sheet, half green or yellow
   options.seed = 13;
   const PenRun run = RunPen("default", options, 20, 90);
   EXPECT_EQ(run.found, run.truth_frames);

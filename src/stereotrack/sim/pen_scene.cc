@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "stereotrack/sim/clutter.h"
 #include "stereotrack/sim/textures.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/random.h"
@@ -46,6 +47,7 @@ void PenSceneOptions::Check() const {
               "pen scene: elevation must be 10..90 degrees, got {}",
               elevation_deg);
   THROW_CHECK(hover_mm >= 0 && lift_s > 0, "pen scene: hover must be >= 0 and lift time > 0");
+  THROW_CHECK(distractors >= 0 && clutter >= 0, "pen scene: distractors and clutter must be >= 0");
 }
 
 std::vector<HandwritingSample> BuiltInHandwriting() {
@@ -222,6 +224,16 @@ Scene PenScene::SceneAt(double time_s) const {
                                                         0.05 + 0.01 * scene.objects().size())),
                Uniform(patch.colour)});
   }
+  ClutterOptions clutter;
+  clutter.count = options_.clutter;
+  clutter.seed = Random::Mix(options_.seed, 9);
+  clutter.min_size_mm = 20;
+  clutter.max_size_mm = 80;
+  clutter.distractor_colours = {options_.pen.green, options_.pen.yellow};
+  AddClutter(clutter,
+             rig_from_desk_ * Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-300, 115, 0)),
+             Eigen::Vector3d(600, 200, 40),
+             &scene);
   const PenModel& pen = options_.pen;
   const Rigid3d desk_from_pen(FrameAlong(state.axis_in_desk), state.tip_in_desk);
   const Rigid3d rig_from_pen = rig_from_desk_ * desk_from_pen;

@@ -54,6 +54,9 @@ struct PenSceneOptions {
   /// Flat coloured patches (sticky notes, tape) on the desk around the writing, in the bands'
   /// colours first (green, yellow), then red and blue: distractors for colour detection.
   int distractors = 0;
+  /// Random boxes, balls and rods (20..80 mm) on the desk behind the sheet, every second one in
+  /// a band colour (sim/clutter.h).
+  int clutter = 0;
   /// Seed of the paper and desk textures and of the distractors' places.
   uint64_t seed = 1;
 
