@@ -14,8 +14,13 @@
 namespace stereotrack {
 namespace {
 
-int Connect(int port) {
+// A client socket connected to the server; `receive_buffer` > 0 shrinks its receive buffer
+// (set before connecting, so the window is small from the start).
+int Connect(int port, int receive_buffer = 0) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  if (receive_buffer > 0) {
+    setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof(receive_buffer));
+  }
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_port = htons(static_cast<uint16_t>(port));
@@ -53,7 +58,7 @@ TEST(TcpLineServer, EveryClientGetsEveryLineOnLoopback) {
 TEST(TcpLineServer, GoneAndSlowClientsAreDroppedWithoutBlocking) {
   TcpLineServer server(0);
   const int gone = Connect(server.port());
-  const int slow = Connect(server.port());
+  const int slow = Connect(server.port(), 4096);
   const int reader = Connect(server.port());
   server.Broadcast("hello");
   ASSERT_EQ(server.clients(), 3);
@@ -62,7 +67,7 @@ TEST(TcpLineServer, GoneAndSlowClientsAreDroppedWithoutBlocking) {
   // buffers. Neither stops the others.
   const std::string line(64 * 1024, 'x');
   int received = 0;
-  for (int i = 0; i < 200 && server.clients() > 1; ++i) {
+  for (int i = 0; i < 5000 && server.clients() > 1; ++i) {
     server.Broadcast(line);
     received += static_cast<int>(ReadLines(reader, 1).size());
   }
