@@ -21,6 +21,7 @@
 #include "stereotrack/sim/pen_scene.h"
 #include "stereotrack/sim/stereo_sequence.h"
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/timing.h"
 #include "stereotrack/util/median.h"
 
 namespace stereotrack::apps {
@@ -38,10 +39,6 @@ struct BenchArgs {
 };
 
 using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
 
 struct PenFrames {
   StereoRig rig;
@@ -76,14 +73,8 @@ PenFrames LoadPenFrames(const BenchArgs& args) {
 double MemoryFloorFps(const std::vector<StereoFrame>& frames) {
   const auto start = Clock::now();
   uint64_t sum = 0;
-  for (const StereoFrame& f : frames) {
-    for (const cv::Mat* image : {&f.left, &f.right}) {
-      const uint64_t* p = reinterpret_cast<const uint64_t*>(image->data);
-      const size_t n = image->total() * image->elemSize() / 8;
-      for (size_t k = 0; k < n; ++k) sum += p[k];
-    }
-  }
-  const double seconds = Seconds(start);
+  for (const StereoFrame& f : frames) sum += ReadEveryByte(f);
+  const double seconds = SecondsSince(start);
   if (sum == 42) std::cerr << "";  // keeps the loop from being optimised away
   return frames.size() / seconds;
 }
@@ -109,7 +100,7 @@ RunTimes TimePipeline(PenPipeline& pipeline,
   int tracked = 0, processed = 0;
   const double duration_s = frames.size() / 30.0;
   const auto start = Clock::now();
-  for (int pass = 0; pass == 0 || Seconds(start) < min_seconds; ++pass) {
+  for (int pass = 0; pass == 0 || SecondsSince(start) < min_seconds; ++pass) {
     for (const StereoFrame& original : frames) {
       StereoFrame f = original;
       f.index += pass * static_cast<int>(frames.size());
@@ -117,12 +108,12 @@ RunTimes TimePipeline(PenPipeline& pipeline,
       const auto frame_start = Clock::now();
       if (reset_each_frame) pipeline.Reset();
       const PenResult result = pipeline.Process(f);
-      if (!result.acquired) tracked_seconds += Seconds(frame_start), ++tracked;
+      if (!result.acquired) tracked_seconds += SecondsSince(frame_start), ++tracked;
       if (pass == 0) times.found += result.found;
       ++processed;
     }
   }
-  times.fps = processed / Seconds(start);
+  times.fps = processed / SecondsSince(start);
   times.tracking_fps = tracked > 0 ? tracked / tracked_seconds : 0;
   return times;
 }

@@ -20,6 +20,7 @@
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/timing.h"
 
 namespace stereotrack::apps {
 namespace {
@@ -38,10 +39,6 @@ std::string DefaultDataDir() {
     return env;
   }
   return STEREOTRACK_DATA_DIR;
-}
-
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
 void CalibrateOpenCvSample(const DemoArgs& args) {
@@ -77,7 +74,7 @@ void CalibrateSimulatedRig(const DemoArgs& args) {
   simulation.out = args.out + "/sim_calibration";
   simulation.frames = args.frames;
   const auto start = std::chrono::steady_clock::now();
-  std::cout << "(2) " << RunSimulation(simulation) << fmt::format(" in {:.1f} s\n", Seconds(start));
+  std::cout << "(2) " << RunSimulation(simulation) << fmt::format(" in {:.1f} s\n", SecondsSince(start));
   CalibrationJob job;
   job.left = simulation.out + "/left";
   job.right = simulation.out + "/right";
@@ -124,7 +121,7 @@ void RenderAndTrackPen(const DemoArgs& args) {
       args.data + "/bdalab_handwriting_svc/jack_18-07-2014_M_0006_Doe_12-10-2020.svc";
   if (fs::exists(svc)) simulation.pen.trajectory = svc;
   auto start = std::chrono::steady_clock::now();
-  std::cout << "(3) " << RunSimulation(simulation) << fmt::format(" in {:.1f} s\n", Seconds(start));
+  std::cout << "(3) " << RunSimulation(simulation) << fmt::format(" in {:.1f} s\n", SecondsSince(start));
   const CsvTable truth = CsvTable::Read(simulation.out + "/truth.csv");
   for (const char* method : {"default", "baseline"}) {
     PenJob job;
@@ -137,7 +134,7 @@ void RenderAndTrackPen(const DemoArgs& args) {
     }
     start = std::chrono::steady_clock::now();
     const nlohmann::json summary = RunPen(job);
-    const double seconds = Seconds(start);
+    const double seconds = SecondsSince(start);
     const Evaluation e = Evaluate(truth, CsvTable::Read(job.out));
     const auto angle = [&](const char* column) {
       const auto it = e.angles_deg.find(column);

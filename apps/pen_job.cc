@@ -22,6 +22,7 @@
 #include "stereotrack/pipeline/writing_surface.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/progress_bar.h"
+#include "stereotrack/util/timing.h"
 #include "stereotrack/viz/pen_overlay.h"
 
 namespace stereotrack::apps {
@@ -293,8 +294,7 @@ nlohmann::json RunPen(const PenJob& given) {
   write(surface.Flush());
   trace.Close();
   progress.Finish();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = SecondsSince(start);
   nlohmann::json summary = {{"method", job.method},
                             {"frames", frames},
                             {"found", found},

@@ -36,14 +36,7 @@ void BM_ReadFrames(benchmark::State& state) {
   const std::vector<StereoFrame>& frames = Frames();
   size_t i = 0;
   for (auto _ : state) {
-    const StereoFrame& f = frames[i++ % frames.size()];
-    uint64_t sum = 0;
-    for (const cv::Mat* image : {&f.left, &f.right}) {
-      const uint64_t* p = reinterpret_cast<const uint64_t*>(image->data);
-      const size_t n = image->total() * image->elemSize() / 8;
-      for (size_t k = 0; k < n; ++k) sum += p[k];
-    }
-    benchmark::DoNotOptimize(sum);
+    benchmark::DoNotOptimize(ReadEveryByte(frames[i++ % frames.size()]));
   }
   state.SetItemsProcessed(state.iterations());
 }

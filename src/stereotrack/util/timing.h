@@ -1,0 +1,14 @@
+#pragma once
+
+// Wall-clock timing for reports and benchmarks (never for assertions in tests).
+
+#include <chrono>
+
+namespace stereotrack {
+
+// Seconds elapsed on the steady clock since `since`.
+inline double SecondsSince(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace stereotrack
