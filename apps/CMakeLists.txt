@@ -1,5 +1,7 @@
 add_executable(stereotrack
   stereotrack.cc
+  ball_command.cc
+  ball_job.cc
   bench_command.cc
   board_command.cc
   calibrate_command.cc

@@ -8,6 +8,7 @@
 
 namespace stereotrack::apps {
 
+void AddBallCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddBoardCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);

@@ -2,13 +2,17 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "stereotrack/eval/ball_evaluation.h"
 #include "stereotrack/eval/evaluation.h"
 #include "stereotrack/io/atomic_file.h"
+#include "stereotrack/io/goal_file.h"
 #include "stereotrack/viz/trajectory_plot.h"
 
 namespace stereotrack::apps {
@@ -20,6 +24,7 @@ struct EvalArgs {
   std::string truth;
   std::string estimate;
   std::string plot;
+  std::string goal;
   bool json = false;
 };
 
@@ -37,6 +42,53 @@ std::string StatsText(const std::string& name, const std::string& unit, const Er
       s.max,
       s.count,
       fmt::arg("u", unit));
+}
+
+// A JSON number, or null for an infinite or undefined figure.
+json Finite(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+
+// The ball pipeline's metrics, as JSON and as text.
+void AddBallMetrics(const BallEvaluation& b, json* summary, std::string* text) {
+  json horizons = json::array();
+  *text += "  crossing prediction, latest one at each time before the crossing:\n";
+  for (const BallHorizon& h : b.horizons) {
+    horizons.push_back({{"before_crossing_s", h.horizon_s},
+                        {"shots", h.shots},
+                        {"predicted", h.predicted},
+                        {"within_20mm", h.within_20mm},
+                        {"within_50mm", h.within_50mm},
+                        {"point_p95_mm", Finite(h.point_p95_mm)},
+                        {"time_within_5ms", h.time_within_5ms},
+                        {"time_p95_s", Finite(h.time_p95_s)},
+                        {"point_mm", StatsJson(h.point_mm)}});
+    *text += fmt::format(
+        "    {:>4.0f} ms: {:>3} shots, point <= 2 cm {:5.1f} %, <= 5 cm {:5.1f} %, 95% {} mm; "
+        "time <= 5 ms {:5.1f} %\n",
+        1000 * h.horizon_s,
+        h.shots,
+        100 * h.within_20mm,
+        100 * h.within_50mm,
+        std::isfinite(h.point_p95_mm) ? fmt::format("{:.1f}", h.point_p95_mm) : "inf",
+        100 * h.time_within_5ms);
+  }
+  (*summary)["ball"] = {{"shots", b.shots.size()},
+                        {"horizons", horizons},
+                        {"usable_in_time", b.usable_in_time},
+                        {"usable_share", b.UsableShare()},
+                        {"arm_allowed", b.arm_allowed},
+                        {"saved_allowed", b.saved_allowed},
+                        {"saved", b.saved},
+                        {"save_rate", b.SaveRate()}};
+  *text += fmt::format(
+      "  usable first prediction (<= 10 cm) by 150 ms after the kick: {} of {} shots ({:.1f} %)\n"
+      "  simulated arm: saved {} of the {} shots it could reach in time ({:.1f} %), {} in all\n",
+      b.usable_in_time,
+      b.shots.size(),
+      100 * b.UsableShare(),
+      b.saved_allowed,
+      b.arm_allowed,
+      100 * b.SaveRate(),
+      b.saved);
 }
 
 void RunEval(const EvalArgs& args) {
@@ -78,6 +130,13 @@ void RunEval(const EvalArgs& args) {
     }
     WriteImageFile(args.plot, DrawTrajectoryPlot(points));
     summary["plot"] = args.plot;
+  }
+  std::string ball_text;
+  if (IsBallEvaluation(truth, estimate)) {
+    const std::string goal_path =
+        args.goal.empty() ? (std::filesystem::path(args.truth).parent_path() / "goal.yaml").string()
+                          : args.goal;
+    AddBallMetrics(EvaluateBall(truth, estimate, ReadGoalFile(goal_path)), &summary, &ball_text);
   }
   if (args.json) {
     std::cout << summary.dump(2) << std::endl;
@@ -123,6 +182,7 @@ void RunEval(const EvalArgs& args) {
   } else if (!e.strokes.empty()) {
     text += fmt::format("  {} strokes (see --json for their lengths)\n", e.strokes.size());
   }
+  text += ball_text;
   if (!args.plot.empty()) text += "wrote " + args.plot + "\n";
   std::cout << text;
 }
@@ -135,6 +195,8 @@ void AddEvalCommand(CLI::App& app) {
   command->add_option("--truth", args->truth, "truth.csv of a simulated scene")->required();
   command->add_option("--estimate", args->estimate, "The pipeline's output CSV")->required();
   command->add_option("--plot", args->plot, "PNG: top view and error over time");
+  command->add_option(
+      "--goal", args->goal, "goal.yaml for the ball metrics (default: beside the truth)");
   command->add_flag("--json", args->json, "Print the figures as JSON");
   command->callback([args] { RunEval(*args); });
 }

@@ -10,6 +10,7 @@
 
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
+#include "stereotrack/io/goal_file.h"
 #include "stereotrack/io/pen_file.h"
 #include "stereotrack/io/pose_csv.h"
 #include "stereotrack/io/svc_file.h"
@@ -42,19 +43,21 @@ cv::Mat Matrix4(const Rigid3d& pose) {
   return out;
 }
 
-// goal.yaml (issue "ball"): the goal frame from the rig, the goal and ball sizes, the arm.
+// goal.yaml (issue "ball"): the goal frame from the rig, the goal, the ball as the scene flies
+// it, the arm.
 void WriteGoalYaml(const std::string& path,
                    const sim::BallScene& scene,
                    const sim::BallSceneOptions& options) {
-  AtomicFileStorage file(path);
-  cv::FileStorage& fs = file.storage();
-  fs << "goal_from_rig" << Matrix4(scene.GoalFromRig()) << "goal_width_mm" << options.goal_width_mm
-     << "goal_height_mm" << options.goal_height_mm << "ball_diameter_mm"
-     << options.ball_diameter_mm;
-  WriteVector(fs, "arm_pivot_mm", {0, 0, 1000});
-  fs << "arm_length_mm" << 1300.0 << "arm_max_speed_deg_s" << 720.0 << "arm_max_accel_deg_s2"
-     << 7200.0;
-  file.Commit();
+  GoalDescription goal;
+  goal.goal_from_rig = scene.GoalFromRig();
+  goal.goal_width_mm = options.goal_width_mm;
+  goal.goal_height_mm = options.goal_height_mm;
+  goal.ball_diameter_mm = options.ball_diameter_mm;
+  goal.ball_mass_kg = options.ball_mass_kg;
+  goal.ball_drag_coefficient = options.drag_coefficient;
+  goal.ball_restitution = sim::kBallRestitution;
+  goal.ball_bounce_friction = sim::kBallBounceFriction;
+  WriteGoalFile(path, goal);
 }
 
 // markerpen.yaml (issue "marker pen"): each marker's corners in the pen frame, in the order
@@ -167,7 +170,8 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
                                      : args.trajectory)
        << "distance_mm" << options.distance_mm << "elevation_deg" << options.elevation_deg
        << "hover_mm" << options.hover_mm << "lift_s" << options.lift_s << "distractors"
-       << options.distractors << "pen_clutter" << options.clutter << "rig_from_desk" << rig_from_desk << "angles"
+       << options.distractors << "pen_clutter" << options.clutter << "rig_from_desk"
+       << rig_from_desk << "angles"
        << "altitude: pen axis above the desk plane; azimuth: in the desk plane, "
           "0 towards desk +y, clockwise towards +x (the tablet's convention)";
   };
@@ -230,10 +234,10 @@ SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64
     WriteGoalYaml((std::filesystem::path(folder) / "goal.yaml").string(), *scene, options);
     fs << "shots" << options.shots << "min_speed_m_s" << options.min_speed_m_s << "max_speed_m_s"
        << options.max_speed_m_s << "min_distance_mm" << options.min_distance_mm << "max_distance_mm"
-       << options.max_distance_mm << "drag_coefficient" << options.drag_coefficient
-       << "ball_mass_kg" << options.ball_mass_kg << "second_ball"
-       << static_cast<int>(options.second_ball) << "walker" << static_cast<int>(options.walker)
-       << "frame"
+       << options.max_distance_mm << "rest_s" << options.rest_s << "gap_s" << options.gap_s
+       << "drag_coefficient" << options.drag_coefficient << "ball_mass_kg" << options.ball_mass_kg
+       << "second_ball" << static_cast<int>(options.second_ball) << "walker"
+       << static_cast<int>(options.walker) << "frame"
        << "truth in the goal frame of goal.yaml; found = in flight and wholly in both images";
   };
   recipe.description = fmt::format(

@@ -72,6 +72,11 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--max-speed", b.max_speed_m_s, "Fastest kick, m/s (ball)")
       ->capture_default_str();
+  command
+      ->add_option("--rest-s", b.rest_s, "The ball lies on its spot this long before a kick (ball)")
+      ->capture_default_str();
+  command->add_option("--gap-s", b.gap_s, "Time from a crossing to the next shot (ball)")
+      ->capture_default_str();
   command->add_flag("--second-ball", b.second_ball, "A still ball on the grass (ball)");
   command->add_flag("--walker", b.walker, "A person walking across the background (ball)");
   // marker pen scene

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   stereotrack::InitLogging(verbosity);
   app.parse_complete_callback([&] { stereotrack::InitLogging(verbosity); });
 
+  stereotrack::apps::AddBallCommand(app);
   stereotrack::apps::AddBenchCommand(app);
   stereotrack::apps::AddBoardCommand(app);
   stereotrack::apps::AddCalibrateCommand(app);

@@ -1,5 +1,5 @@
 stereotrack_add_library(detect
-  SRCS aruco.cc pen_acquisition.cc pen_image.cc
+  SRCS aruco.cc ball_detector.cc pen_acquisition.cc pen_image.cc
   DEPS stereotrack::core stereotrack::imgproc opencv_aruco opencv_imgproc)
 
 stereotrack_add_test(detect_test

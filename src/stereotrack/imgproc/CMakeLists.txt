@@ -1,7 +1,7 @@
 stereotrack_add_library(imgproc
-  SRCS colour_lut.cc
+  SRCS background_model.cc colour_lut.cc
   DEPS stereotrack::core opencv_imgproc)
 
 stereotrack_add_test(imgproc_test
-  SRCS colour_lut_test.cc
+  SRCS background_model_test.cc colour_lut_test.cc
   DEPS stereotrack::imgproc)

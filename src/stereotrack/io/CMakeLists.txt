@@ -1,7 +1,7 @@
 stereotrack_add_library(io
-  SRCS atomic_file.cc capture_source.cc csv.cc file_storage_reader.cc frame_source.cc
+  SRCS atomic_file.cc capture_source.cc csv.cc file_storage_reader.cc frame_source.cc goal_file.cc
        image_files_source.cc image_list.cc pen_file.cc pose_csv.cc rig_file.cc
-       ros_camera_info.cc stereo_source.cc stroke_files.cc svc_file.cc tcp_line_server.cc
+       ros_camera_info.cc serial_line_port.cc stereo_source.cc stroke_files.cc svc_file.cc tcp_line_client.cc tcp_line_server.cc
   DEPS stereotrack::core opencv_imgcodecs opencv_videoio
   PRIVATE_DEPS spdlog::spdlog)
 

@@ -1,6 +1,8 @@
 stereotrack_add_library(pipeline
-  SRCS pen_baseline.cc pen_colour_tuning.cc pen_pipeline.cc pen_tracker.cc writing_surface.cc
-  DEPS stereotrack::detect stereotrack::estimate stereotrack::imgproc)
+  SRCS ball_baseline.cc ball_pipeline.cc ball_tracker.cc pen_baseline.cc pen_colour_tuning.cc
+       pen_pipeline.cc pen_tracker.cc writing_surface.cc
+  DEPS stereotrack::detect stereotrack::estimate stereotrack::imgproc stereotrack::track
+       opencv_video)
 
 stereotrack_add_test(pipeline_test
   SRCS pen_tracker_test.cc

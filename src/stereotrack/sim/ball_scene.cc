@@ -12,11 +12,9 @@
 namespace stereotrack::sim {
 namespace {
 
-constexpr double kGravity = 9810.0;   // mm/s^2
-constexpr double kAirDensity = 1.2;   // kg/m^3
-constexpr double kStep = 0.0005;      // s
-constexpr double kRestitution = 0.6;  // vertical speed kept in a bounce
-constexpr double kRoll = 0.8;         // horizontal speed kept in a bounce
+constexpr double kGravity = 9810.0;  // mm/s^2
+constexpr double kAirDensity = 1.2;  // kg/m^3
+constexpr double kStep = 0.0005;     // s
 
 // Acceleration with gravity and quadratic drag, a = g - k |v| v (k in 1/mm).
 Eigen::Vector3d Acceleration(const Eigen::Vector3d& velocity, double k) {
@@ -46,6 +44,7 @@ void BallSceneOptions::Check() const {
               "ball scene: speeds must satisfy 0 < min <= max");
   THROW_CHECK(min_distance_mm > 1000 && max_distance_mm >= min_distance_mm,
               "ball scene: kick distances must satisfy 1000 < min <= max mm");
+  THROW_CHECK(rest_s >= 0 && gap_s >= 0, "ball scene: rest and gap times must be >= 0 s");
   THROW_CHECK(ball_diameter_mm > 0 && ball_mass_kg > 0 && drag_coefficient >= 0,
               "ball scene: the ball needs a positive size and mass");
 }
@@ -116,11 +115,15 @@ BallScene::BallScene(const BallSceneOptions& options, const StereoRig& rig)
           crossed = true;
         }
         p = p_next;
-        if (p.z() < radius && v_next.z() < 0) {  // bounce on the grass
+        if (p.z() < radius && v_next.z() < 0) {  // on the grass: a bounce, or rolling
           p.z() = radius;
-          v_next.z() = -kRestitution * v_next.z();
-          v_next.x() *= kRoll;
-          v_next.y() *= kRoll;
+          if (v_next.z() > -kBallRollingSpeed) {
+            v_next.z() = 0;
+          } else {
+            v_next.z() = -kBallRestitution * v_next.z();
+            v_next.x() *= kBallBounceFriction;
+            v_next.y() *= kBallBounceFriction;
+          }
         }
         v = v_next;
         t += kStep;

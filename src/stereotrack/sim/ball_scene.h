@@ -17,6 +17,13 @@
 
 namespace stereotrack::sim {
 
+// In a bounce on the grass the ball keeps this share of its vertical speed, and this share of
+// its horizontal speed.
+constexpr double kBallRestitution = 0.6;
+constexpr double kBallBounceFriction = 0.8;
+/// Meeting the grass slower than this (mm/s), the ball rolls on instead of bouncing.
+constexpr double kBallRollingSpeed = 300;
+
 struct BallSceneOptions {
   /// Number of shots.
   int shots = 3;

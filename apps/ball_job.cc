@@ -1,0 +1,267 @@
+#include "ball_job.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/goal_file.h"
+#include "stereotrack/io/rig_file.h"
+#include "stereotrack/io/serial_line_port.h"
+#include "stereotrack/io/stereo_source.h"
+#include "stereotrack/io/tcp_line_client.h"
+#include "stereotrack/io/tcp_line_server.h"
+#include "stereotrack/pipeline/ball_pipeline.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/parse.h"
+#include "stereotrack/util/progress_bar.h"
+#include "stereotrack/util/timing.h"
+
+namespace stereotrack::apps {
+namespace {
+
+std::vector<std::string> Cells(const BallResult& r) {
+  auto number = [](double v) { return CsvWriter::Format(v); };
+  auto when = [&](bool known, double v) { return known ? number(v) : std::string(); };
+  const bool t = r.tracking;
+  const bool c = r.crossing;
+  const bool a = r.arm.valid;
+  return {std::to_string(r.frame),
+          number(r.time_s),
+          std::to_string(r.track),
+          r.found ? "1" : "0",
+          when(t, r.position_mm.x()),
+          when(t, r.position_mm.y()),
+          when(t, r.position_mm.z()),
+          when(t, r.velocity_mm_s.x()),
+          when(t, r.velocity_mm_s.y()),
+          when(t, r.velocity_mm_s.z()),
+          when(c, r.cross_y_mm),
+          when(c, r.cross_z_mm),
+          when(c, r.cross_time_s),
+          t ? "1" : "0",
+          std::to_string(r.updates),
+          std::to_string(r.missed),
+          when(t, r.position_sigma_mm.x()),
+          when(t, r.position_sigma_mm.y()),
+          when(t, r.position_sigma_mm.z()),
+          when(c, r.cross_sigma.x()),
+          when(c, r.cross_sigma.y()),
+          when(c, r.cross_sigma.z()),
+          c && r.inside_goal ? "1" : "0",
+          a ? "1" : "0",
+          when(a, r.arm.target_deg),
+          when(a, r.arm.time_left_s),
+          a && r.arm.reachable ? "1" : "0",
+          when(r.found, r.measured_mm.x()),
+          when(r.found, r.measured_mm.y()),
+          when(r.found, r.measured_mm.z()),
+          when(r.seen[0], r.centre_px[0].x()),
+          when(r.seen[0], r.centre_px[0].y()),
+          when(r.seen[1], r.centre_px[1].x()),
+          when(r.seen[1], r.centre_px[1].y()),
+          when(r.found, r.radius_px),
+          r.acquiring ? "1" : "0"};
+}
+
+// Fills the rig, goal and frame paths from --input DIR where they were not given.
+BallJob ResolveInput(const BallJob& given) {
+  BallJob job = given;
+  if (!job.input.empty()) {
+    const std::filesystem::path input(job.input);
+    THROW_CHECK(std::filesystem::is_directory(input), "--input {}: not a folder", job.input);
+    if (job.rig.empty()) job.rig = (input / "rig.yaml").string();
+    if (job.goal.empty()) job.goal = (input / "goal.yaml").string();
+    if (job.left.empty()) job.left = (input / "left").string();
+    if (job.right.empty()) job.right = (input / "right").string();
+  }
+  if (job.rig.empty() || job.goal.empty() || job.left.empty() || job.right.empty()) {
+    throw UsageError("ball: give --input DIR, or --rig, --goal, --left and --right");
+  }
+  if (job.out.empty()) throw UsageError("ball: give --out FILE");
+  return job;
+}
+
+// Every output the commands go to; each drops what it cannot send now.
+class CommandOutputs {
+ public:
+  explicit CommandOutputs(const BallJob& job) {
+    if (job.tcp_port >= 0) {
+      server_ = std::make_unique<TcpLineServer>(job.tcp_port, job.tcp_host);
+      spdlog::info("ball: serving arm commands on {}:{}", job.tcp_host, server_->port());
+    }
+    if (!job.tcp_connect.empty()) {
+      const size_t colon = job.tcp_connect.rfind(':');
+      if (colon == std::string::npos) {
+        throw UsageError(fmt::format("--tcp-connect {}: expected HOST:PORT, e.g. 127.0.0.1:5000",
+                                     job.tcp_connect));
+      }
+      const int port = ParseInt(job.tcp_connect.substr(colon + 1), "--tcp-connect port");
+      client_ = std::make_unique<TcpLineClient>(job.tcp_connect.substr(0, colon), port);
+    }
+    if (!job.serial.empty()) serial_ = std::make_unique<SerialLinePort>(job.serial, job.baud);
+  }
+
+  void Send(const std::string& line) {
+    if (server_) server_->Broadcast(line);
+    if (client_) client_->Send(line);
+    if (serial_) {
+      const bool was = serial_->connected();
+      serial_->Send(line);
+      if (was && !serial_->connected()) {
+        spdlog::warn("serial port {} is gone; commands are dropped until it is back",
+                     serial_->path());
+      }
+    }
+  }
+
+  nlohmann::json Summary() const {
+    nlohmann::json s = nlohmann::json::object();
+    if (server_)
+      s["tcp_server"] = {{"port", server_->port()}, {"dropped_clients", server_->dropped()}};
+    if (client_)
+      s["tcp_client"] = {{"connections", client_->connections()}, {"dropped", client_->dropped()}};
+    if (serial_)
+      s["serial"] = {{"reconnects", serial_->reconnects()}, {"dropped", serial_->dropped()}};
+    return s;
+  }
+
+ private:
+  std::unique_ptr<TcpLineServer> server_;
+  std::unique_ptr<TcpLineClient> client_;
+  std::unique_ptr<SerialLinePort> serial_;
+};
+
+double Percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const size_t i = std::min(values.size() - 1, static_cast<size_t>(p * (values.size() - 1) + 0.5));
+  return values[i];
+}
+
+}  // namespace
+
+const std::vector<std::string>& BallColumns() {
+  static const std::vector<std::string> columns = {"frame",
+                                                   "time_s",
+                                                   "shot",
+                                                   "found",
+                                                   "x_mm",
+                                                   "y_mm",
+                                                   "z_mm",
+                                                   "vx_mm_s",
+                                                   "vy_mm_s",
+                                                   "vz_mm_s",
+                                                   "cross_y_mm",
+                                                   "cross_z_mm",
+                                                   "cross_time_s",
+                                                   "tracking",
+                                                   "updates",
+                                                   "missed",
+                                                   "sigma_x_mm",
+                                                   "sigma_y_mm",
+                                                   "sigma_z_mm",
+                                                   "cross_sigma_y_mm",
+                                                   "cross_sigma_z_mm",
+                                                   "cross_sigma_t_s",
+                                                   "inside_goal",
+                                                   "arm_valid",
+                                                   "arm_target_deg",
+                                                   "arm_time_left_s",
+                                                   "arm_reachable",
+                                                   "measured_x_mm",
+                                                   "measured_y_mm",
+                                                   "measured_z_mm",
+                                                   "left_u",
+                                                   "left_v",
+                                                   "right_u",
+                                                   "right_v",
+                                                   "radius_px",
+                                                   "acquiring"};
+  return columns;
+}
+
+std::string BallCommandLine(const BallResult& r) {
+  return nlohmann::json{{"frame", r.frame},
+                        {"time_s", r.time_s},
+                        {"target_deg", r.arm.target_deg},
+                        {"time_left_s", r.arm.time_left_s},
+                        {"reachable", r.arm.reachable},
+                        {"inside_goal", r.inside_goal},
+                        {"cross_mm", {r.cross_y_mm, r.cross_z_mm}},
+                        {"cross_sigma_mm", {r.cross_sigma.x(), r.cross_sigma.y()}}}
+      .dump();
+}
+
+nlohmann::json RunBall(const BallJob& given) {
+  const BallJob job = ResolveInput(given);
+  const StereoRig rig = ReadRig(job.rig);
+  const GoalDescription goal = ReadGoalFile(job.goal);
+  std::unique_ptr<BallPipeline> pipeline = CreateBallPipeline(job.method, rig, goal);
+  FrameSourceOptions source_options;
+  source_options.fps = job.fps;
+  std::unique_ptr<StereoSource> source = OpenStereoSource(job.left, job.right, source_options);
+  CommandOutputs outputs(job);
+  CsvWriter table(job.out, BallColumns());
+  ProgressBar progress("ball", source->NumFrames().value_or(0));
+  int frames = 0, found = 0, commands = 0, bad_frames = 0, tracks = 0, last_track = -1;
+  double previous_time = -1;
+  std::vector<double> latency_ms;
+  const auto start = std::chrono::steady_clock::now();
+  StereoFrame frame;
+  while (true) {
+    try {
+      if (!source->Read(&frame)) break;
+    } catch (const Error&) {
+      table.Close();  // the rows so far stay
+      throw;
+    }
+    const auto arrived = std::chrono::steady_clock::now();
+    if (previous_time >= 0 && frame.time_s <= previous_time) {
+      spdlog::warn("frame {}: time {:.4f} s does not follow {:.4f} s; frames out of order",
+                   frame.index,
+                   frame.time_s,
+                   previous_time);
+    }
+    previous_time = frame.time_s;
+    const BallResult result = pipeline->Process(frame);
+    if (result.arm.valid) {
+      outputs.Send(BallCommandLine(result));
+      ++commands;
+    }
+    latency_ms.push_back(1000 * SecondsSince(arrived));
+    if (!result.found && !result.tracking && result.message.rfind("the images", 0) == 0) {
+      if (bad_frames++ < 5) spdlog::warn("frame {}: {}", frame.index, result.message);
+    }
+    table.Row(Cells(result));
+    found += result.found;
+    if (result.track != last_track && result.track >= 0) ++tracks;
+    if (result.track >= 0) last_track = result.track;
+    ++frames;
+    progress.Step();
+  }
+  table.Close();
+  progress.Finish();
+  const double seconds = SecondsSince(start);
+  nlohmann::json summary = {{"method", job.method},
+                            {"frames", frames},
+                            {"found", found},
+                            {"tracks", tracks},
+                            {"commands", commands},
+                            {"bad_frames", bad_frames},
+                            {"seconds", seconds},
+                            {"fps", seconds > 0 ? frames / seconds : 0.0},
+                            {"outputs", outputs.Summary()},
+                            {"output", job.out}};
+  if (job.stats) {
+    summary["latency_ms"] = {{"p50", Percentile(latency_ms, 0.5)},
+                             {"p99", Percentile(latency_ms, 0.99)},
+                             {"max", Percentile(latency_ms, 1.0)}};
+  }
+  return summary;
+}
+
+}  // namespace stereotrack::apps

@@ -1,0 +1,62 @@
+#pragma once
+
+// Starts ball tracks: keeps the 3D candidates of the last three frames and reports a ball once
+// three of them, one per frame, move like a kicked ball: fast enough (a ball resting on its
+// spot, or the ghost it leaves in a background model, never moves), not impossibly fast, and
+// on a path the ballistic model explains within the measurements' covariances.
+
+#include <Eigen/Core>
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "stereotrack/track/ballistic_model.h"
+
+namespace stereotrack {
+
+struct BallCandidate {
+  /// Goal frame (mm) and its covariance (mm^2).
+  Eigen::Vector3d position;
+  Eigen::Matrix3d covariance;
+};
+
+struct KickDetectorOptions {
+  /// Speed range of a kicked ball (mm/s).
+  double min_speed_mm_s = 4000;
+  double max_speed_mm_s = 45000;
+  /// Chi-square (3 dof) bound on how far the third candidate is from where the first two send
+  /// the ball.
+  double chi2 = 16.3;
+  /// Longest time between frames of one triple (s): older candidates are forgotten.
+  double max_gap_s = 0.1;
+
+  void Check() const;
+};
+
+struct KickStart {
+  double time_s = 0;
+  BallState state;
+  Eigen::Matrix<double, 6, 6> covariance;
+};
+
+class KickDetector {
+ public:
+  KickDetector(const BallisticModel& model, const KickDetectorOptions& options);
+
+  // Adds one frame's candidates; returns the start of a track if this frame completes a triple
+  // (the best one, by chi-square), and then forgets all candidates.
+  std::optional<KickStart> Add(double time_s, const std::vector<BallCandidate>& candidates);
+  void Clear() { frames_.clear(); }
+
+ private:
+  struct FrameCandidates {
+    double time_s;
+    std::vector<BallCandidate> candidates;
+  };
+
+  BallisticModel model_;
+  KickDetectorOptions options_;
+  std::deque<FrameCandidates> frames_;
+};
+
+}  // namespace stereotrack
