@@ -3,11 +3,14 @@ add_executable(stereotrack
   ball_command.cc
   ball_job.cc
   bench_command.cc
+  bench_common.cc
+  ball_bench.cc
   board_command.cc
   calibrate_command.cc
   calibration_job.cc
   demo_command.cc
   eval_command.cc
+  goal_command.cc
   pen_command.cc
   pen_job.cc
   rig_command.cc

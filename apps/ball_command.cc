@@ -54,12 +54,17 @@ void AddBallCommand(CLI::App& app) {
         summary["commands"].get<int>(),
         job->out);
     if (job->stats) {
+      const nlohmann::json& c = summary["command_latency_ms"];
+      const nlohmann::json& f = summary["frame_latency_ms"];
       std::cout << fmt::format(
-          "latency frame -> command: median {:.3f} ms, p99 {:.3f} ms, max "
-          "{:.3f} ms\n",
-          summary["latency_ms"]["p50"].get<double>(),
-          summary["latency_ms"]["p99"].get<double>(),
-          summary["latency_ms"]["max"].get<double>());
+          "latency from a frame's arrival to its arm command: median {:.3f} ms, 99% {:.3f} ms, "
+          "max {:.3f} ms ({} commands); per frame: median {:.3f} ms, 99% {:.3f} ms\n",
+          c["p50"].get<double>(),
+          c["p99"].get<double>(),
+          c["max"].get<double>(),
+          c["count"].get<size_t>(),
+          f["p50"].get<double>(),
+          f["p99"].get<double>());
     }
   });
 }

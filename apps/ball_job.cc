@@ -209,7 +209,7 @@ nlohmann::json RunBall(const BallJob& given) {
   ProgressBar progress("ball", source->NumFrames().value_or(0));
   int frames = 0, found = 0, commands = 0, bad_frames = 0, tracks = 0, last_track = -1;
   double previous_time = -1;
-  std::vector<double> latency_ms;
+  std::vector<double> latency_ms, command_latency_ms;
   const auto start = std::chrono::steady_clock::now();
   StereoFrame frame;
   while (true) {
@@ -231,6 +231,7 @@ nlohmann::json RunBall(const BallJob& given) {
     if (result.arm.valid) {
       outputs.Send(BallCommandLine(result));
       ++commands;
+      command_latency_ms.push_back(1000 * SecondsSince(arrived));
     }
     latency_ms.push_back(1000 * SecondsSince(arrived));
     if (!result.found && !result.tracking && result.message.rfind("the images", 0) == 0) {
@@ -257,9 +258,15 @@ nlohmann::json RunBall(const BallJob& given) {
                             {"outputs", outputs.Summary()},
                             {"output", job.out}};
   if (job.stats) {
-    summary["latency_ms"] = {{"p50", Percentile(latency_ms, 0.5)},
-                             {"p99", Percentile(latency_ms, 0.99)},
-                             {"max", Percentile(latency_ms, 1.0)}};
+    auto percentiles = [](const std::vector<double>& values) {
+      return nlohmann::json{{"count", values.size()},
+                            {"p50", Percentile(values, 0.5)},
+                            {"p99", Percentile(values, 0.99)},
+                            {"max", Percentile(values, 1.0)}};
+    };
+    // From a frame's arrival to its command sent; and to its row, for every frame.
+    summary["command_latency_ms"] = percentiles(command_latency_ms);
+    summary["frame_latency_ms"] = percentiles(latency_ms);
   }
   return summary;
 }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core/utility.hpp>
 
+#include "bench_common.h"
 #include "commands.h"
 #include "stereotrack/io/pen_file.h"
 #include "stereotrack/io/rig_file.h"
@@ -21,30 +22,19 @@
 #include "stereotrack/sim/pen_scene.h"
 #include "stereotrack/sim/stereo_sequence.h"
 #include "stereotrack/util/error.h"
-#include "stereotrack/util/timing.h"
 #include "stereotrack/util/median.h"
+#include "stereotrack/util/timing.h"
 
 namespace stereotrack::apps {
 namespace {
-
-struct BenchArgs {
-  std::string pipeline;
-  std::string input;
-  int frames = 30;
-  int threads = 1;
-  int repeats = 5;
-  /// Shortest timed run of the default method (s).
-  double min_seconds = 0.3;
-  bool json = false;
-};
-
-using Clock = std::chrono::steady_clock;
 
 struct PenFrames {
   StereoRig rig;
   PenDescription pen;
   std::vector<StereoFrame> frames;
 };
+
+int PenFrameCount(const BenchArgs& args) { return args.frames > 0 ? args.frames : 30; }
 
 PenFrames LoadPenFrames(const BenchArgs& args) {
   PenFrames loaded;
@@ -53,30 +43,20 @@ PenFrames LoadPenFrames(const BenchArgs& args) {
     loaded.rig = sim::DefaultStereoRig();
     const sim::PenScene scene(loaded.rig, sim::BuiltInHandwriting(), sim::PenSceneOptions());
     frames = sim::RenderStereoSequence(
-        loaded.rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 0, args.frames, 1);
+        loaded.rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 0, PenFrameCount(args), 1);
   } else {
     const std::string dir = args.input + "/";
     loaded.rig = ReadRig(dir + "rig.yaml");
     loaded.pen = ReadPenFile(dir + "pen.yaml");
     std::unique_ptr<StereoSource> source = OpenStereoSource(dir + "left", dir + "right");
     StereoFrame frame;
-    while (static_cast<int>(frames.size()) < args.frames && source->Read(&frame)) {
+    while (static_cast<int>(frames.size()) < PenFrameCount(args) && source->Read(&frame)) {
       frames.push_back(frame);
     }
     THROW_CHECK(!frames.empty(), "bench: no frames in {}", args.input);
   }
   loaded.frames = sim::ForwardsAndBack(frames, 30.0);
   return loaded;
-}
-
-// Reading both frames of every pair once: the rate no method can beat.
-double MemoryFloorFps(const std::vector<StereoFrame>& frames) {
-  const auto start = Clock::now();
-  uint64_t sum = 0;
-  for (const StereoFrame& f : frames) sum += ReadEveryByte(f);
-  const double seconds = SecondsSince(start);
-  if (sum == 42) std::cerr << "";  // keeps the loop from being optimised away
-  return frames.size() / seconds;
 }
 
 struct RunTimes {
@@ -165,12 +145,15 @@ void AddBenchCommand(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* command = app.add_subcommand(
       "bench", "Baseline against default method on the same frames, in one process");
-  command->add_option("pipeline", args->pipeline, "Pipeline: pen")
+  command->add_option("pipeline", args->pipeline, "Pipeline: pen or ball")
       ->required()
       ->check(CLI::IsMember({"pen", "ball", "markerpen", "planes"}));
   command->add_option("--input", args->input, "Scene folder (default: render one in memory)");
-  command->add_option("--frames", args->frames, "Frames to use (played forwards and back)")
-      ->check(CLI::PositiveNumber)
+  command
+      ->add_option("--frames",
+                   args->frames,
+                   "Frames to use (pen: played forwards and back, default 30; ball: default all)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command->add_option("--threads", args->threads, "Threads (2: one camera per thread)")
       ->check(CLI::Range(1, 64))
@@ -184,6 +167,11 @@ void AddBenchCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--json", args->json, "Print one JSON object on stdout");
   command->callback([args] {
+    if (args->pipeline == "ball") {
+      const nlohmann::json r = BenchBall(*args);
+      std::cout << (args->json ? r.dump(2) + "\n" : BallBenchText(r));
+      return;
+    }
     if (args->pipeline != "pen") {
       throw UsageError(fmt::format("bench: the {} pipeline does not exist yet", args->pipeline));
     }

@@ -14,6 +14,7 @@ void AddBoardCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
+void AddGoalCommand(CLI::App& app);
 void AddPenCommand(CLI::App& app);
 void AddRigCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   stereotrack::apps::AddCalibrateCommand(app);
   stereotrack::apps::AddDemoCommand(app);
   stereotrack::apps::AddEvalCommand(app);
+  stereotrack::apps::AddGoalCommand(app);
   stereotrack::apps::AddPenCommand(app);
   stereotrack::apps::AddRigCommand(app);
   stereotrack::apps::AddSimulateCommand(app);

@@ -63,7 +63,11 @@ bool MeasureBlob(const cv::Mat& mask,
   const cv::Rect image(0, 0, camera.width(), camera.height());
   std::vector<Eigen::Vector3d> rays;
   rays.reserve(contour.size());
-  for (const cv::Point& p : contour) {
+  // A large ball's outline has hundreds of points; an even subset fits as well and keeps the
+  // cost (an undistortion each) bounded.
+  const size_t stride = std::max<size_t>(1, contour.size() / options.max_edge_points);
+  for (size_t k = 0; k < contour.size(); k += stride) {
+    const cv::Point& p = contour[k];
     const cv::Point q = p + box.tl();
     // Cut by the image or the search window: not the ball's outline.
     if (q.x <= image.x || q.y <= image.y || q.x >= image.br().x - 1 || q.y >= image.br().y - 1)
@@ -99,7 +103,10 @@ bool MeasureBlob(const cv::Mat& mask,
   const bool whole = (blob->box & image) == blob->box && blob->box.x > image.x &&
                      blob->box.y > image.y && blob->box.br().x < image.br().x &&
                      blob->box.br().y < image.br().y;
-  if (!whole) return options.accept_cut;
+  if (!whole) {
+    return options.accept_cut &&
+           blob->edge_points >= options.min_cut_arc * 2 * M_PI * blob->radius_px;
+  }
   return best_area >= options.min_fill * disc;
 }
 
@@ -110,7 +117,8 @@ void BallDetectorOptions::Check() const {
   THROW_CHECK(min_radius_px > 0 && max_radius_px > min_radius_px,
               "ball detector: need 0 < min_radius_px < max_radius_px");
   THROW_CHECK(min_fill >= 0 && min_fill <= 1, "ball detector: min_fill must be within 0..1");
-  THROW_CHECK(max_blobs >= 1, "ball detector: max_blobs must be >= 1");
+  THROW_CHECK(max_blobs >= 1 && max_edge_points >= 8,
+              "ball detector: max_blobs must be >= 1 and max_edge_points >= 8");
 }
 
 bool FitSilhouetteCone(const std::vector<Eigen::Vector3d>& rays,

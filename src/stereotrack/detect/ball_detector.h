@@ -28,9 +28,12 @@ struct BallDetectorOptions {
   int max_blobs = 8;
   /// Edge points kept: within this distance (px) of the silhouette's convex hull.
   double hull_tolerance_px = 1.0;
-  /// Balls cut by the image border are measured from their visible arc, but an arc of a small
-  /// ball next to the border is easily bent by partial pixels: rejected unless this is set.
+  /// At most about this many edge points are fitted (evenly spaced along the outline).
+  int max_edge_points = 96;
+  /// Balls cut by the image border are measured from their visible arc when it is at least
+  /// this share of the whole outline (and accept_cut is set).
   bool accept_cut = false;
+  double min_cut_arc = 0.5;
 
   void Check() const;
 };

@@ -13,9 +13,9 @@ struct BackgroundModelOptions {
   /// Frames averaged into the first model (and again after Relearn()).
   int learn_frames = 5;
   /// Weight of the new frame when a row is refreshed.
-  double update_rate = 0.1;
+  double update_rate = 0.15;
   /// Rows refreshed per frame: the whole image every height / band_rows frames.
-  int band_rows = 30;
+  int band_rows = 16;
 
   void Check() const;
 };

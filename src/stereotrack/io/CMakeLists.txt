@@ -7,5 +7,6 @@ stereotrack_add_library(io
 
 stereotrack_add_test(io_test
   SRCS csv_test.cc frame_source_test.cc pen_file_test.cc rig_file_test.cc stereo_source_test.cc
-       svc_file_test.cc tcp_line_server_test.cc
+       goal_file_test.cc serial_line_port_test.cc svc_file_test.cc tcp_line_client_test.cc
+       tcp_line_server_test.cc
   DEPS stereotrack::io)

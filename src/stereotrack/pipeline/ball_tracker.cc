@@ -62,6 +62,17 @@ void BallTracker::RelearnBackground() {
   kicks_.Clear();
 }
 
+bool BallTracker::Confirmed() const {
+  if (!filter_ || updates_ < options_.trust_updates) return false;
+  // Fast for a kick even at the low end of what the velocity's uncertainty allows.
+  const Eigen::Vector3d v = filter_->state().tail<3>();
+  const double speed = v.norm();
+  if (speed <= 0) return false;
+  const double sigma =
+      std::sqrt(v.dot(filter_->covariance().bottomRightCorner<3, 3>() * v)) / speed;
+  return speed - 3 * sigma >= options_.kick.min_speed_mm_s;
+}
+
 void BallTracker::EndTrack() {
   filter_.reset();
   previous_left_.clear();
@@ -101,6 +112,13 @@ std::optional<BallTracker::Measurement> BallTracker::MatchRight(const StereoFram
     const double size_ratio = blob.radius_px / left.radius_px;
     if (miss_px > options_.epipolar_tolerance_px + 0.05 * left.radius_px) continue;
     if (std::abs(size_ratio - 1) > options_.size_tolerance) continue;
+    // The ball's known size at the triangulated distance: a blob merged with its ghost or
+    // another object is too large for its depth.
+    const double distance = point->point.norm();
+    const double radius = 0.5 * goal_.ball_diameter_mm;
+    if (distance <= radius) continue;
+    const double expected_px = focal * std::tan(std::asin(radius / distance));
+    if (std::abs(left.radius_px / expected_px - 1) > options_.size_depth_tolerance) continue;
     const double score = miss_px + 3 * std::abs(size_ratio - 1);
     if (score >= best_score) continue;
     best_score = score;
@@ -194,18 +212,19 @@ BallResult BallTracker::Process(const StereoFrame& frame) {
   // The frame's time may step back (a restarted source): start over.
   if (filter_ && frame.time_s < filter_->time_s()) EndTrack();
   cv::Rect keep_out[2];
+  std::optional<Measurement> tracked;
   if (filter_) {
     filter_->PredictTo(frame.time_s);
     cv::Rect window;
-    const std::optional<Measurement> m = MeasureNear(frame, &window);
-    if (m) {
-      filter_->Update(m->goal_mm, m->covariance);
+    tracked = MeasureNear(frame, &window);
+    if (tracked) {
+      filter_->Update(tracked->goal_mm, tracked->covariance);
       ++updates_;
       missed_ = 0;
       result.found = true;
-      Report(*m, &result);
-      keep_out[0] = m->left.box;
-      keep_out[1] = m->right.box;
+      Report(*tracked, &result);
+      keep_out[0] = tracked->left.box;
+      keep_out[1] = tracked->right.box;
     } else {
       const Eigen::Vector3d in_rig = rig_from_goal_ * filter_->state().head<3>();
       const Eigen::Vector2d px =
@@ -216,13 +235,27 @@ BallResult BallTracker::Process(const StereoFrame& frame) {
       result.message = in_view ? "ball not found near its prediction" : "ball out of view";
       keep_out[0] = window;
     }
-  } else {
-    result.acquiring = true;
-    const std::vector<Measurement> candidates = Acquire(frame);
+  }
+  // Acquire without a track, and beside a track not yet confirmed as a shot: a far object
+  // whose depth jitters (a head in the background) must not blind the tracker to the kick.
+  if (!filter_ || !Confirmed()) {
+    result.acquiring = !filter_;
+    std::vector<Measurement> candidates = Acquire(frame);
+    if (tracked) {
+      // The tracked ball itself is not a new candidate.
+      candidates.erase(std::remove_if(candidates.begin(),
+                                      candidates.end(),
+                                      [&](const Measurement& m) {
+                                        return (m.left.centre_px - tracked->left.centre_px).norm() <
+                                               2 * tracked->left.radius_px;
+                                      }),
+                       candidates.end());
+    }
     std::vector<BallCandidate> points;
     for (const Measurement& m : candidates) points.push_back({m.goal_mm, m.covariance});
     const std::optional<KickStart> start = kicks_.Add(frame.time_s, points);
     if (start) {
+      if (filter_) result.message = "track replaced by a kick";
       filter_.emplace(model_, options_.filter);
       filter_->Init(start->time_s, start->state, start->covariance);
       updates_ = 3;
@@ -232,9 +265,12 @@ BallResult BallTracker::Process(const StereoFrame& frame) {
       for (const Measurement& m : candidates) {
         if ((m.goal_mm - start->state.head<3>()).norm() < 1e-9) Report(m, &result);
       }
-    } else {
+    } else if (!filter_) {
       result.message = candidates.empty() ? "no ball" : "no kicked ball yet";
     }
+  } else {
+    kicks_.Clear();
+    previous_left_.clear();
   }
   for (int side = 0; side < 2; ++side) {
     const cv::Mat& image = side == 0 ? frame.left : frame.right;
@@ -251,12 +287,13 @@ BallResult BallTracker::Process(const StereoFrame& frame) {
   const BallState& state = filter_->state();
   PredictForGoal(goal_, model_, state, filter_->covariance(), false, &result);
   result.arm.valid =
-      updates_ >= options_.trust_updates && result.crossing &&
+      Confirmed() && result.crossing &&
       std::max(result.cross_sigma.x(), result.cross_sigma.y()) < options_.trust_sigma_mm;
   // The end: past the goal line, lost in view too long, or stopped.
   const bool past_goal = state(0) < -0.5 * goal_.ball_diameter_mm;
   const bool lost = missed_ > options_.max_missed_frames;
-  const bool stopped = state.tail<3>().norm() < options_.kick.min_speed_mm_s / 4;
+  // Slower than any shot: a ball rolling out, or a track that took something else.
+  const bool stopped = updates_ >= 6 && state.tail<3>().norm() < options_.kick.min_speed_mm_s / 2;
   const bool gone = !result.crossing && missed_ > 2;
   if (past_goal || lost || stopped || gone) {
     result.message = past_goal ? "track ended: past the goal line"

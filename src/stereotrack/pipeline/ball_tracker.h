@@ -43,8 +43,11 @@ struct BallTrackerOptions {
   /// their sizes agree within this ratio.
   double epipolar_tolerance_px = 2.5;
   double size_tolerance = 0.35;
-  /// Commands come only from tracks with this many measurements and a crossing known to
-  /// within this (mm, standard deviation in y and z).
+  /// The left radius must agree within this ratio with the ball's size seen at the
+  /// triangulated distance (measured: 1 % spread at 8..12 m on simulated shots).
+  double size_depth_tolerance = 0.15;
+  /// Commands come only from confirmed tracks (this many measurements, a kick's speed even 3
+  /// sigma down) with a crossing known to within this (mm, standard deviation in y and z).
   int trust_updates = 4;
   double trust_sigma_mm = 250;
 
@@ -77,6 +80,8 @@ class BallTracker : public BallPipeline {
   std::optional<Measurement> MeasureNear(const StereoFrame& frame, cv::Rect* window);
   void Report(const Measurement& m, BallResult* result) const;
   void EndTrack();
+  // The track has enough measurements and a speed that, 3 sigma down, is still a kick's.
+  bool Confirmed() const;
 
   StereoRig rig_;
   GoalDescription goal_;

@@ -15,7 +15,7 @@ namespace stereotrack {
 struct BallFilterOptions {
   /// Spectral density of the unmodelled acceleration, as a standard deviation over one second
   /// (mm/s^2): Q = q^2 [dt^3/3, dt^2/2; dt^2/2, dt] per axis.
-  double acceleration_noise_mm_s2 = 1500;
+  double acceleration_noise_mm_s2 = 100;
 
   void Check() const;
 };

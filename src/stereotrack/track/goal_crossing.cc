@@ -2,11 +2,20 @@
 
 namespace stereotrack {
 
+namespace {
+
+// The Jacobian's neighbours need only first-order accuracy: coarser steps (s), 12 of them per
+// frame.
+constexpr double kJacobianStep = 0.006;
+
+}  // namespace
+
 std::optional<Eigen::Vector3d> CrossingOf(const BallisticModel& model,
                                           const BallState& state,
-                                          double horizon_s) {
+                                          double horizon_s,
+                                          double step_s) {
   if (state(0) <= 0 || state(3) >= 0) return std::nullopt;
-  const double h = model.max_step_s;
+  const double h = step_s > 0 ? step_s : model.max_step_s;
   BallState x = state;
   for (double t = 0; t < horizon_s; t += h) {
     const BallState next = model.Step(x, h);
@@ -35,12 +44,18 @@ std::optional<GoalCrossing> PredictGoalCrossing(const BallisticModel& model,
     minus(i) -= delta;
     // Within the horizon a little past the centre's crossing, both neighbours cross too unless
     // the state grazes a turning point; then the one-sided difference stands in.
-    const auto p = CrossingOf(model, plus, horizon_s + 0.1);
-    const auto m = CrossingOf(model, minus, horizon_s + 0.1);
+    const auto p = CrossingOf(model, plus, horizon_s + 0.1, kJacobianStep);
+    const auto m = CrossingOf(model, minus, horizon_s + 0.1, kJacobianStep);
     if (p && m) {
       jacobian.col(i) = (*p - *m) / (2 * delta);
     } else if (p || m) {
-      jacobian.col(i) = p ? (*p - *centre) / delta : (*centre - *m) / delta;
+      // One-sided: against the centre at the same step, so the step's own error cancels.
+      const auto coarse = CrossingOf(model, state, horizon_s + 0.1, kJacobianStep);
+      if (!coarse) {
+        jacobian.col(i).setZero();
+      } else {
+        jacobian.col(i) = p ? (*p - *coarse) / delta : (*coarse - *m) / delta;
+      }
     } else {
       jacobian.col(i).setZero();
     }

@@ -28,9 +28,11 @@ std::optional<GoalCrossing> PredictGoalCrossing(const BallisticModel& model,
                                                 const Eigen::Matrix<double, 6, 6>& covariance,
                                                 double horizon_s = 2.0);
 
-// The crossing of one state (no covariance), for the Jacobian and for tests.
+// The crossing of one state (no covariance) as (y, z, time), integrated in steps of `step_s`
+// (0: the model's max_step_s), for the Jacobian and for tests.
 std::optional<Eigen::Vector3d> CrossingOf(const BallisticModel& model,
                                           const BallState& state,
-                                          double horizon_s);
+                                          double horizon_s,
+                                          double step_s = 0);
 
 }  // namespace stereotrack

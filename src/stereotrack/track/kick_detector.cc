@@ -9,12 +9,18 @@ namespace stereotrack {
 void KickDetectorOptions::Check() const {
   THROW_CHECK(min_speed_mm_s > 0 && max_speed_mm_s > min_speed_mm_s,
               "kick detector: need 0 < min_speed_mm_s < max_speed_mm_s");
-  THROW_CHECK(chi2 > 0 && max_gap_s > 0, "kick detector: chi2 and max_gap_s must be positive");
+  THROW_CHECK(chi2 > 0 && min_motion_chi2 >= 0 && max_gap_s > 0 && velocity_sigma_mm_s >= 0,
+              "kick detector: chi2 and max_gap_s must be positive, velocity_sigma_mm_s >= 0");
 }
 
 KickDetector::KickDetector(const BallisticModel& model, const KickDetectorOptions& options)
     : model_(model), options_(options) {
   options_.Check();
+}
+
+bool KickDetector::Moved(const BallCandidate& a, const BallCandidate& b) const {
+  const Eigen::Vector3d d = b.position - a.position;
+  return d.dot((a.covariance + b.covariance).ldlt().solve(d)) > options_.min_motion_chi2;
 }
 
 std::optional<KickStart> KickDetector::Add(double time_s,
@@ -37,12 +43,14 @@ std::optional<KickStart> KickDetector::Add(double time_s,
       const Eigen::Vector3d v01 = (c1.position - c0.position) / dt1;
       const double speed = v01.norm();
       if (speed < options_.min_speed_mm_s || speed > options_.max_speed_mm_s) continue;
+      if (!Moved(c0, c1)) continue;
       // Where c0 -> c1 sends the ball at f2's time (the model's drag and gravity over dt2,
       // from the mid-interval velocity).
       BallState s1;
       s1 << c1.position, v01 + 0.5 * dt1 * model_.Acceleration(v01);
       const BallState predicted = model_.Propagate(s1, dt2);
       for (const BallCandidate& c2 : f2.candidates) {
+        if (!Moved(c1, c2)) continue;
         const Eigen::Vector3d miss = c2.position - predicted.head<3>();
         const Eigen::Matrix3d s =
             c2.covariance + (1 + k) * (1 + k) * c1.covariance + k * k * c0.covariance;
@@ -59,7 +67,8 @@ std::optional<KickStart> KickDetector::Add(double time_s,
         start.covariance.topLeftCorner<3, 3>() = c2.covariance;
         const Eigen::Matrix3d velocity_cov = (c2.covariance + c0.covariance) / (dt02 * dt02);
         start.covariance.bottomRightCorner<3, 3>() =
-            velocity_cov + Eigen::Matrix3d::Identity() * 1e6;  // + (1 m/s)^2 for the model
+            velocity_cov + Eigen::Matrix3d::Identity() * options_.velocity_sigma_mm_s *
+                               options_.velocity_sigma_mm_s;
         start.covariance.topRightCorner<3, 3>() = c2.covariance / dt02;
         start.covariance.bottomLeftCorner<3, 3>() = c2.covariance / dt02;
         best = start;

@@ -27,8 +27,15 @@ struct KickDetectorOptions {
   /// Chi-square (3 dof) bound on how far the third candidate is from where the first two send
   /// the ball.
   double chi2 = 16.3;
+  /// Each step of the triple must move the ball this far beyond its measurement noise
+  /// (chi-square, 3 dof): a far, slowly moving object (a head at 14 m) has a depth noise that
+  /// alone would pass the speed test.
+  double min_motion_chi2 = 25;
   /// Longest time between frames of one triple (s): older candidates are forgotten.
   double max_gap_s = 0.1;
+  /// Added uncertainty of the started velocity (mm/s, per axis): the first frames after a kick
+  /// are the least reliable (the ball still overlaps its ghost, or the foot).
+  double velocity_sigma_mm_s = 3000;
 
   void Check() const;
 };
@@ -53,6 +60,9 @@ class KickDetector {
     double time_s;
     std::vector<BallCandidate> candidates;
   };
+
+  // True if b is further from a than their noise explains.
+  bool Moved(const BallCandidate& a, const BallCandidate& b) const;
 
   BallisticModel model_;
   KickDetectorOptions options_;

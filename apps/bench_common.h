@@ -1,0 +1,37 @@
+#pragma once
+
+// What the benchmarks of `stereotrack bench` share: the arguments, and the memory floor.
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "stereotrack/core/frame.h"
+
+namespace stereotrack::apps {
+
+struct BenchArgs {
+  std::string pipeline;
+  std::string input;
+  /// Frames to use; 0: the pipeline's default.
+  int frames = 0;
+  int threads = 1;
+  int repeats = 5;
+  /// Shortest timed run of the default method (s).
+  double min_seconds = 0.3;
+  bool json = false;
+};
+
+using Clock = std::chrono::steady_clock;
+
+// Reading both frames of every pair once: the rate no method can beat.
+double MemoryFloorFps(const std::vector<StereoFrame>& frames);
+
+// bench ball: the baseline and the default method on the same shots (the frames of --input DIR,
+// or one shot rendered in memory), with the default method's tracking rate and per-frame
+// latency percentiles.
+nlohmann::json BenchBall(const BenchArgs& args);
+std::string BallBenchText(const nlohmann::json& result);
+
+}  // namespace stereotrack::apps
