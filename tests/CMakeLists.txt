@@ -26,3 +26,8 @@ stereotrack_add_test(pen_long_test
   DEPS nlohmann_json::nlohmann_json
   LABELS long)
 add_dependencies(pen_long_test stereotrack)
+
+stereotrack_add_test(ball_cli_test
+  SRCS ball_cli_test.cc
+  DEPS stereotrack::io nlohmann_json::nlohmann_json)
+add_dependencies(ball_cli_test stereotrack)

@@ -5,5 +5,5 @@ stereotrack_add_library(pipeline
        opencv_video)
 
 stereotrack_add_test(pipeline_test
-  SRCS pen_tracker_test.cc
+  SRCS ball_tracker_test.cc pen_tracker_test.cc
   DEPS stereotrack::pipeline stereotrack::sim stereotrack::eval)

@@ -10,6 +10,9 @@
 namespace stereotrack {
 namespace {
 
+// Velocity uncertainty (mm/s) a track starts from, before its second and third measurement.
+constexpr double kStartVelocitySigma = 20000;
+
 // The box around the points, grown by `margin` on every side.
 cv::Rect BoxAround(const std::vector<Eigen::Vector2d>& points, double margin) {
   double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
@@ -60,6 +63,24 @@ void BallTracker::RelearnBackground() {
   for (BackgroundModel& model : background_) model.Relearn();
   EndTrack();
   kicks_.Clear();
+}
+
+void BallTracker::StartTrack(const KickStart& start) {
+  // From the first candidate with a loose velocity, then the other two as measurements: each
+  // is used once, and the filter weighs them by their covariances.
+  BallState state;
+  state << start.triple[0].position, start.first_velocity;
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
+  covariance.topLeftCorner<3, 3>() = start.triple[0].covariance;
+  covariance.bottomRightCorner<3, 3>().diagonal().setConstant(kStartVelocitySigma *
+                                                              kStartVelocitySigma);
+  filter_.emplace(model_, options_.filter);
+  filter_->Init(start.times[0], state, covariance);
+  for (int k = 1; k < 3; ++k) {
+    filter_->PredictTo(start.times[k]);
+    filter_->Update(start.triple[k].position, start.triple[k].covariance);
+  }
+  updates_ = 3;
 }
 
 bool BallTracker::Confirmed() const {
@@ -256,9 +277,7 @@ BallResult BallTracker::Process(const StereoFrame& frame) {
     const std::optional<KickStart> start = kicks_.Add(frame.time_s, points);
     if (start) {
       if (filter_) result.message = "track replaced by a kick";
-      filter_.emplace(model_, options_.filter);
-      filter_->Init(start->time_s, start->state, start->covariance);
-      updates_ = 3;
+      StartTrack(*start);
       missed_ = 0;
       ++tracks_;
       result.found = true;

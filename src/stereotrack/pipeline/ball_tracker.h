@@ -79,6 +79,7 @@ class BallTracker : public BallPipeline {
   std::vector<Measurement> Acquire(const StereoFrame& frame);
   std::optional<Measurement> MeasureNear(const StereoFrame& frame, cv::Rect* window);
   void Report(const Measurement& m, BallResult* result) const;
+  void StartTrack(const KickStart& start);
   void EndTrack();
   // The track has enough measurements and a speed that, 3 sigma down, is still a kick's.
   bool Confirmed() const;

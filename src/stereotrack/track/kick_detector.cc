@@ -71,6 +71,9 @@ std::optional<KickStart> KickDetector::Add(double time_s,
                                options_.velocity_sigma_mm_s;
         start.covariance.topRightCorner<3, 3>() = c2.covariance / dt02;
         start.covariance.bottomLeftCorner<3, 3>() = c2.covariance / dt02;
+        start.triple = {c0, c1, c2};
+        start.times = {f0.time_s, f1.time_s, f2.time_s};
+        start.first_velocity = v01;
         best = start;
       }
     }

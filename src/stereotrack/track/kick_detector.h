@@ -6,6 +6,7 @@
 // on a path the ballistic model explains within the measurements' covariances.
 
 #include <Eigen/Core>
+#include <array>
 #include <deque>
 #include <optional>
 #include <vector>
@@ -41,9 +42,16 @@ struct KickDetectorOptions {
 };
 
 struct KickStart {
+  /// The third frame's time, and a state there from finite differences (for a quick look).
   double time_s = 0;
   BallState state;
   Eigen::Matrix<double, 6, 6> covariance;
+  /// The triple itself, oldest first, for a filter to start from the first and take in the
+  /// other two as measurements (each used once).
+  std::array<BallCandidate, 3> triple;
+  std::array<double, 3> times{};
+  /// The velocity between the first two (mm/s), to linearise that start about.
+  Eigen::Vector3d first_velocity = Eigen::Vector3d::Zero();
 };
 
 class KickDetector {

@@ -1,0 +1,156 @@
+// stereotrack ball end to end: simulate a scene with distractors, track it, score it with eval,
+// send the commands down a real pseudo-terminal, and bad input.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run_binary.h"
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/test_folder.h"
+
+namespace stereotrack {
+namespace {
+
+std::string ReadAll(int fd) {
+  std::string text;
+  char buffer[4096];
+  pollfd p{fd, POLLIN, 0};
+  while (poll(&p, 1, 100) == 1) {
+    const ssize_t n = read(fd, buffer, sizeof(buffer));
+    if (n <= 0) break;
+    text.append(buffer, n);
+  }
+  return text;
+}
+
+// Two shots with a person walking behind the kick zone and a second ball lying still: both
+// predicted to 2 cm 100 ms before they cross, no command without a ball in flight, and the
+// commands arrive on the serial port as JSON lines.
+TEST(BallCli, TracksShotsPastDistractorsAndCommandsTheArm) {
+  TestFolder folder;
+  const std::string scene = folder / "scene";
+  const RunResult simulated = RunStereotrack(
+      "simulate ball --shots 2 --seed 5 --rest-s 0.15 "
+      "--gap-s 0.1 --walker --second-ball --out " +
+      scene);
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
+  const int master = posix_openpt(O_RDWR | O_NOCTTY);
+  ASSERT_GE(master, 0);
+  ASSERT_EQ(grantpt(master), 0);
+  ASSERT_EQ(unlockpt(master), 0);
+  const std::string port = ptsname(master);
+  const std::string csv = folder / "balls.csv";
+  const RunResult tracked = RunStereotrack("ball --input " + scene + " --out " + csv +
+                                           " --serial " + port + " --baud 921600 --stats --json");
+  ASSERT_EQ(tracked.exit_code, 0) << tracked.err;
+  const nlohmann::json summary = nlohmann::json::parse(tracked.out);
+  EXPECT_GT(summary["commands"].get<int>(), 10);
+  EXPECT_GT(summary["command_latency_ms"]["count"].get<int>(), 10);
+
+  const RunResult scored =
+      RunStereotrack("eval --truth " + scene + "/truth.csv --estimate " + csv + " --json");
+  ASSERT_EQ(scored.exit_code, 0) << scored.err;
+  const nlohmann::json ball = nlohmann::json::parse(scored.out)["ball"];
+  ASSERT_EQ(ball["shots"].get<int>(), 2);
+  for (const nlohmann::json& h : ball["horizons"]) {
+    if (h["before_crossing_s"].get<double>() != 0.1) continue;
+    EXPECT_EQ(h["shots"].get<int>(), 2);
+    EXPECT_DOUBLE_EQ(h["within_20mm"].get<double>(), 1.0);
+    EXPECT_DOUBLE_EQ(h["time_within_5ms"].get<double>(), 1.0);
+  }
+  EXPECT_EQ(ball["usable_in_time"].get<int>(), 2);
+
+  const CsvTable truth = CsvTable::Read(scene + "/truth.csv");
+  const CsvTable estimate = CsvTable::Read(csv);
+  ASSERT_EQ(truth.NumRows(), estimate.NumRows());
+  for (int r = 0; r < truth.NumRows(); ++r) {
+    if (estimate.Number(r, "arm_valid") != 0) {
+      EXPECT_EQ(truth.Number(r, "in_flight"), 1) << "command at frame " << r;
+    }
+  }
+  // Whatever the pseudo-terminal holds is whole JSON lines.
+  std::istringstream lines(ReadAll(master));
+  close(master);
+  int received = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (lines.eof()) break;  // a last, unterminated piece
+    const nlohmann::json command = nlohmann::json::parse(line);
+    EXPECT_TRUE(command.contains("target_deg"));
+    EXPECT_TRUE(command.contains("time_left_s"));
+    ++received;
+  }
+  EXPECT_GT(received, 0);
+}
+
+// A few frames are enough for the checks on bad input.
+class BallBadInput : public testing::Test {
+ protected:
+  void SetUp() override {
+    scene_ = folder_ / "scene";
+    const RunResult r = RunStereotrack("simulate ball --frames 3 --out " + scene_);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  TestFolder folder_;
+  std::string scene_;
+};
+
+TEST_F(BallBadInput, AGoalBehindTheCamerasIsRefused) {
+  // Turn the rig half round: the field is behind it.
+  std::ofstream(folder_ / "goal.yaml")
+      << "%YAML:1.0\n---\ngoal_from_rig: !!opencv-matrix\n   rows: 4\n   cols: 4\n   dt: d\n"
+         "   data: [0, 0, -1, -500, 1, 0, 0, 0, 0, -1, 0, 1300, 0, 0, 0, 1]\n"
+         "goal_width_mm: 7320.\ngoal_height_mm: 2440.\nball_diameter_mm: 220.\n"
+         "arm_pivot_mm: [0., 0., 1000.]\narm_length_mm: 1300.\narm_max_speed_deg_s: 720.\n"
+         "arm_max_accel_deg_s2: 7200.\n";
+  const RunResult r = RunStereotrack("ball --input " + scene_ + " --goal " + folder_ / "goal.yaml" +
+                                     " --out " + folder_ / "out.csv");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("behind the cameras"), std::string::npos) << r.err;
+}
+
+TEST_F(BallBadInput, ARigForAnotherCameraSizeIsNamed) {
+  std::ifstream in(scene_ + "/rig.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string rig = text.str();
+  rig.replace(rig.find("image_width: 1280"), 17, "image_width: 640");
+  rig.replace(rig.find("image_height: 720"), 17, "image_height: 360");
+  std::ofstream(folder_ / "rig.yaml") << rig;
+  const RunResult r = RunStereotrack("ball --input " + scene_ + " --rig " + folder_ / "rig.yaml" +
+                                     " --out " + folder_ / "out.csv");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.err.find("the rig was calibrated for 640x360"), std::string::npos) << r.err;
+  // Every frame still has its row.
+  EXPECT_EQ(CsvTable::Read(folder_ / "out.csv").NumRows(), 3);
+}
+
+TEST_F(BallBadInput, BadOutputsAreUsageErrors) {
+  RunResult r = RunStereotrack("ball --input " + scene_ + " --out " + folder_ / "out.csv" +
+                               " --tcp-connect nowhere");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("HOST:PORT"), std::string::npos) << r.err;
+  r = RunStereotrack("ball --input " + scene_ + " --out " + folder_ / "out.csv" +
+                     " --serial /dev/stereotrack_no_such_port");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("/dev/stereotrack_no_such_port"), std::string::npos) << r.err;
+  r = RunStereotrack("ball --input " + scene_);
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+// A controller that listens, then never reads: the run finishes anyway.
+TEST_F(BallBadInput, AServerClientThatNeverConnectsDoesNotStall) {
+  const RunResult r = RunStereotrack("ball --input " + scene_ + " --out " + folder_ / "out.csv" +
+                                     " --tcp-connect 127.0.0.1:9 --tcp 0 --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+}  // namespace
+}  // namespace stereotrack
