@@ -34,6 +34,7 @@ bench: build
 	./$(BUILD_DIR)/bench/camera_bench
 	./$(BUILD_DIR)/bench/render_bench
 	./$(BUILD_DIR)/bench/pen_bench
+	./$(BUILD_DIR)/bench/ball_bench
 
 clean:
 	rm -rf $(BUILD_DIR)

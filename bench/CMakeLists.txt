@@ -9,3 +9,7 @@ target_compile_options(render_bench PRIVATE ${STEREOTRACK_WARNINGS})
 add_executable(pen_bench pen_bench.cc)
 target_link_libraries(pen_bench PRIVATE stereotrack::pipeline stereotrack::sim benchmark::benchmark)
 target_compile_options(pen_bench PRIVATE ${STEREOTRACK_WARNINGS})
+
+add_executable(ball_bench ball_bench.cc)
+target_link_libraries(ball_bench PRIVATE stereotrack::pipeline stereotrack::sim benchmark::benchmark)
+target_compile_options(ball_bench PRIVATE ${STEREOTRACK_WARNINGS})

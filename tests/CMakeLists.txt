@@ -31,3 +31,9 @@ stereotrack_add_test(ball_cli_test
   SRCS ball_cli_test.cc
   DEPS stereotrack::io nlohmann_json::nlohmann_json)
 add_dependencies(ball_cli_test stereotrack)
+
+stereotrack_add_test(ball_long_test
+  SRCS ball_long_test.cc
+  DEPS stereotrack::io nlohmann_json::nlohmann_json
+  LABELS long)
+add_dependencies(ball_long_test stereotrack)

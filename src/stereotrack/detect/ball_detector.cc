@@ -39,25 +39,17 @@ bool MeasureBlob(const cv::Mat& mask,
                  const Camera& camera,
                  const BallDetectorOptions& options,
                  BallBlob* blob) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  int best = 0, best_area = 0;
-  for (int i = 1; i < n; ++i) {
-    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-    if (area > best_area) {
-      best = i;
-      best_area = area;
-    }
-  }
-  if (best == 0) return false;
-  const cv::Mat component = labels == best;
+  // The largest outer outline is the blob (the search's mask holds one component; a
+  // re-measured box may hold a neighbour's corner too).
   std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(component, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   if (contours.empty()) return false;
   const std::vector<cv::Point>& contour =
       *std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
-        return a.size() < b.size();
+        return cv::contourArea(a) < cv::contourArea(b);
       });
+  const cv::Rect outline_box = cv::boundingRect(contour);
+  const int best_area = cv::countNonZero(mask(outline_box));
   std::vector<cv::Point> hull;
   cv::convexHull(contour, hull);
   const cv::Rect image(0, 0, camera.width(), camera.height());
@@ -93,11 +85,7 @@ bool MeasureBlob(const cv::Mat& mask,
   blob->area_px = best_area;
   blob->edge_points = static_cast<int>(rays.size());
   blob->fit_rms_px = focal * rms;
-  blob->box = cv::Rect(stats.at<int>(best, cv::CC_STAT_LEFT),
-                       stats.at<int>(best, cv::CC_STAT_TOP),
-                       stats.at<int>(best, cv::CC_STAT_WIDTH),
-                       stats.at<int>(best, cv::CC_STAT_HEIGHT)) +
-              box.tl();
+  blob->box = outline_box + box.tl();
   const double disc = M_PI * blob->radius_px * blob->radius_px;
   // A ball cut by the border covers less of its disc; judge only whole ones.
   const bool whole = (blob->box & image) == blob->box && blob->box.x > image.x &&

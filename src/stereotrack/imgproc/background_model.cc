@@ -1,6 +1,7 @@
 #include "stereotrack/imgproc/background_model.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <opencv2/imgproc.hpp>
 
@@ -34,22 +35,38 @@ void BackgroundModel::Add(const cv::Mat& bgr, const cv::Rect& keep_out) {
     }
     cv::accumulate(bgr, sum_);
     if (++learned_ < options_.learn_frames) return;
-    sum_ /= learned_;
-    sum_.convertTo(background_, CV_8UC3);
+    sum_.convertTo(fixed_, CV_16UC3, 256.0 / learned_);
+    fixed_.convertTo(background_, CV_8UC3, 1.0 / 256);
+    sum_.release();
     ready_ = true;
     next_row_ = 0;
     return;
   }
-  if (options_.update_rate == 0) return;
+  // The running average in 8.8 fixed point: b += (256 x - b) * rate, one pass over the band.
+  const int rate = static_cast<int>(std::lround(options_.update_rate * 256));
+  if (rate == 0) return;
   const int rows = std::min(options_.band_rows, bgr.rows - next_row_);
-  const cv::Rect band(0, next_row_, bgr.cols, rows);
-  cv::Mat mask(rows, bgr.cols, CV_8U, cv::Scalar(255));
-  const cv::Rect hidden = (keep_out & band) - band.tl();
-  if (!hidden.empty()) mask(hidden).setTo(0);
-  cv::Mat sum_band = sum_(band);
-  cv::accumulateWeighted(bgr(band), sum_band, options_.update_rate, mask);
-  cv::Mat background_band = background_(band);
-  sum_band.convertTo(background_band, CV_8UC3);
+  const cv::Rect hidden = keep_out & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  for (int y = next_row_; y < next_row_ + rows; ++y) {
+    const uint8_t* in = bgr.ptr<uint8_t>(y);
+    uint16_t* average = fixed_.ptr<uint16_t>(y);
+    uint8_t* out = background_.ptr<uint8_t>(y);
+    const bool masked = y >= hidden.y && y < hidden.br().y;
+    auto refresh = [&](int from, int to) {
+      for (int k = 3 * from; k < 3 * to; ++k) {
+        const int b = average[k];
+        const int updated = b + ((((in[k] << 8) - b) * rate) >> 8);
+        average[k] = static_cast<uint16_t>(updated);
+        out[k] = static_cast<uint8_t>(std::min(255, (updated + 128) >> 8));
+      }
+    };
+    if (masked) {
+      refresh(0, hidden.x);
+      refresh(hidden.br().x, bgr.cols);
+    } else {
+      refresh(0, bgr.cols);
+    }
+  }
   next_row_ = (next_row_ + rows) % bgr.rows;
 }
 

@@ -39,8 +39,9 @@ class BackgroundModel {
   bool ready_ = false;
   int learned_ = 0;
   int next_row_ = 0;
-  cv::Mat sum_;         // CV_32FC3: the learning sum, then the running average
-  cv::Mat background_;  // CV_8UC3
+  cv::Mat sum_;         // CV_32FC3: the learning sum
+  cv::Mat fixed_;       // CV_16UC3: the running average, 8.8 fixed point
+  cv::Mat background_;  // CV_8UC3: the same, rounded
 };
 
 // Foreground mask (CV_8U, 255 = foreground) of `roi` of a BGR image against its background:
