@@ -95,12 +95,6 @@ BallTimes TimeBall(const std::string& method, const BallFrames& loaded, double m
   return times;
 }
 
-double Quantile(std::vector<double> values, double p) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  return values[std::min(values.size() - 1, static_cast<size_t>(p * values.size()))];
-}
-
 }  // namespace
 
 nlohmann::json BenchBall(const BenchArgs& args) {

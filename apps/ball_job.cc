@@ -16,6 +16,7 @@
 #include "stereotrack/io/tcp_line_server.h"
 #include "stereotrack/pipeline/ball_pipeline.h"
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/median.h"
 #include "stereotrack/util/parse.h"
 #include "stereotrack/util/progress_bar.h"
 #include "stereotrack/util/timing.h"
@@ -135,13 +136,6 @@ class CommandOutputs {
   std::unique_ptr<SerialLinePort> serial_;
 };
 
-double Percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  const size_t i = std::min(values.size() - 1, static_cast<size_t>(p * (values.size() - 1) + 0.5));
-  return values[i];
-}
-
 }  // namespace
 
 const std::vector<std::string>& BallColumns() {
@@ -260,9 +254,9 @@ nlohmann::json RunBall(const BallJob& given) {
   if (job.stats) {
     auto percentiles = [](const std::vector<double>& values) {
       return nlohmann::json{{"count", values.size()},
-                            {"p50", Percentile(values, 0.5)},
-                            {"p99", Percentile(values, 0.99)},
-                            {"max", Percentile(values, 1.0)}};
+                            {"p50", Quantile(values, 0.5)},
+                            {"p99", Quantile(values, 0.99)},
+                            {"max", Quantile(values, 1.0)}};
     };
     // From a frame's arrival to its command sent; and to its row, for every frame.
     summary["command_latency_ms"] = percentiles(command_latency_ms);

@@ -7,6 +7,7 @@
 
 #include "stereotrack/track/arm.h"
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/median.h"
 
 namespace stereotrack {
 namespace {
@@ -27,14 +28,6 @@ struct EstimateRow {
 
 bool Filled(const CsvTable& table, int row, const std::string& column) {
   return !table.Text(row, column).empty();
-}
-
-// The p-quantile (nearest rank) of values that may hold +inf for misses.
-double Quantile(std::vector<double> values, double p) {
-  if (values.empty()) return kNaN;
-  std::sort(values.begin(), values.end());
-  const size_t rank = static_cast<size_t>(std::ceil(p * values.size()));
-  return values[std::clamp<size_t>(rank, 1, values.size()) - 1];
 }
 
 }  // namespace

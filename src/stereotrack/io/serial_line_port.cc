@@ -10,13 +10,10 @@
 #include <map>
 
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/timing.h"
 
 namespace stereotrack {
 namespace {
-
-double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 speed_t BaudConstant(int baud) {
   static const std::map<int, speed_t> rates = {{1200, B1200},
@@ -55,7 +52,7 @@ SerialLinePort::~SerialLinePort() {
 }
 
 std::string SerialLinePort::Open() {
-  last_try_s_ = Now();
+  last_try_s_ = SteadySeconds();
   const int fd = open(path_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return std::strerror(errno);
   termios tty{};
@@ -81,7 +78,7 @@ std::string SerialLinePort::Open() {
 
 bool SerialLinePort::Send(const std::string& line) {
   if (fd_ < 0) {
-    if (Now() - last_try_s_ < retry_s_ || !Open().empty()) {
+    if (SteadySeconds() - last_try_s_ < retry_s_ || !Open().empty()) {
       ++dropped_;
       return false;
     }

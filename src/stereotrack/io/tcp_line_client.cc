@@ -10,16 +10,9 @@
 #include <chrono>
 
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/timing.h"
 
 namespace stereotrack {
-namespace {
-
-double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
-
 TcpLineClient::TcpLineClient(const std::string& host, int port, double retry_s)
     : host_(host), port_(port), retry_s_(retry_s) {
   THROW_CHECK(port > 0 && port <= 65535, "TCP: port must be 1..65535, got {}", port);
@@ -40,7 +33,7 @@ void TcpLineClient::Close() {
 
 void TcpLineClient::StartConnect() {
   Close();
-  last_try_s_ = Now();
+  last_try_s_ = SteadySeconds();
   fd_ = socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd_ < 0) return;
   sockaddr_in address{};
@@ -71,7 +64,7 @@ bool TcpLineClient::Send(const std::string& line) {
       }
     }
   }
-  if (fd_ < 0 && Now() - last_try_s_ >= retry_s_) StartConnect();
+  if (fd_ < 0 && SteadySeconds() - last_try_s_ >= retry_s_) StartConnect();
   if (!connected_) {
     ++dropped_;
     return false;

@@ -37,27 +37,35 @@ std::optional<KickStart> KickDetector::Add(double time_s,
   if (dt1 <= 0 || dt2 <= 0) return std::nullopt;
   const double k = dt2 / dt1;
   std::optional<KickStart> best;
-  double best_chi2 = options_.chi2;
+  double best_significance = 0;
   for (const BallCandidate& c0 : f0.candidates) {
     for (const BallCandidate& c1 : f1.candidates) {
       const Eigen::Vector3d v01 = (c1.position - c0.position) / dt1;
       const double speed = v01.norm();
       if (speed < options_.min_speed_mm_s || speed > options_.max_speed_mm_s) continue;
-      if (!Moved(c0, c1)) continue;
+
       // Where c0 -> c1 sends the ball at f2's time (the model's drag and gravity over dt2,
       // from the mid-interval velocity).
       BallState s1;
       s1 << c1.position, v01 + 0.5 * dt1 * model_.Acceleration(v01);
       const BallState predicted = model_.Propagate(s1, dt2);
       for (const BallCandidate& c2 : f2.candidates) {
-        if (!Moved(c1, c2)) continue;
+        if (!Moved(c0, c2)) continue;
         const Eigen::Vector3d miss = c2.position - predicted.head<3>();
         const Eigen::Matrix3d s =
             c2.covariance + (1 + k) * (1 + k) * c1.covariance + k * k * c0.covariance;
         const double chi2 = miss.dot(s.ldlt().solve(miss));
-        if (chi2 >= best_chi2) continue;
-        best_chi2 = chi2;
+        if (chi2 >= options_.chi2) continue;
+        // How many sigmas the speed over the triple stands above zero: a far object's depth
+        // jitter makes a large but insignificant speed.
         const double dt02 = f2.time_s - f0.time_s;
+        const Eigen::Vector3d v02_raw = (c2.position - c0.position) / dt02;
+        const Eigen::Vector3d along = v02_raw.normalized();
+        const double sigma_along =
+            std::sqrt(along.dot((c0.covariance + c2.covariance) * along)) / dt02;
+        const double significance = v02_raw.norm() / sigma_along;
+        if (significance < options_.min_speed_sigmas || significance <= best_significance) continue;
+        best_significance = significance;
         KickStart start;
         start.time_s = f2.time_s;
         // Velocity at f2 from the two-interval difference and the model's acceleration.

@@ -28,10 +28,14 @@ struct KickDetectorOptions {
   /// Chi-square (3 dof) bound on how far the third candidate is from where the first two send
   /// the ball.
   double chi2 = 16.3;
-  /// Each step of the triple must move the ball this far beyond its measurement noise
-  /// (chi-square, 3 dof): a far, slowly moving object (a head at 14 m) has a depth noise that
-  /// alone would pass the speed test.
-  double min_motion_chi2 = 25;
+  /// From the first to the third candidate the ball must move this far beyond their
+  /// measurement noise (chi-square, 3 dof): the depth noise of a far still object alone would
+  /// pass the speed test. (Over one frame, a ball 5 m out flying at the cameras moves only
+  /// 3 sigma in depth.)
+  double min_motion_chi2 = 16;
+  /// The speed from the first to the third candidate must stand this many standard deviations
+  /// (along the motion) above zero; of several triples the most significant starts the track.
+  double min_speed_sigmas = 2;
   /// Longest time between frames of one triple (s): older candidates are forgotten.
   double max_gap_s = 0.1;
   /// Added uncertainty of the started velocity (mm/s, per axis): the first frames after a kick
@@ -59,7 +63,7 @@ class KickDetector {
   KickDetector(const BallisticModel& model, const KickDetectorOptions& options);
 
   // Adds one frame's candidates; returns the start of a track if this frame completes a triple
-  // (the best one, by chi-square), and then forgets all candidates.
+  // (the one whose speed is most significant), and then forgets all candidates.
   std::optional<KickStart> Add(double time_s, const std::vector<BallCandidate>& candidates);
   void Clear() { frames_.clear(); }
 
