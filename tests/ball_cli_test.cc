@@ -2,11 +2,13 @@
 // send the commands down a real pseudo-terminal, and bad input.
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -14,6 +16,7 @@
 
 #include "run_binary.h"
 #include "stereotrack/io/csv.h"
+#include "stereotrack/io/goal_file.h"
 #include "stereotrack/io/test_folder.h"
 
 namespace stereotrack {
@@ -150,6 +153,48 @@ TEST_F(BallBadInput, AServerClientThatNeverConnectsDoesNotStall) {
   const RunResult r = RunStereotrack("ball --input " + scene_ + " --out " + folder_ / "out.csv" +
                                      " --tcp-connect 127.0.0.1:9 --tcp 0 --json");
   EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+// `goal` from a rendered board whose pose the truth knows: the board's y axis must lean away
+// from the cameras (it points into the field), so the view is chosen from the truth.
+TEST(GoalCli, GoalFrameFromABoardOnTheGround) {
+  TestFolder folder;
+  const std::string scene = folder / "cal";
+  const RunResult simulated =
+      RunStereotrack("simulate calibration --frames 12 --seed 2 --out " + scene);
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
+  const CsvTable truth = CsvTable::Read(scene + "/truth.csv");
+  int view = -1;
+  Rigid3d rig_from_board;
+  for (int r = 0; r < truth.NumRows() && view < 0; ++r) {
+    const Eigen::Quaterniond q(
+        truth.Number(r, "qw"), truth.Number(r, "qx"), truth.Number(r, "qy"), truth.Number(r, "qz"));
+    if ((q.normalized() * Eigen::Vector3d::UnitY()).z() < 0.3) continue;
+    view = r;
+    rig_from_board = Rigid3d(
+        q.normalized(),
+        Eigen::Vector3d(truth.Number(r, "x_mm"), truth.Number(r, "y_mm"), truth.Number(r, "z_mm")));
+  }
+  ASSERT_GE(view, 0) << "no view with the board leaning away";
+  const std::string image = scene + "/left/" + fmt::format("{:06d}.png", view);
+  const RunResult made =
+      RunStereotrack("goal --rig " + scene + "/rig.yaml --board chessboard:9x6:25 " + "--image " +
+                     image + " --origin-mm 100,-200,0 --out " + folder / "goal.yaml --json");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  EXPECT_LT(nlohmann::json::parse(made.out)["reprojection_rms_px"].get<double>(), 0.3);
+  Eigen::Matrix3d goal_from_board;
+  goal_from_board << 0, 1, 0, 1, 0, 0, 0, 0, -1;
+  const Rigid3d expected =
+      Rigid3d(goal_from_board, Eigen::Vector3d(100, -200, 0)) * rig_from_board.Inverse();
+  const GoalDescription goal = ReadGoalFile(folder / "goal.yaml");
+  EXPECT_LT((goal.goal_from_rig.translation - expected.translation).norm(), 3.0);
+  EXPECT_LT(goal.goal_from_rig.rotation.angularDistance(expected.rotation) * 180 / M_PI, 0.2);
+  // No board in view: a message naming the image.
+  const RunResult none =
+      RunStereotrack("goal --rig " + scene + "/rig.yaml --board chessboard:7x5:30 " + "--image " +
+                     image + " --out " + folder / "g2.yaml");
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.err.find(image), std::string::npos) << none.err;
 }
 
 }  // namespace
