@@ -22,6 +22,15 @@ std::optional<std::map<long long, std::string>> ByNumber(const std::vector<std::
   return numbered;
 }
 
+}  // namespace
+
+bool StereoSource::Skip() {
+  StereoFrame dropped;
+  return Read(&dropped);
+}
+
+namespace {
+
 class PairedFilesSource : public StereoSource {
  public:
   PairedFilesSource(FilePairing pairing, std::string description, const FrameSourceOptions& options)
@@ -40,6 +49,11 @@ class PairedFilesSource : public StereoSource {
     frame->right = ReadImage(frame->right_name, options_.grayscale);
     ++next_;
     CheckSameSize(*frame);
+    return true;
+  }
+  bool Skip() override {
+    if (next_ >= pairs_.size()) return false;
+    ++next_;
     return true;
   }
   std::string Describe() const override { return description_; }

@@ -20,6 +20,10 @@ class StereoSource {
   virtual bool Read(StereoFrame* frame) = 0;
   virtual std::string Describe() const = 0;
   virtual std::optional<int> NumFrames() const = 0;
+  // Passes over the next pair, without decoding it where the source can (image files), else by
+  // reading and dropping it; false at the end. A replay that falls behind its schedule skips
+  // as a camera's driver drops the frames nobody fetched.
+  virtual bool Skip();
   // Frames that have no partner on the other side: files known at opening, or the tail of a
   // stream whose other side ended first (known once reading gets there).
   const std::vector<std::string>& unpaired() const { return unpaired_; }

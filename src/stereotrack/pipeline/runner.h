@@ -1,0 +1,94 @@
+#pragma once
+
+// The one place for threads, queues, real-time pacing and dropped frames (DESIGN.md): a capture
+// thread reads the source into a bounded queue and the caller's thread processes what it takes
+// from it. Offline, the capture waits when the queue is full, so every frame is processed as
+// fast as the slower side allows. Live (a camera) or with `realtime`, frames come when they
+// come: a full queue drops its oldest frame, and a replay that has fallen more than a frame
+// behind its schedule skips frames as a camera's driver would, so latency stays bounded by the
+// queue's length. Every drop is counted; each stage's time and each frame's latency (the frame's
+// arrival to the end of its processing) go into histograms.
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <string>
+
+#include "stereotrack/core/frame.h"
+#include "stereotrack/io/stereo_source.h"
+#include "stereotrack/util/latency_histogram.h"
+
+namespace stereotrack {
+
+struct RunnerOptions {
+  /// Replay the source at its frames' own rate (times `speed`), as a camera would deliver it.
+  bool realtime = false;
+  double speed = 1.0;
+  /// A live source: frames arrive at the camera's pace whatever the processing does, so they
+  /// are dropped, not waited for, when processing falls behind.
+  bool live = false;
+  /// Frames that may wait for processing (>= 1).
+  int queue_capacity = 2;
+  /// When set (a signal handler may set it), the run stops after the frame in hand.
+  const std::atomic<bool>* stop = nullptr;
+  /// Label of the progress bar (offline runs only; drawn only on a terminal).
+  std::string progress_label;
+
+  // Throws UsageError unless speed > 0 and queue_capacity >= 1.
+  void Check() const;
+  // True where frames are dropped rather than waited for.
+  bool drops() const { return realtime || live; }
+};
+
+// Timing of one frame's processing in stages: each Lap(name) adds the time since the previous
+// lap (or since processing began) to the histogram of that stage.
+class StageClock {
+ public:
+  void Lap(const std::string& stage);
+
+ private:
+  friend class StreamRunner;
+  StageClock(std::map<std::string, LatencyHistogram>* stages, double start_s)
+      : stages_(stages), last_s_(start_s) {}
+  std::map<std::string, LatencyHistogram>* stages_;
+  double last_s_;
+};
+
+struct RunnerStats {
+  /// Pairs the source delivered (skipped ones included).
+  int received = 0;
+  int processed = 0;
+  /// Dropped from a full queue (its oldest) / skipped by a replay behind its schedule.
+  int dropped_queue = 0;
+  int dropped_late = 0;
+  /// Stopped by the stop flag before the source ended.
+  bool stopped = false;
+  double seconds = 0;
+  /// From a frame's arrival (when it was due, in a replay; when the source returned it,
+  /// otherwise) to the end of its processing.
+  LatencyHistogram latency_ms;
+  /// "read" (the source's decoding), "wait" (time in the queue) and the stages the processing
+  /// reports through its StageClock.
+  std::map<std::string, LatencyHistogram> stage_ms;
+
+  int dropped() const { return dropped_queue + dropped_late; }
+};
+
+class StreamRunner {
+ public:
+  using Process = std::function<void(const StereoFrame& frame, StageClock* clock)>;
+
+  StreamRunner(StereoSource* source, RunnerOptions options);
+
+  // Runs until the source ends or the stop flag is set. `process` sees the frames in order, on
+  // the calling thread; frames that were dropped never reach it. An Error from the source ends
+  // the run after the frames already read are processed, and is then rethrown; one from
+  // `process` stops the capture and is rethrown at once.
+  RunnerStats Run(const Process& process);
+
+ private:
+  StereoSource* source_;
+  RunnerOptions options_;
+};
+
+}  // namespace stereotrack

@@ -1,0 +1,217 @@
+// The runner: every frame offline; a replay faster than the processing drops frames, counts
+// them and keeps latency bounded (with the real ball pipeline on a rendered shot, and with a
+// slow source); the stop flag; errors from either side; GStreamer's test source as a live camera.
+
+#include "stereotrack/pipeline/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+#include "stereotrack/io/memory_stereo_source.h"
+#include "stereotrack/pipeline/ball_pipeline.h"
+#include "stereotrack/sim/ball_scene.h"
+#include "stereotrack/sim/default_rig.h"
+#include "stereotrack/sim/stereo_sequence.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/median.h"
+#include "stereotrack/util/timing.h"
+
+namespace stereotrack {
+namespace {
+
+// `count` small pairs at `fps`, each image filled with its index.
+std::vector<StereoFrame> NumberedPairs(int count, double fps) {
+  std::vector<StereoFrame> frames(count);
+  for (int k = 0; k < count; ++k) {
+    frames[k].index = k;
+    frames[k].time_s = k / fps;
+    frames[k].left = cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(k % 256));
+    frames[k].right = frames[k].left.clone();
+  }
+  return frames;
+}
+
+void SleepMs(double ms) {
+  std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(ms));
+}
+
+TEST(StreamRunner, OfflineProcessesEveryFrameInOrder) {
+  MemoryStereoSource source(NumberedPairs(50, 30));
+  std::vector<int> seen;
+  const RunnerStats stats =
+      StreamRunner(&source, {}).Run([&](const StereoFrame& f, StageClock* clock) {
+        seen.push_back(f.index);
+        clock->Lap("process");
+      });
+  ASSERT_EQ(seen.size(), 50u);
+  for (int k = 0; k < 50; ++k) EXPECT_EQ(seen[k], k);
+  EXPECT_EQ(stats.received, 50);
+  EXPECT_EQ(stats.processed, 50);
+  EXPECT_EQ(stats.dropped(), 0);
+  EXPECT_FALSE(stats.stopped);
+  EXPECT_EQ(stats.latency_ms.count(), 50);
+  EXPECT_EQ(stats.stage_ms.at("process").count(), 50);
+  EXPECT_EQ(stats.stage_ms.at("read").count(), 50);
+}
+
+// A rendered ball shot, repeated to `count` frames (re-indexed and re-timed at 60 fps).
+std::vector<StereoFrame> BallFrames(int count, StereoRig* rig, GoalDescription* goal) {
+  *rig = sim::ZedLikeRig();
+  sim::BallSceneOptions options;
+  options.shots = 1;
+  options.seed = 4;
+  options.rest_s = 0.05;
+  const sim::BallScene scene(options, *rig);
+  goal->goal_from_rig = scene.GoalFromRig();
+  const std::vector<StereoFrame> shot = sim::RenderStereoSequence(
+      *rig, [&](double t) { return scene.SceneAt(t); }, 60.0, 6, 24, options.seed);
+  std::vector<StereoFrame> frames(count);
+  for (int k = 0; k < count; ++k) {
+    frames[k] = shot[k % shot.size()];
+    frames[k].index = k;
+    frames[k].time_s = k / 60.0;
+  }
+  return frames;
+}
+
+TEST(StreamRunner, ReplayAtTwiceThePipelinesRateDropsFramesAndBoundsLatency) {
+  StereoRig rig;
+  GoalDescription goal;
+  const std::vector<StereoFrame> frames = BallFrames(120, &rig, &goal);
+  // What the pipeline (the reference algorithm, the slower one) can do on these frames.
+  std::unique_ptr<BallPipeline> pipeline = CreateBallPipeline("baseline", rig, goal);
+  std::vector<double> cost_s;
+  for (int k = 0; k < 24; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    pipeline->Process(frames[k]);
+    cost_s.push_back(SecondsSince(start));
+  }
+  const double cost = Median(cost_s);
+  pipeline = CreateBallPipeline("baseline", rig, goal);
+  MemoryStereoSource source(frames);
+  RunnerOptions options;
+  options.realtime = true;
+  options.speed = 2.0 / (cost * 60.0);  // frames come twice as fast as they can be processed
+  const RunnerStats stats =
+      StreamRunner(&source, options).Run([&](const StereoFrame& f, StageClock* clock) {
+        pipeline->Process(f);
+        clock->Lap("process");
+      });
+  EXPECT_EQ(stats.received, 120);
+  EXPECT_EQ(stats.processed + stats.dropped(), stats.received);
+  EXPECT_GE(stats.dropped(), 30) << "processing at " << 1 / cost << " pairs/s";
+  EXPECT_GE(stats.processed, 30);
+  // Waiting in line, a frame would be 60 processing times late by the end; bounded by the
+  // queue, at most the queue's two frames, the one in hand and its own (plus scheduling slack).
+  EXPECT_LT(stats.latency_ms.max(), 1000 * (5 * cost) + 50) << "cost " << 1000 * cost << " ms";
+}
+
+// A source whose decoding takes longer than a frame period, as PNG reading can.
+class SlowSource : public MemoryStereoSource {
+ public:
+  using MemoryStereoSource::MemoryStereoSource;
+  bool Read(StereoFrame* frame) override {
+    SleepMs(25);
+    return MemoryStereoSource::Read(frame);
+  }
+};
+
+TEST(StreamRunner, ReplayBehindItsScheduleSkipsFramesInsteadOfFallingBehind) {
+  SlowSource source(NumberedPairs(100, 100));  // due every 10 ms, read in 25 ms
+  RunnerOptions options;
+  options.realtime = true;
+  std::vector<int> seen;
+  const RunnerStats stats =
+      StreamRunner(&source, options).Run([&](const StereoFrame& f, StageClock*) {
+        seen.push_back(f.index);
+      });
+  EXPECT_EQ(stats.received, 100);
+  EXPECT_GE(stats.dropped_late, 40);
+  EXPECT_EQ(stats.processed + stats.dropped(), 100);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  // Reading all 100 in turn would leave the last 1.5 s behind its time.
+  EXPECT_LT(stats.latency_ms.max(), 150);
+}
+
+TEST(StreamRunner, StopFlagEndsTheRunAfterTheFrameInHand) {
+  MemoryStereoSource source(NumberedPairs(1000, 30));
+  std::atomic<bool> stop = false;
+  RunnerOptions options;
+  options.stop = &stop;
+  int processed = 0;
+  const RunnerStats stats =
+      StreamRunner(&source, options).Run([&](const StereoFrame& f, StageClock*) {
+        ++processed;
+        if (f.index == 10) stop = true;
+      });
+  EXPECT_TRUE(stats.stopped);
+  EXPECT_EQ(stats.processed, processed);
+  EXPECT_LE(processed, 10 + 1 + options.queue_capacity + 1);
+}
+
+class FailingSource : public MemoryStereoSource {
+ public:
+  using MemoryStereoSource::MemoryStereoSource;
+  bool Read(StereoFrame* frame) override {
+    if (++reads_ == 4) throw Error("frame 3: cannot decode broken.png");
+    return MemoryStereoSource::Read(frame);
+  }
+
+ private:
+  int reads_ = 0;
+};
+
+TEST(StreamRunner, SourceErrorComesAfterTheFramesAlreadyRead) {
+  FailingSource source(NumberedPairs(10, 30));
+  std::vector<int> seen;
+  StreamRunner runner(&source, {});
+  EXPECT_THROW(runner.Run([&](const StereoFrame& f, StageClock*) { seen.push_back(f.index); }),
+               Error);
+  EXPECT_EQ(seen, (std::vector<int>{0, 1, 2}));
+}
+
+TEST(StreamRunner, ProcessingErrorStopsTheCapture) {
+  MemoryStereoSource source(NumberedPairs(1000, 30));
+  StreamRunner runner(&source, {});
+  EXPECT_THROW(runner.Run([&](const StereoFrame& f, StageClock*) {
+    if (f.index == 5) throw Error("bad frame");
+  }),
+               Error);
+}
+
+TEST(StreamRunner, BadOptionsAreUsageErrors) {
+  MemoryStereoSource source(NumberedPairs(1, 30));
+  RunnerOptions options;
+  options.speed = 0;
+  EXPECT_THROW(StreamRunner(&source, options), UsageError);
+  options.speed = 1;
+  options.queue_capacity = 0;
+  EXPECT_THROW(StreamRunner(&source, options), UsageError);
+}
+
+TEST(StreamRunner, GstreamerTestSourceRunsAsALiveCamera) {
+  const std::string camera =
+      "gst:videotestsrc num-buffers=40 pattern=ball is-live=true ! "
+      "video/x-raw,width=320,height=240,framerate=60/1";
+  std::unique_ptr<StereoSource> source = OpenStereoSource(camera, camera);
+  RunnerOptions options;
+  options.live = true;
+  int frames = 0;
+  const RunnerStats stats =
+      StreamRunner(source.get(), options).Run([&](const StereoFrame& f, StageClock*) {
+        EXPECT_EQ(f.left.size(), cv::Size(320, 240));
+        EXPECT_EQ(f.right.size(), cv::Size(320, 240));
+        ++frames;
+        if (f.index % 10 == 5) SleepMs(100);  // now and then 6 frames behind the camera
+      });
+  EXPECT_EQ(stats.received, 40);
+  EXPECT_EQ(stats.processed, frames);
+  EXPECT_EQ(stats.processed + stats.dropped(), 40);
+  EXPECT_GT(stats.dropped_queue, 0);
+}
+
+}  // namespace
+}  // namespace stereotrack
