@@ -16,7 +16,9 @@ add_executable(stereotrack
   rig_command.cc
   scene_recipes.cc
   simulate_command.cc
-  simulation_job.cc)
+  simulation_job.cc
+  stop_signal.cc
+  stream_flags.cc)
 target_link_libraries(stereotrack PRIVATE
   stereotrack::calib stereotrack::eval stereotrack::io stereotrack::pipeline stereotrack::sim stereotrack::viz
   CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)

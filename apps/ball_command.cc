@@ -8,6 +8,8 @@
 
 #include "ball_job.h"
 #include "commands.h"
+#include "stop_signal.h"
+#include "stream_flags.h"
 
 namespace stereotrack::apps {
 
@@ -28,17 +30,13 @@ void AddBallCommand(CLI::App& app) {
       ->check(CLI::IsMember({"default", "baseline"}))
       ->capture_default_str();
   command->add_option("--out", job->out, "CSV, one row per frame (required)");
-  command->add_option("--tcp", job->tcp_port, "Serve arm commands to TCP clients on this port")
-      ->check(CLI::Range(0, 65535));
-  command->add_option("--tcp-host", job->tcp_host, "Address to serve on (0.0.0.0: all)")
-      ->capture_default_str();
-  command->add_option(
-      "--tcp-connect", job->tcp_connect, "Send arm commands to a controller at HOST:PORT");
-  command->add_option("--serial", job->serial, "Send arm commands to a serial port (8N1)");
-  command->add_option("--baud", job->baud, "Serial baud rate")->capture_default_str();
-  command->add_flag("--stats", job->stats, "Report frame-to-command latency percentiles");
+  AddOutputFlags(command, &job->outputs, "arm commands");
+  AddRunnerFlags(command, &job->runner);
+  command->add_flag(
+      "--stats", job->stats, "Report frame counts, latency and per-stage time percentiles");
   command->add_flag("--json", *json_output, "Print the summary as JSON on stdout");
   command->callback([job, json_output] {
+    job->runner.stop = StopOnSignals();
     const nlohmann::json summary = RunBall(*job);
     if (*json_output) {
       std::cout << summary.dump(2) << std::endl;
@@ -55,16 +53,14 @@ void AddBallCommand(CLI::App& app) {
         job->out);
     if (job->stats) {
       const nlohmann::json& c = summary["command_latency_ms"];
-      const nlohmann::json& f = summary["frame_latency_ms"];
-      std::cout << fmt::format(
-          "latency from a frame's arrival to its arm command: median {:.3f} ms, 99% {:.3f} ms, "
-          "max {:.3f} ms ({} commands); per frame: median {:.3f} ms, 99% {:.3f} ms\n",
-          c["p50"].get<double>(),
-          c["p99"].get<double>(),
-          c["max"].get<double>(),
-          c["count"].get<size_t>(),
-          f["p50"].get<double>(),
-          f["p99"].get<double>());
+      std::cout << RunnerText(summary["runner"])
+                << fmt::format(
+                       "  latency (arrival->command) median {:8.3f} ms   99% {:8.3f} ms   max "
+                       "{:8.3f} ms ({} commands)\n",
+                       c["p50"].get<double>(),
+                       c["p99"].get<double>(),
+                       c["max"].get<double>(),
+                       c["count"].get<int>());
     }
   });
 }

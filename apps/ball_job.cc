@@ -3,23 +3,16 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <memory>
 
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/goal_file.h"
 #include "stereotrack/io/rig_file.h"
-#include "stereotrack/io/serial_line_port.h"
 #include "stereotrack/io/stereo_source.h"
-#include "stereotrack/io/tcp_line_client.h"
-#include "stereotrack/io/tcp_line_server.h"
 #include "stereotrack/pipeline/ball_pipeline.h"
 #include "stereotrack/util/error.h"
-#include "stereotrack/util/median.h"
-#include "stereotrack/util/parse.h"
-#include "stereotrack/util/progress_bar.h"
-#include "stereotrack/util/timing.h"
+#include "stream_flags.h"
 
 namespace stereotrack::apps {
 namespace {
@@ -86,56 +79,6 @@ BallJob ResolveInput(const BallJob& given) {
   return job;
 }
 
-// Every output the commands go to; each drops what it cannot send now.
-class CommandOutputs {
- public:
-  explicit CommandOutputs(const BallJob& job) {
-    if (job.tcp_port >= 0) {
-      server_ = std::make_unique<TcpLineServer>(job.tcp_port, job.tcp_host);
-      spdlog::info("ball: serving arm commands on {}:{}", job.tcp_host, server_->port());
-    }
-    if (!job.tcp_connect.empty()) {
-      const size_t colon = job.tcp_connect.rfind(':');
-      if (colon == std::string::npos) {
-        throw UsageError(fmt::format("--tcp-connect {}: expected HOST:PORT, e.g. 127.0.0.1:5000",
-                                     job.tcp_connect));
-      }
-      const int port = ParseInt(job.tcp_connect.substr(colon + 1), "--tcp-connect port");
-      client_ = std::make_unique<TcpLineClient>(job.tcp_connect.substr(0, colon), port);
-    }
-    if (!job.serial.empty()) serial_ = std::make_unique<SerialLinePort>(job.serial, job.baud);
-  }
-
-  void Send(const std::string& line) {
-    if (server_) server_->Broadcast(line);
-    if (client_) client_->Send(line);
-    if (serial_) {
-      const bool was = serial_->connected();
-      serial_->Send(line);
-      if (was && !serial_->connected()) {
-        spdlog::warn("serial port {} is gone; commands are dropped until it is back",
-                     serial_->path());
-      }
-    }
-  }
-
-  nlohmann::json Summary() const {
-    nlohmann::json s = nlohmann::json::object();
-    if (server_)
-      s["tcp_server"] = {{"port", server_->port()}, {"dropped_clients", server_->dropped()}};
-    if (client_)
-      s["tcp_client"] = {{"connections", client_->connections()}, {"dropped", client_->dropped()}};
-    if (serial_)
-      s["serial"] = {{"reconnects", serial_->reconnects()}, {"dropped", serial_->dropped()}};
-    return s;
-  }
-
- private:
-  std::unique_ptr<TcpLineServer> server_;
-  std::unique_ptr<TcpLineClient> client_;
-  std::unique_ptr<SerialLinePort> serial_;
-};
-
 }  // namespace
 
 const std::vector<std::string>& BallColumns() {
@@ -198,22 +141,15 @@ nlohmann::json RunBall(const BallJob& given) {
   FrameSourceOptions source_options;
   source_options.fps = job.fps;
   std::unique_ptr<StereoSource> source = OpenStereoSource(job.left, job.right, source_options);
-  CommandOutputs outputs(job);
+  LineOutputs outputs(job.outputs);
   CsvWriter table(job.out, BallColumns());
-  ProgressBar progress("ball", source->NumFrames().value_or(0));
-  int frames = 0, found = 0, commands = 0, bad_frames = 0, tracks = 0, last_track = -1;
+  RunnerOptions runner_options = job.runner;
+  runner_options.live = !source->NumFrames().has_value();
+  runner_options.progress_label = "ball";
+  int found = 0, commands = 0, bad_frames = 0, tracks = 0, last_track = -1;
   double previous_time = -1;
-  std::vector<double> latency_ms, command_latency_ms;
-  const auto start = std::chrono::steady_clock::now();
-  StereoFrame frame;
-  while (true) {
-    try {
-      if (!source->Read(&frame)) break;
-    } catch (const Error&) {
-      table.Close();  // the rows so far stay
-      throw;
-    }
-    const auto arrived = std::chrono::steady_clock::now();
+  LatencyHistogram command_latency_ms;
+  auto process = [&](const StereoFrame& frame, StageClock* clock) {
     if (previous_time >= 0 && frame.time_s <= previous_time) {
       spdlog::warn("frame {}: time {:.4f} s does not follow {:.4f} s; frames out of order",
                    frame.index,
@@ -222,45 +158,48 @@ nlohmann::json RunBall(const BallJob& given) {
     }
     previous_time = frame.time_s;
     const BallResult result = pipeline->Process(frame);
+    clock->Lap("track");
     if (result.arm.valid) {
       outputs.Send(BallCommandLine(result));
       ++commands;
-      command_latency_ms.push_back(1000 * SecondsSince(arrived));
+      command_latency_ms.Add(clock->MsSinceArrival());
     }
-    latency_ms.push_back(1000 * SecondsSince(arrived));
     if (!result.found && !result.tracking && result.message.rfind("the images", 0) == 0) {
       if (bad_frames++ < 5) spdlog::warn("frame {}: {}", frame.index, result.message);
     }
     table.Row(Cells(result));
+    clock->Lap("write");
     found += result.found;
     if (result.track != last_track && result.track >= 0) ++tracks;
     if (result.track >= 0) last_track = result.track;
-    ++frames;
-    progress.Step();
+  };
+  RunnerStats stats;
+  try {
+    stats = StreamRunner(source.get(), runner_options).Run(process);
+  } catch (const Error&) {
+    table.Close();  // the rows so far stay
+    outputs.Close();
+    throw;
   }
   table.Close();
-  progress.Finish();
-  const double seconds = SecondsSince(start);
+  outputs.Close();
   nlohmann::json summary = {{"method", job.method},
-                            {"frames", frames},
+                            {"frames", stats.processed},
                             {"found", found},
                             {"tracks", tracks},
                             {"commands", commands},
                             {"bad_frames", bad_frames},
-                            {"seconds", seconds},
-                            {"fps", seconds > 0 ? frames / seconds : 0.0},
-                            {"outputs", outputs.Summary()},
+                            {"seconds", stats.seconds},
+                            {"fps", stats.seconds > 0 ? stats.processed / stats.seconds : 0.0},
+                            {"runner", RunnerJson(stats, job.stats)},
+                            {"outputs", OutputsJson(outputs)},
                             {"output", job.out}};
   if (job.stats) {
-    auto percentiles = [](const std::vector<double>& values) {
-      return nlohmann::json{{"count", values.size()},
-                            {"p50", Quantile(values, 0.5)},
-                            {"p99", Quantile(values, 0.99)},
-                            {"max", Quantile(values, 1.0)}};
-    };
-    // From a frame's arrival to its command sent; and to its row, for every frame.
-    summary["command_latency_ms"] = percentiles(command_latency_ms);
-    summary["frame_latency_ms"] = percentiles(latency_ms);
+    // From a frame's arrival to its command sent.
+    summary["command_latency_ms"] = {{"count", command_latency_ms.count()},
+                                     {"p50", command_latency_ms.Quantile(0.5)},
+                                     {"p99", command_latency_ms.Quantile(0.99)},
+                                     {"max", command_latency_ms.max()}};
   }
   return summary;
 }

@@ -1,15 +1,17 @@
 #pragma once
 
-// stereotrack ball: runs the ball pipeline over a stereo stream, writes the CSV (flushed row by
-// row, so an interrupted run leaves a valid file) and sends the arm commands as JSON lines over
-// TCP (a server, or a client of the arm controller) and/or a serial port, none of which may
-// stall the loop.
+// stereotrack ball: runs the ball pipeline over a stereo stream through the runner, writes the
+// CSV (flushed row by row, so an interrupted run leaves a valid file) and sends the arm commands
+// as JSON lines to the outputs asked for (file, TCP, UDP, serial), none of which may stall the
+// loop.
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "stereotrack/io/line_outputs.h"
 #include "stereotrack/pipeline/ball_result.h"
+#include "stereotrack/pipeline/runner.h"
 
 namespace stereotrack::apps {
 
@@ -23,15 +25,10 @@ struct BallJob {
   std::string method = "default";
   double fps = 60;
   std::string out;
-  /// Serve commands to TCP clients on tcp_host:tcp_port (-1: off, 0: any port).
-  int tcp_port = -1;
-  std::string tcp_host = "127.0.0.1";
-  /// Connect to an arm controller at HOST:PORT (empty: off).
-  std::string tcp_connect;
-  /// Serial port (empty: off) and its baud rate (8N1).
-  std::string serial;
-  int baud = 115200;
-  /// Report the frame-to-command latency percentiles.
+  /// Where the arm commands go (JSON lines).
+  LineOutputOptions outputs;
+  RunnerOptions runner;
+  /// Report the latency and per-stage percentiles.
   bool stats = false;
 };
 

@@ -74,7 +74,8 @@ void CalibrateSimulatedRig(const DemoArgs& args) {
   simulation.out = args.out + "/sim_calibration";
   simulation.frames = args.frames;
   const auto start = std::chrono::steady_clock::now();
-  std::cout << "(2) " << RunSimulation(simulation) << fmt::format(" in {:.1f} s\n", SecondsSince(start));
+  std::cout << "(2) " << RunSimulation(simulation)
+            << fmt::format(" in {:.1f} s\n", SecondsSince(start));
   CalibrationJob job;
   job.left = simulation.out + "/left";
   job.right = simulation.out + "/right";
@@ -121,7 +122,8 @@ void RenderAndTrackPen(const DemoArgs& args) {
       args.data + "/bdalab_handwriting_svc/jack_18-07-2014_M_0006_Doe_12-10-2020.svc";
   if (fs::exists(svc)) simulation.pen.trajectory = svc;
   auto start = std::chrono::steady_clock::now();
-  std::cout << "(3) " << RunSimulation(simulation) << fmt::format(" in {:.1f} s\n", SecondsSince(start));
+  std::cout << "(3) " << RunSimulation(simulation)
+            << fmt::format(" in {:.1f} s\n", SecondsSince(start));
   const CsvTable truth = CsvTable::Read(simulation.out + "/truth.csv");
   for (const char* method : {"default", "baseline"}) {
     PenJob job;

@@ -7,6 +7,8 @@
 
 #include "commands.h"
 #include "pen_job.h"
+#include "stop_signal.h"
+#include "stream_flags.h"
 
 namespace stereotrack::apps {
 
@@ -38,10 +40,10 @@ void AddPenCommand(CLI::App& app) {
   command->add_option("--out", job->out, "Trace CSV, one row per frame (required)");
   command->add_option("--svg", job->svg, "Strokes as SVG (mm on the writing surface)");
   command->add_option("--inkml", job->inkml, "Strokes as InkML (X, Y, T, azimuth, elevation)");
-  command->add_option("--tcp", job->tcp_port, "Serve JSON lines to TCP clients on this port")
-      ->check(CLI::Range(0, 65535));
-  command->add_option("--tcp-host", job->tcp_host, "Address to serve on (0.0.0.0: all)")
-      ->capture_default_str();
+  AddOutputFlags(command, &job->outputs, "each row");
+  AddRunnerFlags(command, &job->runner);
+  command->add_flag(
+      "--stats", job->stats, "Report frame counts, latency and per-stage time percentiles");
   command->add_option("--overlay", job->overlay, "Left camera with the overlay, as a video (.avi)");
   command->add_option("--surface",
                       job->surface,
@@ -105,10 +107,12 @@ void AddPenCommand(CLI::App& app) {
 
   command->callback([command, job, json_output] {
     if (command->got_subcommand("tune") || command->got_subcommand("pivot")) return;
+    job->runner.stop = StopOnSignals();
     const nlohmann::json summary = RunPen(*job);
     if (*json_output) {
       std::cout << summary.dump(2) << std::endl;
     } else {
+      if (job->stats) std::cout << RunnerText(summary["runner"]);
       std::cout << fmt::format("{}: {} frames, pen found in {}, {} strokes; wrote {}\n",
                                job->method,
                                summary["frames"].get<int>(),

@@ -16,14 +16,13 @@
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/stereo_source.h"
 #include "stereotrack/io/stroke_files.h"
-#include "stereotrack/io/tcp_line_server.h"
 #include "stereotrack/pipeline/pen_colour_tuning.h"
 #include "stereotrack/pipeline/pen_pipeline.h"
 #include "stereotrack/pipeline/writing_surface.h"
 #include "stereotrack/util/error.h"
-#include "stereotrack/util/progress_bar.h"
 #include "stereotrack/util/timing.h"
 #include "stereotrack/viz/pen_overlay.h"
+#include "stream_flags.h"
 
 namespace stereotrack::apps {
 namespace {
@@ -212,7 +211,7 @@ nlohmann::json RunPen(const PenJob& given) {
   std::map<int, cv::Mat> overlay_frames;
   std::deque<Eigen::Vector3d> trail;
   std::vector<Stroke> strokes;
-  int frames = 0, found = 0, pen_down = 0;
+  int found = 0, pen_down = 0;
   auto draw = [&](const HandwritingRow& row) {
     const auto image = overlay_frames.find(row.pen.frame);
     if (image == overlay_frames.end()) return;
@@ -235,15 +234,11 @@ nlohmann::json RunPen(const PenJob& given) {
     overlay.write(canvas);
     overlay_frames.erase(image);
   };
-  std::unique_ptr<TcpLineServer> server;
-  if (job.tcp_port >= 0) {
-    server = std::make_unique<TcpLineServer>(job.tcp_port, job.tcp_host);
-    spdlog::info("pen: serving JSON lines on {}:{}", job.tcp_host, server->port());
-  }
+  LineOutputs outputs(job.outputs);
   auto write = [&](const std::vector<HandwritingRow>& rows) {
     for (const HandwritingRow& row : rows) {
       trace.Row(TraceCells(row));
-      if (server) server->Broadcast(PenJsonLine(row));
+      outputs.Send(PenJsonLine(row));
       if (!job.overlay.empty()) draw(row);
       found += row.pen.found;
       pen_down += row.pen_down;
@@ -259,44 +254,47 @@ nlohmann::json RunPen(const PenJob& given) {
       strokes[row.stroke].push_back(sample);
     }
   };
-  ProgressBar progress("pen", source->NumFrames().value_or(0));
-  const auto start = std::chrono::steady_clock::now();
-  StereoFrame frame;
+  RunnerOptions runner_options = job.runner;
+  runner_options.live = !source->NumFrames().has_value();
+  runner_options.progress_label = "pen";
   bool first = true;
-  try {
-    while (source->Read(&frame)) {
-      if (first) {
-        THROW_CHECK(frame.left.size() == rig.image_size(),
-                    "{}: frames are {}x{} but {} is for {}x{} images",
-                    frame.left_name,
-                    frame.left.cols,
-                    frame.left.rows,
-                    job.rig,
-                    rig.image_size().width,
-                    rig.image_size().height);
-        first = false;
-      }
-      if (!job.overlay.empty()) overlay_frames[frame.index] = frame.left.clone();
-      const PenResult result = pipeline->Process(frame);
-      if (!result.found && result.message != "pen not found") {
-        spdlog::warn("frame {}: {}", frame.index, result.message);
-      }
-      write(surface.Add(result));
-      ++frames;
-      progress.Step();
+  auto process = [&](const StereoFrame& frame, StageClock* clock) {
+    if (first) {
+      THROW_CHECK(frame.left.size() == rig.image_size(),
+                  "{}: frames are {}x{} but {} is for {}x{} images",
+                  frame.left_name,
+                  frame.left.cols,
+                  frame.left.rows,
+                  job.rig,
+                  rig.image_size().width,
+                  rig.image_size().height);
+      first = false;
     }
+    if (!job.overlay.empty()) overlay_frames[frame.index] = frame.left.clone();
+    const PenResult result = pipeline->Process(frame);
+    clock->Lap("track");
+    if (!result.found && result.message != "pen not found") {
+      spdlog::warn("frame {}: {}", frame.index, result.message);
+    }
+    write(surface.Add(result));
+    clock->Lap("write");
+  };
+  RunnerStats stats;
+  try {
+    stats = StreamRunner(source.get(), runner_options).Run(process);
   } catch (const Error&) {
     // Keep what was captured: release the held rows before reporting the error.
     write(surface.Flush());
     trace.Close();
+    outputs.Close();
     throw;
   }
   write(surface.Flush());
   trace.Close();
-  progress.Finish();
-  const double seconds = SecondsSince(start);
+  outputs.Close();
+  const double seconds = stats.seconds;
   nlohmann::json summary = {{"method", job.method},
-                            {"frames", frames},
+                            {"frames", stats.processed},
                             {"found", found},
                             {"pen_down_frames", pen_down},
                             {"strokes", strokes.size()},
@@ -308,7 +306,8 @@ nlohmann::json RunPen(const PenJob& given) {
          {surface.plane()->normal.x(), surface.plane()->normal.y(), surface.plane()->normal.z()}},
         {"d_mm", surface.plane()->d}};
   }
-  if (server) summary["tcp"] = {{"port", server->port()}, {"dropped_clients", server->dropped()}};
+  summary["runner"] = RunnerJson(stats, job.stats);
+  summary["outputs"] = OutputsJson(outputs);
   if (overlay.isOpened()) {
     overlay.release();
     summary["overlay"] = job.overlay;

@@ -1,12 +1,14 @@
 #pragma once
 
-// stereotrack pen: runs the pen pipeline over a stereo stream and writes the trace CSV (flushed
-// row by row, so an interrupted run leaves a valid file), the strokes as SVG and InkML, and a
-// summary.
+// stereotrack pen: runs the pen pipeline over a stereo stream through the runner and writes the
+// trace CSV (flushed row by row, so an interrupted run leaves a valid file), the strokes as SVG and
+// InkML, and a summary.
 
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "stereotrack/io/line_outputs.h"
+#include "stereotrack/pipeline/runner.h"
 #include "stereotrack/pipeline/writing_surface.h"
 
 namespace stereotrack::apps {
@@ -28,17 +30,15 @@ struct PenJob {
   std::string surface;
   /// A video of the left camera with the overlay (MJPEG AVI).
   std::string overlay;
-  /// Serve each row as a JSON line to TCP clients on tcp_host:tcp_port (-1: off, 0: any port).
-  int tcp_port = -1;
-  std::string tcp_host = "127.0.0.1";
+  /// Where each row goes as a JSON line.
+  LineOutputOptions outputs;
+  RunnerOptions runner;
+  /// Report frame counts, latency and per-stage percentiles.
+  bool stats = false;
 };
 
 // The JSON line a row is streamed as (README shows an example).
 std::string PenJsonLine(const HandwritingRow& row);
-
-// `pen tune`: the colour boxes learned from the first `frames` pairs, written with the rest of
-// the pen description (from job.pen, or the defaults) to `out`. Returns the summary.
-nlohmann::json RunPenTune(const PenJob& job, int frames);
 
 // `pen tune`: the colour boxes learned from the first `frames` pairs, written with the rest of
 // the pen description (from job.pen, or the defaults) to job.out. Returns the summary.

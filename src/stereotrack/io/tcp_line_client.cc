@@ -9,17 +9,14 @@
 #include <cerrno>
 #include <chrono>
 
+#include "stereotrack/io/ipv4_address.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/timing.h"
 
 namespace stereotrack {
 TcpLineClient::TcpLineClient(const std::string& host, int port, double retry_s)
     : host_(host), port_(port), retry_s_(retry_s) {
-  THROW_CHECK(port > 0 && port <= 65535, "TCP: port must be 1..65535, got {}", port);
-  in_addr address{};
-  THROW_CHECK(inet_pton(AF_INET, host.c_str(), &address) == 1,
-              "TCP: '{}' is not an IPv4 address (e.g. 127.0.0.1)",
-              host);
+  Ipv4Address(host, port, "TCP");  // checks both
   StartConnect();
 }
 
@@ -36,11 +33,8 @@ void TcpLineClient::StartConnect() {
   last_try_s_ = SteadySeconds();
   fd_ = socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd_ < 0) return;
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<uint16_t>(port_));
-  inet_pton(AF_INET, host_.c_str(), &address.sin_addr);
-  if (connect(fd_, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0) {
+  const sockaddr_in address = Ipv4Address(host_, port_, "TCP");
+  if (connect(fd_, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0) {
     connected_ = true;
     ++connections_;
   } else if (errno != EINPROGRESS) {

@@ -174,6 +174,8 @@ void StageClock::Lap(const std::string& stage) {
   last_s_ = now_s;
 }
 
+double StageClock::MsSinceArrival() const { return 1000 * (SteadySeconds() - arrival_s_); }
+
 StreamRunner::StreamRunner(StereoSource* source, RunnerOptions options)
     : source_(source), options_(std::move(options)) {
   CHECK(source_ != nullptr, "runner without a source");
@@ -195,7 +197,7 @@ RunnerStats StreamRunner::Run(const Process& process) {
       const double begin_s = SteadySeconds();
       stats.stage_ms["read"].Add(item.read_ms);
       stats.stage_ms["wait"].Add(1000 * (begin_s - item.arrival_s));
-      StageClock clock(&stats.stage_ms, begin_s);
+      StageClock clock(&stats.stage_ms, begin_s, item.arrival_s);
       process(item.frame, &clock);
       stats.latency_ms.Add(1000 * (SteadySeconds() - item.arrival_s));
       ++stats.processed;

@@ -45,13 +45,16 @@ struct RunnerOptions {
 class StageClock {
  public:
   void Lap(const std::string& stage);
+  // Milliseconds since the frame arrived (for latencies of what processing sends out).
+  double MsSinceArrival() const;
 
  private:
   friend class StreamRunner;
-  StageClock(std::map<std::string, LatencyHistogram>* stages, double start_s)
-      : stages_(stages), last_s_(start_s) {}
+  StageClock(std::map<std::string, LatencyHistogram>* stages, double start_s, double arrival_s)
+      : stages_(stages), last_s_(start_s), arrival_s_(arrival_s) {}
   std::map<std::string, LatencyHistogram>* stages_;
   double last_s_;
+  double arrival_s_;
 };
 
 struct RunnerStats {

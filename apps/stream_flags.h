@@ -1,0 +1,28 @@
+#pragma once
+
+// What every streaming command (pen, ball, ...) shares on its command line and in its summary:
+// the runner's flags (--realtime, --speed, --queue), the output layer's flags (--jsonl, --tcp,
+// --tcp-host, --tcp-connect, --udp, --serial, --baud), and the --stats report.
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "stereotrack/io/line_outputs.h"
+#include "stereotrack/pipeline/runner.h"
+
+namespace stereotrack::apps {
+
+void AddRunnerFlags(CLI::App* command, RunnerOptions* options);
+// `what` names the lines in the help ("each row", "arm commands").
+void AddOutputFlags(CLI::App* command, LineOutputOptions* options, const std::string& what);
+
+// The runner's counts, and with `timing` the latency and per-stage percentiles (ms).
+nlohmann::json RunnerJson(const RunnerStats& stats, bool timing);
+// What each output did (clients dropped, lines dropped, reconnects).
+nlohmann::json OutputsJson(const LineOutputs& outputs);
+// The --stats lines for people: frames received / processed / dropped, then one line per
+// histogram (median, 99 %, max).
+std::string RunnerText(const nlohmann::json& runner);
+
+}  // namespace stereotrack::apps
