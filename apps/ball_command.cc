@@ -31,7 +31,7 @@ void AddBallCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--out", job->out, "CSV, one row per frame (required)");
   AddOutputFlags(command, &job->outputs, "arm commands");
-  AddRunnerFlags(command, &job->runner);
+  AddRunnerFlags(command, &job->runner, &job->preload);
   command->add_flag(
       "--stats", job->stats, "Report frame counts, latency and per-stage time percentiles");
   command->add_flag("--json", *json_output, "Print the summary as JSON on stdout");
@@ -55,8 +55,9 @@ void AddBallCommand(CLI::App& app) {
       const nlohmann::json& c = summary["command_latency_ms"];
       std::cout << RunnerText(summary["runner"])
                 << fmt::format(
-                       "  latency (arrival->command) median {:8.3f} ms   99% {:8.3f} ms   max "
+                       "  {:<28} median {:8.3f} ms   99% {:8.3f} ms   max "
                        "{:8.3f} ms ({} commands)\n",
+                       "latency (arrival->command)",
                        c["p50"].get<double>(),
                        c["p99"].get<double>(),
                        c["max"].get<double>(),

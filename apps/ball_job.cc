@@ -140,7 +140,8 @@ nlohmann::json RunBall(const BallJob& given) {
   std::unique_ptr<BallPipeline> pipeline = CreateBallPipeline(job.method, rig, goal);
   FrameSourceOptions source_options;
   source_options.fps = job.fps;
-  std::unique_ptr<StereoSource> source = OpenStereoSource(job.left, job.right, source_options);
+  std::unique_ptr<StereoSource> source =
+      MaybePreload(OpenStereoSource(job.left, job.right, source_options), job.preload);
   LineOutputs outputs(job.outputs);
   CsvWriter table(job.out, BallColumns());
   RunnerOptions runner_options = job.runner;

@@ -28,6 +28,8 @@ struct BallJob {
   /// Where the arm commands go (JSON lines).
   LineOutputOptions outputs;
   RunnerOptions runner;
+  /// Decode every pair before the run starts.
+  bool preload = false;
   /// Report the latency and per-stage percentiles.
   bool stats = false;
 };

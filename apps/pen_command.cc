@@ -41,7 +41,7 @@ void AddPenCommand(CLI::App& app) {
   command->add_option("--svg", job->svg, "Strokes as SVG (mm on the writing surface)");
   command->add_option("--inkml", job->inkml, "Strokes as InkML (X, Y, T, azimuth, elevation)");
   AddOutputFlags(command, &job->outputs, "each row");
-  AddRunnerFlags(command, &job->runner);
+  AddRunnerFlags(command, &job->runner, &job->preload);
   command->add_flag(
       "--stats", job->stats, "Report frame counts, latency and per-stage time percentiles");
   command->add_option("--overlay", job->overlay, "Left camera with the overlay, as a video (.avi)");

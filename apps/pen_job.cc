@@ -78,7 +78,7 @@ PenDescription ReadPenOrDefault(const PenJob& job) {
 std::unique_ptr<StereoSource> OpenFrames(const PenJob& job) {
   FrameSourceOptions source_options;
   source_options.fps = job.fps;
-  return OpenStereoSource(job.left, job.right, source_options);
+  return MaybePreload(OpenStereoSource(job.left, job.right, source_options), job.preload);
 }
 
 // The plane z = 0 of the first found board pose in a pose CSV (rig frame).

@@ -33,6 +33,8 @@ struct PenJob {
   /// Where each row goes as a JSON line.
   LineOutputOptions outputs;
   RunnerOptions runner;
+  /// Decode every pair before the run starts.
+  bool preload = false;
   /// Report frame counts, latency and per-stage percentiles.
   bool stats = false;
 };

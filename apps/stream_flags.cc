@@ -1,6 +1,10 @@
 #include "stream_flags.h"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "stereotrack/io/memory_stereo_source.h"
+#include "stereotrack/util/error.h"
 
 namespace stereotrack::apps {
 namespace {
@@ -15,7 +19,7 @@ nlohmann::json Percentiles(const LatencyHistogram& h) {
 
 }  // namespace
 
-void AddRunnerFlags(CLI::App* command, RunnerOptions* options) {
+void AddRunnerFlags(CLI::App* command, RunnerOptions* options, bool* preload) {
   command->add_flag("--realtime",
                     options->realtime,
                     "Replay at the frames' own rate, dropping what processing cannot keep up with");
@@ -25,6 +29,20 @@ void AddRunnerFlags(CLI::App* command, RunnerOptions* options) {
   command->add_option("--queue", options->queue_capacity, "Frames that may wait for processing")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command->add_flag(
+      "--preload", *preload, "Decode every frame before starting (replays that outrun decoding)");
+}
+
+std::unique_ptr<StereoSource> MaybePreload(std::unique_ptr<StereoSource> source, bool preload) {
+  if (!preload) return source;
+  THROW_CHECK(source->NumFrames().has_value(),
+              "--preload: {} is a live source; only recordings can be read ahead",
+              source->Describe());
+  std::vector<StereoFrame> frames;
+  StereoFrame frame;
+  while (source->Read(&frame)) frames.push_back(frame);
+  spdlog::info("preloaded {} pairs from {}", frames.size(), source->Describe());
+  return std::make_unique<MemoryStereoSource>(std::move(frames));
 }
 
 void AddOutputFlags(CLI::App* command, LineOutputOptions* options, const std::string& what) {
@@ -93,7 +111,7 @@ std::string RunnerText(const nlohmann::json& runner) {
       runner["dropped_behind_schedule"].get<int>(),
       runner["stopped_by_signal"].get<bool>() ? "; stopped by a signal" : "");
   auto line = [&](const std::string& name, const nlohmann::json& h) {
-    text += fmt::format("  {:<22} median {:8.3f} ms   99% {:8.3f} ms   max {:8.3f} ms\n",
+    text += fmt::format("  {:<28} median {:8.3f} ms   99% {:8.3f} ms   max {:8.3f} ms\n",
                         name,
                         h["p50"].get<double>(),
                         h["p99"].get<double>(),
@@ -101,7 +119,14 @@ std::string RunnerText(const nlohmann::json& runner) {
   };
   if (runner.contains("latency_ms")) line("latency (arrival->out)", runner["latency_ms"]);
   if (runner.contains("stage_ms")) {
-    for (const auto& [stage, h] : runner["stage_ms"].items()) line("stage " + stage, h);
+    // The runner's own stages first, then the processing's.
+    const nlohmann::json& stages = runner["stage_ms"];
+    for (const char* stage : {"read", "wait"}) {
+      if (stages.contains(stage)) line(std::string("stage ") + stage, stages[stage]);
+    }
+    for (const auto& [stage, h] : stages.items()) {
+      if (stage != "read" && stage != "wait") line("stage " + stage, h);
+    }
   }
   return text;
 }

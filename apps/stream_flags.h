@@ -5,6 +5,7 @@
 // --tcp-host, --tcp-connect, --udp, --serial, --baud), and the --stats report.
 
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -13,7 +14,12 @@
 
 namespace stereotrack::apps {
 
-void AddRunnerFlags(CLI::App* command, RunnerOptions* options);
+// The runner's flags, and --preload (decode every pair before the run starts).
+void AddRunnerFlags(CLI::App* command, RunnerOptions* options, bool* preload);
+
+// With `preload`, every pair of `source` read into memory first (so a --realtime replay
+// measures the pipeline, not the image decoder); otherwise `source` itself.
+std::unique_ptr<StereoSource> MaybePreload(std::unique_ptr<StereoSource> source, bool preload);
 // `what` names the lines in the help ("each row", "arm commands").
 void AddOutputFlags(CLI::App* command, LineOutputOptions* options, const std::string& what);
 

@@ -37,3 +37,8 @@ stereotrack_add_test(ball_long_test
   DEPS stereotrack::io nlohmann_json::nlohmann_json
   LABELS long)
 add_dependencies(ball_long_test stereotrack)
+
+stereotrack_add_test(stream_cli_test
+  SRCS stream_cli_test.cc
+  DEPS stereotrack::io nlohmann_json::nlohmann_json)
+add_dependencies(stream_cli_test stereotrack)

@@ -2,6 +2,8 @@
 
 // Runs the stereotrack binary for end-to-end tests, capturing its exit code, stdout and stderr.
 
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -35,6 +37,40 @@ inline RunResult RunStereotrack(const std::string& args) {
   std::ifstream err(err_path);
   result.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
   std::filesystem::remove(err_path);
+  return result;
+}
+
+// A run in the background (for signals and live outputs): stdout and stderr go to files.
+struct StartedRun {
+  pid_t pid = -1;
+  std::string out_path;
+  std::string err_path;
+};
+
+inline StartedRun StartStereotrack(const std::string& args, const std::string& folder) {
+  StartedRun run;
+  run.out_path = folder + "/stdout.txt";
+  run.err_path = folder + "/stderr.txt";
+  // exec, so that the pid is stereotrack's own and signals reach it.
+  const std::string command = "exec " + std::string(STEREOTRACK_BINARY) + " " + args + " >" +
+                              run.out_path + " 2>" + run.err_path;
+  const char* argv[] = {"/bin/sh", "-c", command.c_str(), nullptr};
+  if (posix_spawn(&run.pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) {
+    run.pid = -1;
+  }
+  return run;
+}
+
+// Waits for a started run; exit_code is -1 unless it exited (rather than being killed).
+inline RunResult WaitStereotrack(const StartedRun& run) {
+  RunResult result;
+  int status = 0;
+  if (run.pid < 0 || waitpid(run.pid, &status, 0) != run.pid) return result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream out(run.out_path);
+  result.out.assign(std::istreambuf_iterator<char>(out), std::istreambuf_iterator<char>());
+  std::ifstream err(run.err_path);
+  result.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
   return result;
 }
 

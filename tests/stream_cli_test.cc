@@ -1,0 +1,201 @@
+// Live operation end to end, on a rendered pen scene replayed with --realtime: SIGINT mid-run
+// leaves every output complete and parseable; TCP clients that stop reading or leave do not
+// stop tracking and the others get every line; UDP gets every line; the runner's counts add up.
+
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "run_binary.h"
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/ipv4_address.h"
+#include "stereotrack/io/test_folder.h"
+
+namespace stereotrack {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> Lines(const std::string& path) {
+  std::ifstream file(path);
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(file, line)) lines.push_back(line);
+  return lines;
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// A free loopback port of the given type, bound (UDP: kept, to receive on) or released (TCP).
+int FreePort(int type, int* fd_out = nullptr) {
+  const int fd = socket(AF_INET, type, 0);
+  sockaddr_in address = Ipv4Address("127.0.0.1", 1, "test");
+  address.sin_port = 0;
+  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address));
+  socklen_t length = sizeof(address);
+  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
+  if (fd_out != nullptr) {
+    *fd_out = fd;
+  } else {
+    close(fd);
+  }
+  return ntohs(address.sin_port);
+}
+
+// Connects to the server on `port`, trying for up to 20 s while the run starts up.
+int ConnectWhenUp(int port, int receive_buffer = 0) {
+  const sockaddr_in address = Ipv4Address("127.0.0.1", port, "test");
+  for (int attempt = 0; attempt < 2000; ++attempt) {
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    if (receive_buffer > 0) {
+      setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof(receive_buffer));
+    }
+    if (connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0) return fd;
+    close(fd);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return -1;
+}
+
+// Reads lines until the peer closes (or `max_lines` have come).
+std::vector<std::string> ReceiveLines(int fd, int max_lines = 1 << 30) {
+  std::string text;
+  char buffer[4096];
+  while (std::count(text.begin(), text.end(), '\n') < max_lines) {
+    const ssize_t n = recv(fd, buffer, sizeof(buffer), 0);
+    if (n <= 0) break;
+    text.append(buffer, n);
+  }
+  std::vector<std::string> lines;
+  std::istringstream stream(text);
+  for (std::string line; std::getline(stream, line);) lines.push_back(line);
+  return lines;
+}
+
+class LiveRun : public testing::Test {
+ protected:
+  void SetUp() override {
+    // 30 frames at 15 fps: a 2 s replay.
+    const RunResult r =
+        RunStereotrack("simulate pen --frames 30 --fps 15 --seed 4 --out " + folder_ / "scene");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    scene_ = folder_ / "scene";
+  }
+
+  TestFolder folder_;
+  std::string scene_;
+};
+
+TEST_F(LiveRun, SigintMidRunLeavesEveryOutputComplete) {
+  const std::string trace = folder_ / "trace.csv";
+  const std::string jsonl = folder_ / "rows.jsonl";
+  const std::string svg = folder_ / "strokes.svg";
+  const std::string inkml = folder_ / "strokes.inkml";
+  const StartedRun run =
+      StartStereotrack("pen --input " + scene_ + " --fps 15 --realtime --out " + trace +
+                           " --jsonl " + jsonl + " --svg " + svg + " --inkml " + inkml + " --json",
+                       folder_.path());
+  ASSERT_GT(run.pid, 0);
+  // The pen's rows wait for the writing surface, so the trace's header is the sign the run has
+  // started; 0.6 s later it is some 9 frames into the 2 s replay.
+  for (int k = 0; k < 2000 && !fs::exists(trace); ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  ASSERT_EQ(kill(run.pid, SIGINT), 0);
+  const RunResult r = WaitStereotrack(run);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("stopping after the frame in hand"), std::string::npos) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  const nlohmann::json& runner = summary["runner"];
+  EXPECT_TRUE(runner["stopped_by_signal"].get<bool>());
+  const int processed = runner["processed"].get<int>();
+  EXPECT_GE(processed, 1);
+  EXPECT_LT(processed, 30);
+
+  // Every frame processed is a whole row in the CSV and a whole JSON line.
+  const CsvTable table = CsvTable::Read(trace);
+  EXPECT_EQ(table.NumRows(), processed);
+  const std::string csv_text = ReadAll(trace);
+  EXPECT_EQ(csv_text.back(), '\n');
+  const std::vector<std::string> rows = Lines(jsonl);
+  EXPECT_EQ(static_cast<int>(rows.size()), processed);
+  for (const std::string& line : rows) EXPECT_NO_THROW(nlohmann::json::parse(line)) << line;
+  // The strokes so far are closed files.
+  const std::string svg_text = ReadAll(svg);
+  EXPECT_NE(svg_text.find("</svg>"), std::string::npos);
+  EXPECT_NE(ReadAll(inkml).find("</ink>"), std::string::npos);
+}
+
+TEST_F(LiveRun, ClientsThatStallOrLeaveDoNotStopTrackingOrTheOthers) {
+  const int tcp_port = FreePort(SOCK_STREAM);
+  int udp = -1;
+  const int udp_port = FreePort(SOCK_DGRAM, &udp);
+  const std::string trace = folder_ / "trace.csv";
+  const std::string jsonl = folder_ / "rows.jsonl";
+  const StartedRun run =
+      StartStereotrack("pen --input " + scene_ + " --fps 15 --realtime --out " + trace +
+                           " --jsonl " + jsonl + " --tcp " + std::to_string(tcp_port) +
+                           " --udp 127.0.0.1:" + std::to_string(udp_port) + " --stats --json",
+                       folder_.path());
+  ASSERT_GT(run.pid, 0);
+  const int reader = ConnectWhenUp(tcp_port);
+  const int stalled = ConnectWhenUp(tcp_port, 2048);  // never reads
+  const int leaving = ConnectWhenUp(tcp_port);
+  ASSERT_GE(reader, 0);
+  ASSERT_GE(stalled, 0);
+  ASSERT_GE(leaving, 0);
+  EXPECT_EQ(ReceiveLines(leaving, 2).size(), 2u);
+  close(leaving);  // mid-stream
+  const std::vector<std::string> received = ReceiveLines(reader);
+  const RunResult r = WaitStereotrack(run);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+
+  // Tracking went on to the end.
+  EXPECT_EQ(summary["frames"].get<int>(), 30);
+  EXPECT_EQ(CsvTable::Read(trace).NumRows(), 30);
+  const nlohmann::json& runner = summary["runner"];
+  EXPECT_EQ(runner["received"].get<int>(), 30);
+  EXPECT_EQ(runner["processed"].get<int>() + runner["dropped"].get<int>(), 30);
+  EXPECT_EQ(runner["latency_ms"]["count"].get<int>(), 30);
+  EXPECT_GE(summary["outputs"]["tcp_server"]["dropped_clients"].get<int>(), 1);
+
+  // The reader got every line from the moment it connected, in order, to the last.
+  const std::vector<std::string> all = Lines(jsonl);
+  ASSERT_EQ(all.size(), 30u);
+  ASSERT_FALSE(received.empty());
+  ASSERT_LE(received.size(), all.size());
+  EXPECT_TRUE(std::equal(received.begin(), received.end(), all.end() - received.size()));
+  // UDP was listening from the start: every line, one datagram each.
+  std::vector<std::string> datagrams;
+  char buffer[65536];
+  pollfd p{udp, POLLIN, 0};
+  while (poll(&p, 1, 200) == 1) {
+    const ssize_t n = recv(udp, buffer, sizeof(buffer), 0);
+    if (n <= 0) break;
+    datagrams.emplace_back(buffer, n - 1);  // less the '\n'
+  }
+  EXPECT_EQ(datagrams, all);
+  close(reader);
+  close(stalled);
+  close(udp);
+}
+
+}  // namespace
+}  // namespace stereotrack
