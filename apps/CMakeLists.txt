@@ -9,6 +9,7 @@ add_executable(stereotrack
   calibrate_command.cc
   calibration_job.cc
   demo_command.cc
+  demo_pictures.cc
   eval_command.cc
   goal_command.cc
   pen_command.cc

@@ -1,23 +1,30 @@
-// stereotrack demo: what exists so far, end to end. (1) Calibrates OpenCV's sample stereo rig
-// from the reference data; (2) simulates a calibration scene of the default rig, calibrates it
-// and scores the result against the simulated truth; (3) renders the pen scene from the tablet
-// recording, runs the pen pipeline (default and baseline) on it and scores both. The other
-// pipelines' issues extend it.
+// stereotrack demo: the README's first command. Simulates a short scene for each pipeline that
+// exists, runs it (default and baseline methods), scores it against the truth, prints one table
+// (pipeline, frames, accuracy, pairs per second) and writes the pictures and an index.html into
+// demo_out/. Also calibrates OpenCV's sample stereo rig from the reference data and a simulated
+// rig from its own images. Marker pen and planes join when their issues land.
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
+#include "ball_job.h"
 #include "calibration_job.h"
 #include "commands.h"
+#include "demo_pictures.h"
 #include "pen_job.h"
 #include "simulation_job.h"
+#include "stereotrack/eval/ball_evaluation.h"
 #include "stereotrack/eval/evaluation.h"
+#include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
+#include "stereotrack/io/goal_file.h"
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/timing.h"
@@ -32,6 +39,37 @@ struct DemoArgs {
   std::string out = "demo_out";
   int frames = 20;
   int pen_frames = 90;
+  int shots = 3;
+  /// Which parts run: calibration, pen, ball.
+  std::vector<std::string> only = {"calibration", "pen", "ball"};
+
+  bool Runs(const std::string& part) const {
+    return std::find(only.begin(), only.end(), part) != only.end();
+  }
+};
+
+// Pairs per second of the pipeline itself (its mean time per frame, on one core), from a
+// summary with the runner's stage timings; reading the PNGs is left out (it alone holds a file
+// replay to some 25 pairs/s on one core).
+double TrackingRate(const nlohmann::json& summary) {
+  const double mean_ms = summary["runner"]["stage_ms"]["track"]["mean"].get<double>();
+  return mean_ms > 0 ? 1000 / mean_ms : 0;
+}
+
+// One line of the closing table.
+struct DemoRow {
+  std::string pipeline;
+  std::string method;
+  int frames = 0;
+  std::string accuracy;
+  /// Pairs per second of the pipeline (image reading left out); 0: not a streaming step.
+  double fps = 0;
+};
+
+// What the demo made: the table and the pictures (paths relative to the output folder).
+struct DemoReport {
+  std::vector<DemoRow> rows;
+  std::vector<std::pair<std::string, std::string>> pictures;  // file, caption
 };
 
 std::string DefaultDataDir() {
@@ -41,7 +79,7 @@ std::string DefaultDataDir() {
   return STEREOTRACK_DATA_DIR;
 }
 
-void CalibrateOpenCvSample(const DemoArgs& args) {
+void CalibrateOpenCvSample(const DemoArgs& args, DemoReport* report) {
   const std::string sample =
       (fs::weakly_canonical(args.data) / "opencv_stereo_chessboard").string();
   if (!fs::is_directory(sample)) {
@@ -66,9 +104,16 @@ void CalibrateOpenCvSample(const DemoArgs& args) {
       "summed over both images = {:.3f} px per image; here {:.3f} px per image\n\n",
       0.445411 / 2,
       summary["epipolar_px"].get<double>());
+  report->rows.push_back({"calibration (OpenCV sample)",
+                          "-",
+                          13,
+                          fmt::format("stereo RMS {:.3f} px, epipolar {:.3f} px per image",
+                                      summary["rms_px"].get<double>(),
+                                      summary["epipolar_px"].get<double>()),
+                          0});
 }
 
-void CalibrateSimulatedRig(const DemoArgs& args) {
+void CalibrateSimulatedRig(const DemoArgs& args, DemoReport* report) {
   SimulationJob simulation;
   simulation.scene = "calibration";
   simulation.out = args.out + "/sim_calibration";
@@ -108,9 +153,17 @@ void CalibrateSimulatedRig(const DemoArgs& args) {
       100 * (s["baseline_mm"].get<double>() / truth.BaselineMm() - 1),
       s["rms_px"].get<double>(),
       s["epipolar_px"].get<double>());
+  report->rows.push_back(
+      {"calibration (simulated rig)",
+       "-",
+       args.frames,
+       fmt::format("fx {:+.3f} %, baseline {:+.3f} % against the truth",
+                   100 * (s["left"]["fx"].get<double>() / truth.left().fx() - 1),
+                   100 * (s["baseline_mm"].get<double>() / truth.BaselineMm() - 1)),
+       0});
 }
 
-void RenderAndTrackPen(const DemoArgs& args) {
+void RenderAndTrackPen(const DemoArgs& args, DemoReport* report) {
   SimulationJob simulation;
   simulation.scene = "pen";
   simulation.out = args.out + "/sim_pen";
@@ -134,9 +187,8 @@ void RenderAndTrackPen(const DemoArgs& args) {
       job.svg = args.out + "/pen_strokes.svg";
       job.inkml = args.out + "/pen_strokes.inkml";
     }
-    start = std::chrono::steady_clock::now();
+    job.stats = true;
     const nlohmann::json summary = RunPen(job);
-    const double seconds = SecondsSince(start);
     const Evaluation e = Evaluate(truth, CsvTable::Read(job.out));
     const auto angle = [&](const char* column) {
       const auto it = e.angles_deg.find(column);
@@ -145,7 +197,7 @@ void RenderAndTrackPen(const DemoArgs& args) {
     const auto down = e.events.find("pen_down");
     std::cout << fmt::format(
         "    pen --method {:<8}: tip RMS {:.3f} mm (95% {:.3f}), altitude {:.2f} deg, azimuth "
-        "{:.2f} deg RMS, pen-down F1 {:.3f}, found {} of {}; {:.0f} pairs/s with PNG reading\n",
+        "{:.2f} deg RMS, pen-down F1 {:.3f}, found {} of {}; {:.0f} pairs/s\n",
         method,
         e.position_mm.rms,
         e.position_mm.p95,
@@ -154,19 +206,130 @@ void RenderAndTrackPen(const DemoArgs& args) {
         down == e.events.end() ? 0.0 : down->second.F1(),
         e.detected,
         e.truth_frames,
-        summary["frames"].get<int>() / seconds);
+        TrackingRate(summary));
+    report->rows.push_back(
+        {"pen",
+         method,
+         summary["frames"].get<int>(),
+         fmt::format("tip RMS {:.3f} mm, altitude {:.2f} deg, pen-down F1 {:.3f}",
+                     e.position_mm.rms,
+                     angle("altitude_deg"),
+                     down == e.events.end() ? 0.0 : down->second.F1()),
+         TrackingRate(summary)});
+    if (job.method == "default") {
+      WriteImageFile(args.out + "/pen_handwriting.png",
+                     HandwritingPicture(truth, CsvTable::Read(job.out)));
+      report->pictures.push_back(
+          {"pen_handwriting.png",
+           "Handwriting as the stereo pen captured it (blue) over the truth"});
+    }
   }
   std::cout << "    (targets: tip RMS <= 0.3 mm, angles <= 1 deg, F1 >= 0.98; strokes in "
                "pen_strokes.svg / .inkml)\n";
 }
 
+void RenderAndTrackBall(const DemoArgs& args, DemoReport* report) {
+  SimulationJob simulation;
+  simulation.scene = "ball";
+  simulation.out = args.out + "/sim_ball";
+  simulation.seed = 7;
+  simulation.ball.options.shots = args.shots;
+  simulation.ball.options.rest_s = 0.1;
+  simulation.ball.options.gap_s = 0.15;
+  auto start = std::chrono::steady_clock::now();
+  std::cout << "\n(4) " << RunSimulation(simulation)
+            << fmt::format(" in {:.1f} s\n", SecondsSince(start));
+  const CsvTable truth = CsvTable::Read(simulation.out + "/truth.csv");
+  const GoalDescription goal = ReadGoalFile(simulation.out + "/goal.yaml");
+  for (const char* method : {"default", "baseline"}) {
+    BallJob job;
+    job.input = simulation.out;
+    job.method = method;
+    job.out = fmt::format("{}/ball_{}.csv", args.out, method);
+    job.stats = true;
+    const nlohmann::json summary = RunBall(job);
+    const CsvTable estimate = CsvTable::Read(job.out);
+    const BallEvaluation e = EvaluateBall(truth, estimate, goal);
+    const auto horizon =
+        std::find_if(e.horizons.begin(), e.horizons.end(), [](const BallHorizon& h) {
+          return std::abs(h.horizon_s - 0.1) < 1e-9;
+        });
+    const int within = horizon == e.horizons.end()
+                           ? 0
+                           : static_cast<int>(std::lround(horizon->within_20mm * horizon->shots));
+    const std::string accuracy =
+        fmt::format("100 ms before crossing {} of {} shots within 2 cm; arm saved {} of {}",
+                    within,
+                    horizon == e.horizons.end() ? 0 : horizon->shots,
+                    e.saved_allowed,
+                    e.arm_allowed);
+    std::cout << fmt::format(
+        "    ball --method {:<8}: {}; {:.0f} pairs/s\n", method, accuracy, TrackingRate(summary));
+    report->rows.push_back(
+        {"ball", method, summary["frames"].get<int>(), accuracy, TrackingRate(summary)});
+    if (job.method == "default") {
+      WriteImageFile(args.out + "/ball_shots.png", BallShotsPicture(truth, estimate, goal));
+      report->pictures.push_back(
+          {"ball_shots.png", "Goal shots: true flights, tracked positions, predicted crossings"});
+    }
+  }
+  std::cout << "    (targets: 100 ms before crossing within 2 cm for 95 % of shots; "
+               "paths in ball_shots.png)\n";
+}
+
+std::string TableText(const std::vector<DemoRow>& rows) {
+  std::string text = fmt::format(
+      "{:<28} {:<9} {:>6}  {:<72} {:>8}\n", "pipeline", "method", "frames", "accuracy", "pairs/s");
+  for (const DemoRow& r : rows) {
+    text += fmt::format("{:<28} {:<9} {:>6}  {:<72} {:>8}\n",
+                        r.pipeline,
+                        r.method,
+                        r.frames,
+                        r.accuracy,
+                        r.fps > 0 ? fmt::format("{:.0f}", r.fps) : "-");
+  }
+  return text;
+}
+
+void WriteIndexHtml(const std::string& path, const DemoReport& report) {
+  std::string html =
+      "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>stereotrack demo</title>\n"
+      "<style>body{font-family:sans-serif;margin:2em}td,th{padding:4px 10px;text-align:left}"
+      "img{max-width:100%;border:1px solid #ccc}</style></head><body>\n"
+      "<h1>stereotrack demo</h1>\n<table>\n<tr><th>pipeline</th><th>method</th><th>frames</th>"
+      "<th>accuracy</th><th>pairs/s</th></tr>\n";
+  for (const DemoRow& r : report.rows) {
+    html += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                        r.pipeline,
+                        r.method,
+                        r.frames,
+                        r.accuracy,
+                        r.fps > 0 ? fmt::format("{:.0f}", r.fps) : "-");
+  }
+  html += "</table>\n";
+  for (const auto& [file, caption] : report.pictures) {
+    html +=
+        fmt::format("<h2>{}</h2>\n<p><img src=\"{}\" alt=\"{}\"></p>\n", caption, file, caption);
+  }
+  html += "</body></html>\n";
+  WriteTextFile(path, html);
+}
+
 void RunDemo(const DemoArgs& args) {
   fs::create_directories(args.out);
   std::cout << "stereotrack demo\n\n";
-  CalibrateOpenCvSample(args);
-  CalibrateSimulatedRig(args);
-  RenderAndTrackPen(args);
-  std::cout << fmt::format("\nfiles in {}/\n", args.out);
+  DemoReport report;
+  if (args.Runs("calibration")) {
+    CalibrateOpenCvSample(args, &report);
+    CalibrateSimulatedRig(args, &report);
+  }
+  if (args.Runs("pen")) RenderAndTrackPen(args, &report);
+  if (args.Runs("ball")) RenderAndTrackBall(args, &report);
+  report.rows.push_back({"markerpen", "-", 0, "not built yet (issue 5)", 0});
+  report.rows.push_back({"planes", "-", 0, "not built yet (issue 6)", 0});
+  std::cout << "\n" << TableText(report.rows);
+  WriteIndexHtml(args.out + "/index.html", report);
+  std::cout << fmt::format("\nfiles in {}/, pictures in {}/index.html\n", args.out, args.out);
 }
 
 }  // namespace
@@ -180,6 +343,15 @@ void AddDemoCommand(CLI::App& app) {
   command->add_option("--frames", args->frames, "Frames of the simulated calibration")
       ->check(CLI::Range(4, 500))
       ->capture_default_str();
+  command->add_option("--pen-frames", args->pen_frames, "Frames of the pen scene")
+      ->check(CLI::Range(10, 5000))
+      ->capture_default_str();
+  command->add_option("--shots", args->shots, "Goal shots of the ball scene")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  command->add_option("--only", args->only, "Parts to run: calibration, pen, ball")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"calibration", "pen", "ball"}));
   command->callback([args] { RunDemo(*args); });
 }
 

@@ -42,3 +42,8 @@ stereotrack_add_test(stream_cli_test
   SRCS stream_cli_test.cc
   DEPS stereotrack::io nlohmann_json::nlohmann_json)
 add_dependencies(stream_cli_test stereotrack)
+
+stereotrack_add_test(demo_test
+  SRCS demo_test.cc
+  DEPS stereotrack::io opencv_imgcodecs)
+add_dependencies(demo_test stereotrack)

@@ -43,13 +43,8 @@ cv::Mat DrawPenOverlay(const cv::Mat& image,
   }
   if (overlay.found && overlay.tip.z() > 0) {
     auto at = [&](double mm) { return ToPoint(camera.Project(overlay.tip + mm * overlay.axis)); };
-    cv::line(canvas,
-             Fixed(at(0)),
-             Fixed(at(pen.yellow_end_mm)),
-             axis_colour,
-             1,
-             cv::LINE_AA,
-             kShift);
+    cv::line(
+        canvas, Fixed(at(0)), Fixed(at(pen.yellow_end_mm)), axis_colour, 1, cv::LINE_AA, kShift);
     const Eigen::Vector3d side = overlay.axis.cross(Eigen::Vector3d::UnitZ()).normalized();
     for (double edge : pen.Edges()) {
       const Eigen::Vector3d c = overlay.tip + edge * overlay.axis;
@@ -72,10 +67,22 @@ cv::Mat DrawPenOverlay(const cv::Mat& image,
   }
   const std::string status =
       overlay.status + (overlay.found ? (overlay.pen_down ? "  pen down" : "  pen up") : "  lost");
-  cv::putText(canvas, status, cv::Point(12, 30), cv::FONT_HERSHEY_SIMPLEX, 0.8,
-              cv::Scalar(0, 0, 0), 4, cv::LINE_AA);
-  cv::putText(canvas, status, cv::Point(12, 30), cv::FONT_HERSHEY_SIMPLEX, 0.8,
-              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  cv::putText(canvas,
+              status,
+              cv::Point(12, 30),
+              cv::FONT_HERSHEY_SIMPLEX,
+              0.8,
+              cv::Scalar(0, 0, 0),
+              4,
+              cv::LINE_AA);
+  cv::putText(canvas,
+              status,
+              cv::Point(12, 30),
+              cv::FONT_HERSHEY_SIMPLEX,
+              0.8,
+              cv::Scalar(255, 255, 255),
+              1,
+              cv::LINE_AA);
   return canvas;
 }
 
