@@ -35,6 +35,7 @@ endif()
 
 add_subdirectory(src/stereotrack)
 add_subdirectory(apps)
+add_subdirectory(examples)
 if(STEREOTRACK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

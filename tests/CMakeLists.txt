@@ -42,6 +42,11 @@ stereotrack_add_test(stream_cli_test
   SRCS stream_cli_test.cc
   DEPS stereotrack::io nlohmann_json::nlohmann_json)
 add_dependencies(stream_cli_test stereotrack)
+if(TARGET stream_cli_test)
+  add_dependencies(stream_cli_test stream_client)
+  target_compile_definitions(stream_cli_test PRIVATE
+      STREAM_CLIENT_BINARY="$<TARGET_FILE:stream_client>")
+endif()
 
 stereotrack_add_test(demo_test
   SRCS demo_test.cc

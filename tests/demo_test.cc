@@ -17,8 +17,7 @@ namespace {
 TEST(Demo, PrintsTheTableAndWritesThePicturesAndIndex) {
   TestFolder folder;
   const std::string out = folder / "demo_out";
-  const RunResult r =
-      RunStereotrack("demo --only pen,ball --pen-frames 20 --shots 1 --out " + out);
+  const RunResult r = RunStereotrack("demo --only pen,ball --pen-frames 20 --shots 1 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("pipeline"), std::string::npos) << r.out;
   // The default ball tracker predicts the one shot to 2 cm 100 ms before it crosses.

@@ -30,8 +30,8 @@ std::string ReadAll(const std::string& path) {
 class PenCommand : public testing::Test {
  protected:
   void SetUp() override {
-    folder_ = (fs::temp_directory_path() / ("stereotrack_pen_" + std::to_string(::getpid())))
-                  .string();
+    folder_ =
+        (fs::temp_directory_path() / ("stereotrack_pen_" + std::to_string(::getpid()))).string();
     fs::remove_all(folder_);
     // 12 frames at 10 fps: 1.1 s of writing, enough of it for the writing surface.
     const RunResult r =
@@ -54,8 +54,15 @@ TEST_F(PenCommand, WritesATraceThatEvalScoresWithinTheIssueFigures) {
   EXPECT_EQ(summary["found"], 12);
   const CsvTable table = CsvTable::Read(trace);
   EXPECT_EQ(table.NumRows(), 12);
-  for (const char* column : {"frame", "time_s", "found", "x_mm", "y_mm", "z_mm", "altitude_deg",
-                             "azimuth_deg", "pen_down"}) {
+  for (const char* column : {"frame",
+                             "time_s",
+                             "found",
+                             "x_mm",
+                             "y_mm",
+                             "z_mm",
+                             "altitude_deg",
+                             "azimuth_deg",
+                             "pen_down"}) {
     EXPECT_TRUE(table.Has(column)) << column;
   }
   EXPECT_NE(ReadAll(folder_ + "/strokes.svg").find("<polyline points=\""), std::string::npos);
@@ -143,8 +150,16 @@ TEST_F(PenCommand, BenchPrintsTheDesignKeys) {
       RunStereotrack("bench pen --input " + folder_ + " --frames 6 --repeats 1 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  for (const char* key : {"pipeline", "width", "height", "frames", "threads", "baseline_fps",
-                          "default_fps", "ratio", "memory_floor_fps", "tracking_fps",
+  for (const char* key : {"pipeline",
+                          "width",
+                          "height",
+                          "frames",
+                          "threads",
+                          "baseline_fps",
+                          "default_fps",
+                          "ratio",
+                          "memory_floor_fps",
+                          "tracking_fps",
                           "acquisition_fps"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
@@ -155,11 +170,11 @@ TEST_F(PenCommand, BenchPrintsTheDesignKeys) {
 
 TEST_F(PenCommand, BadInputIsAClearMessageAndKeepsTheRowsAlreadyWritten) {
   // A rig for other cameras.
-  std::ofstream(folder_ + "/small.yaml")
-      << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n" << [&] {
-           std::string rig = ReadAll(folder_ + "/rig.yaml");
-           return rig.substr(rig.find("M1:"));
-         }();
+  std::ofstream(folder_ + "/small.yaml") << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n"
+                                         << [&] {
+                                              std::string rig = ReadAll(folder_ + "/rig.yaml");
+                                              return rig.substr(rig.find("M1:"));
+                                            }();
   RunResult r = RunStereotrack("pen --input " + folder_ + " --rig " + folder_ +
                                "/small.yaml --out " + folder_ + "/a.csv");
   EXPECT_EQ(r.exit_code, 1);
@@ -195,14 +210,15 @@ TEST(PenPivot, MeasuresTheTipOffsetOfAPenFileThatIsTwoMillimetresOff) {
   const std::string folder =
       (fs::temp_directory_path() / ("stereotrack_pivot_" + std::to_string(::getpid()))).string();
   fs::remove_all(folder);
-  RunResult r = RunStereotrack("simulate pen --pivot --frames 20 --fps 5 --seed 23 --out " + folder);
+  RunResult r =
+      RunStereotrack("simulate pen --pivot --frames 20 --fps 5 --seed 23 --out " + folder);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Band positions measured from a point 2 mm behind the real tip.
   std::ofstream(folder + "/off.yaml")
       << "%YAML:1.0\n---\ndiameter_mm: 10\ngreen_start_mm: 27\ngreen_end_mm: 42\n"
          "yellow_start_mm: 50\nyellow_end_mm: 65\n";
-  r = RunStereotrack("pen pivot --input " + folder + " --fps 5 --pen " + folder + "/off.yaml --out " +
-                     folder + "/fixed.yaml --json");
+  r = RunStereotrack("pen pivot --input " + folder + " --fps 5 --pen " + folder +
+                     "/off.yaml --out " + folder + "/fixed.yaml --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json summary = nlohmann::json::parse(r.out);
   EXPECT_NEAR(summary["tip_offset_mm"].get<double>(), -2.0, 0.1);
@@ -210,7 +226,8 @@ TEST(PenPivot, MeasuresTheTipOffsetOfAPenFileThatIsTwoMillimetresOff) {
   r = RunStereotrack("pen --input " + folder + " --fps 5 --pen " + folder + "/fixed.yaml --out " +
                      folder + "/t.csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = RunStereotrack("eval --truth " + folder + "/truth.csv --estimate " + folder + "/t.csv --json");
+  r = RunStereotrack("eval --truth " + folder + "/truth.csv --estimate " + folder +
+                     "/t.csv --json");
   EXPECT_LE(nlohmann::json::parse(r.out)["position_mm"]["rms"].get<double>(), 0.3);
   fs::remove_all(folder);
 }

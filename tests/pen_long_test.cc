@@ -15,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 void ExpectIssueFigures(const std::string& recording, int frames) {
-  const std::string svc = std::string(STEREOTRACK_DATA_DIR) + "/bdalab_handwriting_svc/" + recording;
+  const std::string svc =
+      std::string(STEREOTRACK_DATA_DIR) + "/bdalab_handwriting_svc/" + recording;
   if (!fs::exists(svc)) GTEST_SKIP() << "no data at " << svc;
   const std::string folder =
       (fs::temp_directory_path() / ("stereotrack_penlong_" + std::to_string(::getpid()))).string();

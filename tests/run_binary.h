@@ -47,18 +47,27 @@ struct StartedRun {
   std::string err_path;
 };
 
-inline StartedRun StartStereotrack(const std::string& args, const std::string& folder) {
+// Starts `program args` with its output in folder/NAME.out and folder/NAME.err (NAME: the
+// program's file name).
+inline StartedRun StartProgram(const std::string& program,
+                               const std::string& args,
+                               const std::string& folder) {
   StartedRun run;
-  run.out_path = folder + "/stdout.txt";
-  run.err_path = folder + "/stderr.txt";
-  // exec, so that the pid is stereotrack's own and signals reach it.
-  const std::string command = "exec " + std::string(STEREOTRACK_BINARY) + " " + args + " >" +
-                              run.out_path + " 2>" + run.err_path;
+  const std::string name = std::filesystem::path(program).filename().string();
+  run.out_path = folder + "/" + name + ".out";
+  run.err_path = folder + "/" + name + ".err";
+  // exec, so that the pid is the program's own and signals reach it.
+  const std::string command =
+      "exec " + program + " " + args + " >" + run.out_path + " 2>" + run.err_path;
   const char* argv[] = {"/bin/sh", "-c", command.c_str(), nullptr};
   if (posix_spawn(&run.pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) {
     run.pid = -1;
   }
   return run;
+}
+
+inline StartedRun StartStereotrack(const std::string& args, const std::string& folder) {
+  return StartProgram(STEREOTRACK_BINARY, args, folder);
 }
 
 // Waits for a started run; exit_code is -1 unless it exited (rather than being killed).

@@ -197,5 +197,27 @@ TEST_F(LiveRun, ClientsThatStallOrLeaveDoNotStopTrackingOrTheOthers) {
   close(udp);
 }
 
+TEST_F(LiveRun, TheExampleClientPrintsTheStream) {
+  const int port = FreePort(SOCK_STREAM);
+  const std::string jsonl = folder_ / "rows.jsonl";
+  // The client first: it waits for the server to come up.
+  const StartedRun client =
+      StartProgram(STREAM_CLIENT_BINARY, "127.0.0.1 " + std::to_string(port), folder_.path());
+  const StartedRun run = StartStereotrack("pen --input " + scene_ + " --fps 15 --realtime --out " +
+                                              (folder_ / "trace.csv") + " --jsonl " + jsonl +
+                                              " --tcp " + std::to_string(port),
+                                          folder_.path());
+  ASSERT_EQ(WaitStereotrack(run).exit_code, 0);
+  const RunResult printed = WaitStereotrack(client);  // ends when the server closes
+  ASSERT_EQ(printed.exit_code, 0) << printed.err;
+  std::vector<std::string> lines;
+  std::istringstream stream(printed.out);
+  for (std::string line; std::getline(stream, line);) lines.push_back(line);
+  const std::vector<std::string> all = Lines(jsonl);
+  ASSERT_FALSE(lines.empty());
+  ASSERT_LE(lines.size(), all.size());
+  EXPECT_TRUE(std::equal(lines.begin(), lines.end(), all.end() - lines.size()));
+}
+
 }  // namespace
 }  // namespace stereotrack
