@@ -10,6 +10,7 @@ add_executable(stereotrack
   calibration_job.cc
   demo_command.cc
   demo_pictures.cc
+  overlay_sink.cc
   eval_command.cc
   goal_command.cc
   pen_command.cc

@@ -31,6 +31,8 @@ void AddBallCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--out", job->out, "CSV, one row per frame (required)");
   AddOutputFlags(command, &job->outputs, "arm commands");
+  command->add_flag("--view", job->view, "Show the overlay in a window (keys: space n r b q)");
+  command->add_option("--overlay", job->overlay, "Write the overlay to a video (.mp4 or .avi)");
   AddRunnerFlags(command, &job->runner, &job->preload);
   command->add_flag(
       "--stats", job->stats, "Report frame counts, latency and per-stage time percentiles");

@@ -3,15 +3,18 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <deque>
 #include <filesystem>
 #include <memory>
 
+#include "overlay_sink.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/goal_file.h"
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/stereo_source.h"
 #include "stereotrack/pipeline/ball_pipeline.h"
 #include "stereotrack/util/error.h"
+#include "stereotrack/viz/ball_overlay.h"
 #include "stream_flags.h"
 
 namespace stereotrack::apps {
@@ -150,6 +153,44 @@ nlohmann::json RunBall(const BallJob& given) {
   int found = 0, commands = 0, bad_frames = 0, tracks = 0, last_track = -1;
   double previous_time = -1;
   LatencyHistogram command_latency_ms;
+  OverlaySink pictures("stereotrack ball", job.view, job.overlay, job.fps);
+  std::deque<Eigen::Vector3d> trail;
+  int trail_track = -1;
+  RateMeter meter;
+  // The overlay of one frame, shown and/or written; the viewer's keys act on the pipeline.
+  auto show = [&](const StereoFrame& frame, const BallResult& result, double latency_ms) {
+    if (result.track != trail_track) trail.clear();
+    trail_track = result.track;
+    if (result.tracking) trail.push_back(result.position_mm);
+    if (trail.size() > 120) trail.pop_front();
+    BallOverlay picture;
+    if (result.seen[0]) {
+      picture.measured_px = result.centre_px[0];
+      picture.radius_px = result.radius_px;
+    }
+    picture.trail.assign(trail.begin(), trail.end());
+    if (result.crossing) {
+      picture.crossing = Eigen::Vector2d(result.cross_y_mm, result.cross_z_mm);
+      picture.crossing_sigma = result.cross_sigma.head<2>();
+    }
+    if (result.arm.valid) picture.arm_target_deg = result.arm.target_deg;
+    picture.status = fmt::format("frame {}  {:.2f} s  {}  {}",
+                                 frame.index,
+                                 frame.time_s,
+                                 job.method,
+                                 meter.Text(latency_ms));
+    switch (
+        pictures.Show(DrawBallOverlay(frame.left, rig.left(), goal, picture), job.runner.stop)) {
+      case ViewerAction::kResetTrack:
+        pipeline->ResetTrack();
+        break;
+      case ViewerAction::kRelearnBackground:
+        pipeline->RelearnBackground();
+        break;
+      default:
+        break;
+    }
+  };
   auto process = [&](const StereoFrame& frame, StageClock* clock) {
     if (previous_time >= 0 && frame.time_s <= previous_time) {
       spdlog::warn("frame {}: time {:.4f} s does not follow {:.4f} s; frames out of order",
@@ -170,6 +211,10 @@ nlohmann::json RunBall(const BallJob& given) {
     }
     table.Row(Cells(result));
     clock->Lap("write");
+    if (pictures.active()) {
+      show(frame, result, clock->MsSinceArrival());
+      clock->Lap("view");
+    }
     found += result.found;
     if (result.track != last_track && result.track >= 0) ++tracks;
     if (result.track >= 0) last_track = result.track;
@@ -180,10 +225,12 @@ nlohmann::json RunBall(const BallJob& given) {
   } catch (const Error&) {
     table.Close();  // the rows so far stay
     outputs.Close();
+    pictures.Close();
     throw;
   }
   table.Close();
   outputs.Close();
+  pictures.Close();
   nlohmann::json summary = {{"method", job.method},
                             {"frames", stats.processed},
                             {"found", found},
@@ -195,6 +242,7 @@ nlohmann::json RunBall(const BallJob& given) {
                             {"runner", RunnerJson(stats, job.stats)},
                             {"outputs", OutputsJson(outputs)},
                             {"output", job.out}};
+  pictures.AddTo(&summary);
   if (job.stats) {
     // From a frame's arrival to its command sent.
     summary["command_latency_ms"] = {{"count", command_latency_ms.count()},

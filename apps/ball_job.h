@@ -25,6 +25,9 @@ struct BallJob {
   std::string method = "default";
   double fps = 60;
   std::string out;
+  /// A window with the overlay (--view), and/or the overlay as a video (.mp4 or .avi).
+  bool view = false;
+  std::string overlay;
   /// Where the arm commands go (JSON lines).
   LineOutputOptions outputs;
   RunnerOptions runner;

@@ -44,7 +44,9 @@ void AddPenCommand(CLI::App& app) {
   AddRunnerFlags(command, &job->runner, &job->preload);
   command->add_flag(
       "--stats", job->stats, "Report frame counts, latency and per-stage time percentiles");
-  command->add_option("--overlay", job->overlay, "Left camera with the overlay, as a video (.avi)");
+  command->add_option(
+      "--overlay", job->overlay, "Left camera with the overlay, as a video (.mp4 or .avi)");
+  command->add_flag("--view", job->view, "Show the overlay in a window (keys: space n r q)");
   command->add_option("--surface",
                       job->surface,
                       "Writing surface from a board on the desk: a pose CSV (calibrate --poses); "

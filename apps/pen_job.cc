@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <opencv2/videoio.hpp>
 
+#include "overlay_sink.h"
 #include "stereotrack/estimate/pivot.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/pen_file.h"
@@ -207,11 +207,13 @@ nlohmann::json RunPen(const PenJob& given) {
   WritingSurface surface(surface_options);
   // The overlay is drawn when a row is released (the surface may hold rows back at the start),
   // so the frames wait beside their rows.
-  cv::VideoWriter overlay;
+  OverlaySink pictures("stereotrack pen", job.view, job.overlay, job.fps);
   std::map<int, cv::Mat> overlay_frames;
   std::deque<Eigen::Vector3d> trail;
   std::vector<Stroke> strokes;
   int found = 0, pen_down = 0;
+  RateMeter meter;
+  double latency_ms = 0;  // of the frame in hand
   auto draw = [&](const HandwritingRow& row) {
     const auto image = overlay_frames.find(row.pen.frame);
     if (image == overlay_frames.end()) return;
@@ -223,23 +225,21 @@ nlohmann::json RunPen(const PenJob& given) {
     picture.tip = row.pen.tip_mm;
     picture.axis = row.pen.axis;
     picture.trail.assign(trail.begin(), trail.end());
-    picture.status =
-        fmt::format("frame {}  {:.2f} s  {}", row.pen.frame, row.pen.time_s, job.method);
+    picture.status = fmt::format("frame {}  {:.2f} s  {}  {}",
+                                 row.pen.frame,
+                                 row.pen.time_s,
+                                 job.method,
+                                 meter.Text(latency_ms));
     const cv::Mat canvas = DrawPenOverlay(image->second, rig.left(), pen, picture);
-    if (!overlay.isOpened()) {
-      overlay.open(
-          job.overlay, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), job.fps, canvas.size());
-      THROW_CHECK(overlay.isOpened(), "--overlay {}: cannot be written", job.overlay);
-    }
-    overlay.write(canvas);
     overlay_frames.erase(image);
+    if (pictures.Show(canvas, job.runner.stop) == ViewerAction::kResetTrack) pipeline->Reset();
   };
   LineOutputs outputs(job.outputs);
   auto write = [&](const std::vector<HandwritingRow>& rows) {
     for (const HandwritingRow& row : rows) {
       trace.Row(TraceCells(row));
       outputs.Send(PenJsonLine(row));
-      if (!job.overlay.empty()) draw(row);
+      if (pictures.active()) draw(row);
       found += row.pen.found;
       pen_down += row.pen_down;
       if (row.stroke < 0) continue;
@@ -270,9 +270,10 @@ nlohmann::json RunPen(const PenJob& given) {
                   rig.image_size().height);
       first = false;
     }
-    if (!job.overlay.empty()) overlay_frames[frame.index] = frame.left.clone();
+    if (pictures.active()) overlay_frames[frame.index] = frame.left.clone();
     const PenResult result = pipeline->Process(frame);
     clock->Lap("track");
+    latency_ms = clock->MsSinceArrival();
     if (!result.found && result.message != "pen not found") {
       spdlog::warn("frame {}: {}", frame.index, result.message);
     }
@@ -287,11 +288,13 @@ nlohmann::json RunPen(const PenJob& given) {
     write(surface.Flush());
     trace.Close();
     outputs.Close();
+    pictures.Close();
     throw;
   }
   write(surface.Flush());
   trace.Close();
   outputs.Close();
+  pictures.Close();
   const double seconds = stats.seconds;
   nlohmann::json summary = {{"method", job.method},
                             {"frames", stats.processed},
@@ -308,10 +311,7 @@ nlohmann::json RunPen(const PenJob& given) {
   }
   summary["runner"] = RunnerJson(stats, job.stats);
   summary["outputs"] = OutputsJson(outputs);
-  if (overlay.isOpened()) {
-    overlay.release();
-    summary["overlay"] = job.overlay;
-  }
+  pictures.AddTo(&summary);
   if (!job.svg.empty()) {
     WriteStrokesSvg(job.svg, strokes);
     summary["svg"] = job.svg;

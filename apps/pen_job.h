@@ -28,8 +28,9 @@ struct PenJob {
   /// A pose CSV (frame,time_s,x_mm,...,qw..qz,found, as `calibrate --poses` writes) whose first
   /// found row is a board lying on the writing surface; empty: fit the surface to the tips.
   std::string surface;
-  /// A video of the left camera with the overlay (MJPEG AVI).
+  /// A video of the left camera with the overlay (.mp4, or MJPEG .avi), and/or a window.
   std::string overlay;
+  bool view = false;
   /// Where each row goes as a JSON line.
   LineOutputOptions outputs;
   RunnerOptions runner;

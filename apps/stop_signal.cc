@@ -34,4 +34,6 @@ const std::atomic<bool>* StopOnSignals() {
   return &stop_requested;
 }
 
+void RequestStop() { stop_requested = true; }
+
 }  // namespace stereotrack::apps

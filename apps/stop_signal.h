@@ -10,4 +10,7 @@ namespace stereotrack::apps {
 // Installs the handlers (once) and returns the flag they set.
 const std::atomic<bool>* StopOnSignals();
 
+// Sets the same flag from the program itself (the viewer's quit key).
+void RequestStop();
+
 }  // namespace stereotrack::apps

@@ -28,6 +28,8 @@ void BallBaseline::RelearnBackground() {
   tracking_ = false;
 }
 
+void BallBaseline::ResetTrack() { tracking_ = false; }
+
 cv::Mat BallBaseline::Preprocess(const cv::Mat& raw, int side) const {
   cv::Mat rectified, smooth, ycrcb;
   cv::remap(raw,

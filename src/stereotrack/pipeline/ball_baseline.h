@@ -24,6 +24,7 @@ class BallBaseline : public BallPipeline {
 
   BallResult Process(const StereoFrame& frame) override;
   void RelearnBackground() override;
+  void ResetTrack() override;
 
  private:
   struct Circle {

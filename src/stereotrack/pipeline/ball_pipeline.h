@@ -23,6 +23,8 @@ class BallPipeline {
   virtual BallResult Process(const StereoFrame& frame) = 0;
   // Learns the background again from the next frames (the scene changed).
   virtual void RelearnBackground() = 0;
+  // Drops the track in hand; the next kick starts a new one.
+  virtual void ResetTrack() = 0;
 };
 
 // `method`: "default" (BallTracker) or "baseline" (BallBaseline). Throws Error for another

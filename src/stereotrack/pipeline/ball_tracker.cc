@@ -65,6 +65,11 @@ void BallTracker::RelearnBackground() {
   kicks_.Clear();
 }
 
+void BallTracker::ResetTrack() {
+  EndTrack();
+  kicks_.Clear();
+}
+
 void BallTracker::StartTrack(const KickStart& start) {
   // From the first candidate with a loose velocity, then the other two as measurements: each
   // is used once, and the filter weighs them by their covariances.

@@ -62,6 +62,7 @@ class BallTracker : public BallPipeline {
 
   BallResult Process(const StereoFrame& frame) override;
   void RelearnBackground() override;
+  void ResetTrack() override;
 
  private:
   struct Measurement {

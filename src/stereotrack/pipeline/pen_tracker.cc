@@ -5,8 +5,8 @@
 #include <opencv2/core/utility.hpp>
 
 #include "stereotrack/estimate/line_geometry.h"
-#include "stereotrack/util/median.h"
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/median.h"
 
 namespace stereotrack {
 
@@ -57,8 +57,9 @@ std::string CheckFrame(const StereoFrame& frame, cv::Size size) {
 void PenTrackerOptions::Check() const {
   THROW_CHECK(min_plane_angle_deg > 0 && min_plane_angle_deg < 90,
               "pen tracker: min_plane_angle_deg must be in (0, 90)");
-  THROW_CHECK(max_edge_deviation_mm > 0 && max_stereo_disagreement_mm > 0 && max_tip_spread_mm > 0,
-              "pen tracker: edge deviation, stereo disagreement and spread limits must be positive");
+  THROW_CHECK(
+      max_edge_deviation_mm > 0 && max_stereo_disagreement_mm > 0 && max_tip_spread_mm > 0,
+      "pen tracker: edge deviation, stereo disagreement and spread limits must be positive");
   THROW_CHECK(0 < min_depth_mm && min_depth_mm < max_depth_mm,
               "pen tracker: expected 0 < min_depth_mm < max_depth_mm");
   THROW_CHECK(acquisition.grid_step >= 1 && measure.edge_profiles >= 1,
@@ -82,13 +83,12 @@ std::optional<PenTracker::Solution> PenTracker::Solve(const PenImageMeasurement&
                                                       const PenImageMeasurement& right) const {
   const Rigid3d& left_from_right = rig_.left_from_right();
   const Eigen::Vector3d right_centre = left_from_right.translation;
-  const std::optional<Line3> axis =
-      IntersectPlanes(Eigen::Vector3d::Zero(),
-                      left.axis_line,
-                      right_centre,
-                      left_from_right.rotation * right.axis_line,
-                      Eigen::Vector3d::Zero(),
-                      options_.min_plane_angle_deg * kDegToRad);
+  const std::optional<Line3> axis = IntersectPlanes(Eigen::Vector3d::Zero(),
+                                                    left.axis_line,
+                                                    right_centre,
+                                                    left_from_right.rotation * right.axis_line,
+                                                    Eigen::Vector3d::Zero(),
+                                                    options_.min_plane_angle_deg * kDegToRad);
   if (!axis) return std::nullopt;
   Line3 line = *axis;
   // Orient the axis from the tip towards the back end, as the left image says.
@@ -168,8 +168,8 @@ PenImageSeed PenTracker::SeedFromPose(int side,
   // A band edge is seen where its circle comes nearest the camera: the axis point pushed
   // out by the radius towards the camera centre (several pixels from the axis point itself
   // when the pen is seen at a slant).
-  const Eigen::Vector3d centre = side == 0 ? Eigen::Vector3d::Zero()
-                                           : rig_.left_from_right().translation;
+  const Eigen::Vector3d centre =
+      side == 0 ? Eigen::Vector3d::Zero() : rig_.left_from_right().translation;
   const std::array<double, 4> edges_mm = pen_.Edges();
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector3d on_axis = tip + edges_mm[k] * axis;

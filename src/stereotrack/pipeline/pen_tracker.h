@@ -46,7 +46,9 @@ struct PenTrackerOptions {
 class PenTracker : public PenPipeline {
  public:
   // Throws Error for bad options or a pen description that fails its Check.
-  PenTracker(const StereoRig& rig, const PenDescription& pen, const PenTrackerOptions& options = {});
+  PenTracker(const StereoRig& rig,
+             const PenDescription& pen,
+             const PenTrackerOptions& options = {});
 
   // One stereo frame (8-bit BGR, the rig's size). Frames of another size or a missing side give
   // found = false with a message; nothing throws for bad images.
@@ -59,7 +61,9 @@ class PenTracker : public PenPipeline {
   struct Solution;
   std::optional<Solution> Solve(const PenImageMeasurement& left,
                                 const PenImageMeasurement& right) const;
-  PenImageSeed SeedFromPose(int side, const Eigen::Vector3d& tip, const Eigen::Vector3d& axis,
+  PenImageSeed SeedFromPose(int side,
+                            const Eigen::Vector3d& tip,
+                            const Eigen::Vector3d& axis,
                             double half_width_px) const;
   std::optional<Solution> Track(const StereoFrame& frame, double time_s);
   std::optional<Solution> Acquire(const StereoFrame& frame);

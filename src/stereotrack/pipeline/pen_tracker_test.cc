@@ -175,8 +175,7 @@ TEST(PenTracker, NothingIsReportedWhileThePenIsGoneAndItIsFoundAgain) {
       continue;
     }
     ASSERT_TRUE(result.found) << frame.index;
-    const Eigen::Vector3d truth =
-        scene.RigFromDesk() * scene.StateAt(frame.time_s).tip_in_desk;
+    const Eigen::Vector3d truth = scene.RigFromDesk() * scene.StateAt(frame.time_s).tip_in_desk;
     EXPECT_LT((result.tip_mm - truth).norm(), 0.6) << frame.index;
     if (frame.index == 7) {
       EXPECT_TRUE(result.acquired);

@@ -2,18 +2,16 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "stereotrack/viz/overlay_drawing.h"
+
 namespace stereotrack {
 namespace {
 
-cv::Point2f ToPoint(const Eigen::Vector2d& p) {
-  return cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y()));
-}
-
-// Subpixel drawing: OpenCV's shift of 4 fractional bits.
-constexpr int kShift = 4;
-cv::Point Fixed(const cv::Point2f& p) {
-  return cv::Point(cvRound(p.x * (1 << kShift)), cvRound(p.y * (1 << kShift)));
-}
+using viz_detail::BgrCanvas;
+using viz_detail::Fixed;
+using viz_detail::kShift;
+using viz_detail::StatusLine;
+using viz_detail::ToPoint;
 
 }  // namespace
 
@@ -21,12 +19,7 @@ cv::Mat DrawPenOverlay(const cv::Mat& image,
                        const Camera& camera,
                        const PenDescription& pen,
                        const PenOverlay& overlay) {
-  cv::Mat canvas;
-  if (image.channels() == 1) {
-    cv::cvtColor(image, canvas, cv::COLOR_GRAY2BGR);
-  } else {
-    canvas = image.clone();
-  }
+  cv::Mat canvas = BgrCanvas(image);
   const cv::Scalar trail_colour(255, 160, 0), axis_colour(255, 0, 255), tip_colour(0, 0, 255);
   // The trail: consecutive tips in front of the camera, joined.
   for (size_t i = 1; i < overlay.trail.size(); ++i) {
@@ -67,22 +60,7 @@ cv::Mat DrawPenOverlay(const cv::Mat& image,
   }
   const std::string status =
       overlay.status + (overlay.found ? (overlay.pen_down ? "  pen down" : "  pen up") : "  lost");
-  cv::putText(canvas,
-              status,
-              cv::Point(12, 30),
-              cv::FONT_HERSHEY_SIMPLEX,
-              0.8,
-              cv::Scalar(0, 0, 0),
-              4,
-              cv::LINE_AA);
-  cv::putText(canvas,
-              status,
-              cv::Point(12, 30),
-              cv::FONT_HERSHEY_SIMPLEX,
-              0.8,
-              cv::Scalar(255, 255, 255),
-              1,
-              cv::LINE_AA);
+  StatusLine(canvas, status);
   return canvas;
 }
 
