@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "run_binary.h"
@@ -146,6 +147,29 @@ TEST_F(BallBadInput, BadOutputsAreUsageErrors) {
   EXPECT_NE(r.err.find("/dev/stereotrack_no_such_port"), std::string::npos) << r.err;
   r = RunStereotrack("ball --input " + scene_);
   EXPECT_EQ(r.exit_code, 2);
+  // No display: the window cannot open, and the message says what to use instead.
+  r = RunStereotrack("ball --input " + scene_ + " --out " + folder_ / "out.csv" + " --view",
+                     "DISPLAY= WAYLAND_DISPLAY= ");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--overlay"), std::string::npos) << r.err;
+}
+
+// A few frames of a ball scene, for the outputs.
+class BallOutputs : public BallBadInput {};
+
+// The overlay video has a picture for every frame.
+TEST_F(BallOutputs, OverlayVideoHasEveryFrame) {
+  const std::string video = folder_ / "balls.mp4";
+  const RunResult r = RunStereotrack("ball --input " + scene_ + " --out " + folder_ / "out.csv" +
+                                     " --overlay " + video + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["overlay_frames"], summary["frames"]);
+  cv::VideoCapture capture(video);
+  ASSERT_TRUE(capture.isOpened());
+  int frames = 0;
+  for (cv::Mat frame; capture.read(frame);) ++frames;
+  EXPECT_EQ(frames, summary["frames"].get<int>());
 }
 
 // A controller that listens, then never reads: the run finishes anyway.

@@ -21,11 +21,12 @@ struct RunResult {
   std::string err;  ///< stderr
 };
 
-inline RunResult RunStereotrack(const std::string& args) {
+// `env` (e.g. "DISPLAY= ") goes before the command, as a shell reads it.
+inline RunResult RunStereotrack(const std::string& args, const std::string& env = "") {
   const std::string err_path =
       (std::filesystem::temp_directory_path() / ("stereotrack_err_" + std::to_string(::getpid())))
           .string();
-  const std::string command = std::string(STEREOTRACK_BINARY) + " " + args + " 2>" + err_path;
+  const std::string command = env + STEREOTRACK_BINARY + " " + args + " 2>" + err_path;
   RunResult result;
   FILE* pipe = popen(command.c_str(), "r");
   std::array<char, 4096> buffer;
