@@ -12,6 +12,7 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
+#include "desk_pose.h"
 #include "run_binary.h"
 #include "stereotrack/io/csv.h"
 
@@ -86,20 +87,7 @@ TEST_F(PenCommand, WritesATraceThatEvalScoresWithinTheIssueFigures) {
 
 TEST_F(PenCommand, AKnownSurfaceFromABoardPoseGivesTheAngles) {
   // The desk's pose from the scene, as `calibrate --poses` would give it for a board lying there.
-  cv::FileStorage scene(folder_ + "/scene.yaml", cv::FileStorage::READ);
-  cv::Mat rig_from_desk;
-  scene["rig_from_desk"] >> rig_from_desk;
-  ASSERT_EQ(rig_from_desk.rows, 4);
-  Eigen::Matrix3d rotation;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) rotation(r, c) = rig_from_desk.at<double>(r, c);
-  }
-  const Eigen::Quaterniond q(rotation);
-  std::ofstream(folder_ + "/desk.csv")
-      << std::setprecision(17) << "frame,time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz,found\n0,0,"
-      << rig_from_desk.at<double>(0, 3) << "," << rig_from_desk.at<double>(1, 3) << ","
-      << rig_from_desk.at<double>(2, 3) << "," << q.w() << "," << q.x() << "," << q.y() << ","
-      << q.z() << ",1\n";
+  ASSERT_TRUE(WriteDeskPose(folder_, folder_ + "/desk.csv"));
   RunResult r = RunStereotrack("pen --input " + folder_ + " --fps 10 --surface " + folder_ +
                                "/desk.csv --out " + folder_ + "/t.csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;

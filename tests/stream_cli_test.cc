@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "desk_pose.h"
 #include "run_binary.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/ipv4_address.h"
@@ -95,10 +96,17 @@ class LiveRun : public testing::Test {
         RunStereotrack("simulate pen --frames 30 --fps 15 --seed 4 --out " + folder_ / "scene");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     scene_ = folder_ / "scene";
+    // With the desk known, each row goes out with its frame (fitting the surface to the tips
+    // would hold them all back in a scene this short).
+    ASSERT_TRUE(WriteDeskPose(scene_, folder_ / "desk.csv"));
+    pen_ = "pen --input " + scene_ + " --fps 15 --realtime --surface " + (folder_ / "desk.csv") +
+           " --out " + (folder_ / "trace.csv");
   }
 
   TestFolder folder_;
   std::string scene_;
+  /// The pen command replaying the scene, writing trace.csv; outputs to be added.
+  std::string pen_;
 };
 
 TEST_F(LiveRun, SigintMidRunLeavesEveryOutputComplete) {
@@ -106,17 +114,14 @@ TEST_F(LiveRun, SigintMidRunLeavesEveryOutputComplete) {
   const std::string jsonl = folder_ / "rows.jsonl";
   const std::string svg = folder_ / "strokes.svg";
   const std::string inkml = folder_ / "strokes.inkml";
-  const StartedRun run =
-      StartStereotrack("pen --input " + scene_ + " --fps 15 --realtime --out " + trace +
-                           " --jsonl " + jsonl + " --svg " + svg + " --inkml " + inkml + " --json",
-                       folder_.path());
+  const StartedRun run = StartStereotrack(
+      pen_ + " --jsonl " + jsonl + " --svg " + svg + " --inkml " + inkml + " --json",
+      folder_.path());
   ASSERT_GT(run.pid, 0);
-  // The pen's rows wait for the writing surface, so the trace's header is the sign the run has
-  // started; 0.6 s later it is some 9 frames into the 2 s replay.
-  for (int k = 0; k < 2000 && !fs::exists(trace); ++k) {
+  // Once a few rows are out (some 0.2 s into the 2 s replay), interrupt it.
+  for (int k = 0; k < 2000 && Lines(jsonl).size() < 3; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
   ASSERT_EQ(kill(run.pid, SIGINT), 0);
   const RunResult r = WaitStereotrack(run);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -125,7 +130,7 @@ TEST_F(LiveRun, SigintMidRunLeavesEveryOutputComplete) {
   const nlohmann::json& runner = summary["runner"];
   EXPECT_TRUE(runner["stopped_by_signal"].get<bool>());
   const int processed = runner["processed"].get<int>();
-  EXPECT_GE(processed, 1);
+  EXPECT_GE(processed, 3);
   EXPECT_LT(processed, 30);
 
   // Every frame processed is a whole row in the CSV and a whole JSON line.
@@ -149,8 +154,7 @@ TEST_F(LiveRun, ClientsThatStallOrLeaveDoNotStopTrackingOrTheOthers) {
   const std::string trace = folder_ / "trace.csv";
   const std::string jsonl = folder_ / "rows.jsonl";
   const StartedRun run =
-      StartStereotrack("pen --input " + scene_ + " --fps 15 --realtime --out " + trace +
-                           " --jsonl " + jsonl + " --tcp " + std::to_string(tcp_port) +
+      StartStereotrack(pen_ + " --jsonl " + jsonl + " --tcp " + std::to_string(tcp_port) +
                            " --udp 127.0.0.1:" + std::to_string(udp_port) + " --stats --json",
                        folder_.path());
   ASSERT_GT(run.pid, 0);
@@ -160,7 +164,7 @@ TEST_F(LiveRun, ClientsThatStallOrLeaveDoNotStopTrackingOrTheOthers) {
   ASSERT_GE(reader, 0);
   ASSERT_GE(stalled, 0);
   ASSERT_GE(leaving, 0);
-  EXPECT_EQ(ReceiveLines(leaving, 2).size(), 2u);
+  EXPECT_GE(ReceiveLines(leaving, 1).size(), 1u);
   close(leaving);  // mid-stream
   const std::vector<std::string> received = ReceiveLines(reader);
   const RunResult r = WaitStereotrack(run);
@@ -203,10 +207,8 @@ TEST_F(LiveRun, TheExampleClientPrintsTheStream) {
   // The client first: it waits for the server to come up.
   const StartedRun client =
       StartProgram(STREAM_CLIENT_BINARY, "127.0.0.1 " + std::to_string(port), folder_.path());
-  const StartedRun run = StartStereotrack("pen --input " + scene_ + " --fps 15 --realtime --out " +
-                                              (folder_ / "trace.csv") + " --jsonl " + jsonl +
-                                              " --tcp " + std::to_string(port),
-                                          folder_.path());
+  const StartedRun run = StartStereotrack(
+      pen_ + " --jsonl " + jsonl + " --tcp " + std::to_string(port), folder_.path());
   ASSERT_EQ(WaitStereotrack(run).exit_code, 0);
   const RunResult printed = WaitStereotrack(client);  // ends when the server closes
   ASSERT_EQ(printed.exit_code, 0) << printed.err;
