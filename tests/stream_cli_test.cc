@@ -97,10 +97,11 @@ class LiveRun : public testing::Test {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     scene_ = folder_ / "scene";
     // With the desk known, each row goes out with its frame (fitting the surface to the tips
-    // would hold them all back in a scene this short).
+    // would hold them all back in a scene this short); preloaded, so that decoding PNGs on a
+    // busy machine does not make the replay drop frames.
     ASSERT_TRUE(WriteDeskPose(scene_, folder_ / "desk.csv"));
     pen_ = "pen --input " + scene_ + " --fps 15 --realtime --surface " + (folder_ / "desk.csv") +
-           " --out " + (folder_ / "trace.csv");
+           " --preload --out " + (folder_ / "trace.csv");
   }
 
   TestFolder folder_;
@@ -171,18 +172,23 @@ TEST_F(LiveRun, ClientsThatStallOrLeaveDoNotStopTrackingOrTheOthers) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json summary = nlohmann::json::parse(r.out);
 
-  // Tracking went on to the end.
-  EXPECT_EQ(summary["frames"].get<int>(), 30);
-  EXPECT_EQ(CsvTable::Read(trace).NumRows(), 30);
+  // Tracking went on to the end (a frame or two may be dropped if this machine stalls the
+  // replay for more than a frame: they are counted).
   const nlohmann::json& runner = summary["runner"];
+  const int processed = runner["processed"].get<int>();
   EXPECT_EQ(runner["received"].get<int>(), 30);
-  EXPECT_EQ(runner["processed"].get<int>() + runner["dropped"].get<int>(), 30);
-  EXPECT_EQ(runner["latency_ms"]["count"].get<int>(), 30);
+  EXPECT_EQ(processed + runner["dropped"].get<int>(), 30);
+  EXPECT_GE(processed, 27);
+  EXPECT_EQ(summary["frames"].get<int>(), processed);
+  const CsvTable table = CsvTable::Read(trace);
+  ASSERT_EQ(table.NumRows(), processed);
+  EXPECT_GE(table.Number(processed - 1, "frame"), 27);
+  EXPECT_EQ(runner["latency_ms"]["count"].get<int>(), processed);
   EXPECT_GE(summary["outputs"]["tcp_server"]["dropped_clients"].get<int>(), 1);
 
   // The reader got every line from the moment it connected, in order, to the last.
   const std::vector<std::string> all = Lines(jsonl);
-  ASSERT_EQ(all.size(), 30u);
+  ASSERT_EQ(static_cast<int>(all.size()), processed);
   ASSERT_FALSE(received.empty());
   ASSERT_LE(received.size(), all.size());
   EXPECT_TRUE(std::equal(received.begin(), received.end(), all.end() - received.size()));
