@@ -13,3 +13,7 @@ target_compile_options(pen_bench PRIVATE ${STEREOTRACK_WARNINGS})
 add_executable(ball_bench ball_bench.cc)
 target_link_libraries(ball_bench PRIVATE stereotrack::pipeline stereotrack::sim benchmark::benchmark)
 target_compile_options(ball_bench PRIVATE ${STEREOTRACK_WARNINGS})
+
+add_executable(matcher_bench matcher_bench.cc)
+target_link_libraries(matcher_bench PRIVATE stereotrack::detect benchmark::benchmark)
+target_compile_options(matcher_bench PRIVATE ${STEREOTRACK_WARNINGS})
