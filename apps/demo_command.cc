@@ -49,8 +49,8 @@ struct DemoArgs {
 };
 
 // Pairs per second of the pipeline itself (its mean time per frame, on one core), from a
-// summary with the runner's stage timings; reading the PNGs is left out (it alone holds a file
-// replay to some 25 pairs/s on one core).
+// summary with the runner's stage timings; reading the PNGs is left out (decoding them, a thread
+// per camera, holds a file run to some 50 pairs/s).
 double TrackingRate(const nlohmann::json& summary) {
   const double mean_ms = summary["runner"]["stage_ms"]["track"]["mean"].get<double>();
   return mean_ms > 0 ? 1000 / mean_ms : 0;

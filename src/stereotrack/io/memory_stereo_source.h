@@ -15,7 +15,7 @@ class MemoryStereoSource : public StereoSource {
  public:
   explicit MemoryStereoSource(std::vector<StereoFrame> frames) : frames_(std::move(frames)) {}
 
-  bool Read(StereoFrame* frame) override {
+  bool ReadPair(StereoFrame* frame, const BothSides&) override {
     if (next_ >= frames_.size()) return false;
     *frame = frames_[next_++];
     return true;

@@ -24,6 +24,11 @@ std::optional<std::map<long long, std::string>> ByNumber(const std::vector<std::
 
 }  // namespace
 
+void Sequentially(const std::function<void()>& left, const std::function<void()>& right) {
+  left();
+  right();
+}
+
 bool StereoSource::Skip() {
   StereoFrame dropped;
   return Read(&dropped);
@@ -39,14 +44,14 @@ class PairedFilesSource : public StereoSource {
     unpaired_ = std::move(pairing.unpaired);
   }
 
-  bool Read(StereoFrame* frame) override {
+  bool ReadPair(StereoFrame* frame, const BothSides& both) override {
     if (next_ >= pairs_.size()) return false;
     frame->index = static_cast<int>(next_);
     frame->time_s = static_cast<double>(next_) / options_.fps;
     frame->left_name = pairs_[next_].first;
     frame->right_name = pairs_[next_].second;
-    frame->left = ReadImage(frame->left_name, options_.grayscale);
-    frame->right = ReadImage(frame->right_name, options_.grayscale);
+    both([&] { frame->left = ReadImage(frame->left_name, options_.grayscale); },
+         [&] { frame->right = ReadImage(frame->right_name, options_.grayscale); });
     ++next_;
     CheckSameSize(*frame);
     return true;
@@ -71,12 +76,12 @@ class TwoStreamsSource : public StereoSource {
   TwoStreamsSource(std::unique_ptr<FrameSource> left, std::unique_ptr<FrameSource> right)
       : left_(std::move(left)), right_(std::move(right)) {}
 
-  bool Read(StereoFrame* frame) override {
+  bool ReadPair(StereoFrame* frame, const BothSides& both) override {
     if (ended_) return false;
     Frame left;
     Frame right;
-    const bool has_left = left_->Read(&left);
-    const bool has_right = right_->Read(&right);
+    bool has_left = false, has_right = false;
+    both([&] { has_left = left_->Read(&left); }, [&] { has_right = right_->Read(&right); });
     if (!has_left || !has_right) {
       ended_ = true;
       if (has_left != has_right) {
@@ -122,7 +127,7 @@ class SideBySideSource : public StereoSource {
  public:
   explicit SideBySideSource(std::unique_ptr<FrameSource> source) : source_(std::move(source)) {}
 
-  bool Read(StereoFrame* frame) override {
+  bool ReadPair(StereoFrame* frame, const BothSides&) override {
     Frame whole;
     if (!source_->Read(&whole)) return false;
     THROW_CHECK(whole.image.cols % 2 == 0,

@@ -4,6 +4,7 @@
 // file names, one image list alternating left/right, or one side-by-side stream split in
 // halves (`sbs:SRC`, as a ZED camera delivers it). Every pair is checked to be of one size.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -13,11 +14,22 @@
 
 namespace stereotrack {
 
+// Runs the two cameras' parts of reading a pair, left and right, and returns once both are
+// done, rethrowing an Error either raised. The runner's runs them on a thread per camera;
+// Sequentially() one after the other.
+using BothSides =
+    std::function<void(const std::function<void()>& left, const std::function<void()>& right)>;
+void Sequentially(const std::function<void()>& left, const std::function<void()>& right);
+
 class StereoSource {
  public:
   virtual ~StereoSource() = default;
   // Reads the next pair; false at the end. Throws Error if the two sides differ in size.
-  virtual bool Read(StereoFrame* frame) = 0;
+  bool Read(StereoFrame* frame) { return ReadPair(frame, Sequentially); }
+  // The same, with each camera's part (decoding its image, waiting for its camera) handed to
+  // `both`, so the two can run at once; sources whose sides are one stream (side by side, an
+  // alternating list) read them together.
+  virtual bool ReadPair(StereoFrame* frame, const BothSides& both) = 0;
   virtual std::string Describe() const = 0;
   virtual std::optional<int> NumFrames() const = 0;
   // Passes over the next pair, without decoding it where the source can (image files), else by

@@ -102,6 +102,75 @@ void SleepUntil(double until_s, const std::atomic<bool>* stop) {
   }
 }
 
+// The left camera's thread: it does the left part of each read (decoding the left image,
+// waiting for the left camera) while the capture thread does the right part.
+class CameraThread {
+ public:
+  CameraThread() : thread_([this] { Loop(); }) {}
+  ~CameraThread() {
+    {
+      std::lock_guard lock(mutex_);
+      quit_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  CameraThread(const CameraThread&) = delete;
+  CameraThread& operator=(const CameraThread&) = delete;
+
+  // Runs `there` on this thread and `here` on the caller's; returns when both are done,
+  // rethrowing what either threw (the left's first).
+  void Both(const std::function<void()>& there, const std::function<void()>& here) {
+    {
+      std::lock_guard lock(mutex_);
+      task_ = &there;
+      done_ = false;
+      error_ = nullptr;
+    }
+    wake_.notify_all();
+    std::exception_ptr here_error;
+    try {
+      here();
+    } catch (...) {
+      here_error = std::current_exception();
+    }
+    std::unique_lock lock(mutex_);
+    wake_.wait(lock, [&] { return done_; });
+    if (error_) std::rethrow_exception(error_);
+    if (here_error) std::rethrow_exception(here_error);
+  }
+
+ private:
+  void Loop() {
+    std::unique_lock lock(mutex_);
+    while (true) {
+      wake_.wait(lock, [&] { return quit_ || task_ != nullptr; });
+      if (quit_) return;
+      const std::function<void()>* task = task_;
+      task_ = nullptr;
+      lock.unlock();
+      std::exception_ptr error;
+      try {
+        (*task)();
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      error_ = error;
+      done_ = true;
+      wake_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  const std::function<void()>* task_ = nullptr;
+  bool done_ = false;
+  bool quit_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;  // last: started once the members above exist
+};
+
 // What the capture thread reports once it has finished.
 struct CaptureResult {
   int received = 0;
@@ -117,11 +186,14 @@ void Capture(StereoSource* source,
              CaptureResult* result) {
   double first_time_s = NAN, start_s = 0, previous_time_s = NAN, period_s = 0;
   bool consecutive = false;
+  CameraThread left_camera;
+  const BothSides both = [&](const std::function<void()>& left,
+                             const std::function<void()>& right) { left_camera.Both(left, right); };
   try {
     while (!Stopped(options.stop)) {
       QueuedFrame item;
       const double before_s = SteadySeconds();
-      if (!source->Read(&item.frame)) {
+      if (!source->ReadPair(&item.frame, both)) {
         result->ended = true;
         break;
       }

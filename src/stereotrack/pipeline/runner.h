@@ -1,13 +1,14 @@
 #pragma once
 
-// The one place for threads, queues, real-time pacing and dropped frames (DESIGN.md): a capture
-// thread reads the source into a bounded queue and the caller's thread processes what it takes
-// from it. Offline, the capture waits when the queue is full, so every frame is processed as
-// fast as the slower side allows. Live (a camera) or with `realtime`, frames come when they
-// come: a full queue drops its oldest frame, and a replay that has fallen more than a frame
-// behind its schedule skips frames as a camera's driver would, so latency stays bounded by the
-// queue's length. Every drop is counted; each stage's time and each frame's latency (the frame's
-// arrival to the end of its processing) go into histograms.
+// The one place for threads, queues, real-time pacing and dropped frames (DESIGN.md): a thread
+// per camera reads the source (the left camera's part of each pair on one, the right's on the
+// capture thread, for sources whose sides are separate streams) into a bounded queue, and the
+// caller's thread processes what it takes from it. Offline, the capture waits when the queue is
+// full, so every frame is processed as fast as the slower side allows. Live (a camera) or with
+// `realtime`, frames come when they come: a full queue drops its oldest frame, and a replay that
+// has fallen more than a frame behind its schedule skips frames as a camera's driver would, so
+// latency stays bounded by the queue's length. Every drop is counted; each stage's time and each
+// frame's latency (the frame's arrival to the end of its processing) go into histograms.
 
 #include <atomic>
 #include <functional>

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 #include <thread>
 
 #include "stereotrack/io/memory_stereo_source.h"
@@ -113,9 +114,9 @@ TEST(StreamRunner, ReplayAtTwiceThePipelinesRateDropsFramesAndBoundsLatency) {
 class SlowSource : public MemoryStereoSource {
  public:
   using MemoryStereoSource::MemoryStereoSource;
-  bool Read(StereoFrame* frame) override {
+  bool ReadPair(StereoFrame* frame, const BothSides& both) override {
     SleepMs(25);
-    return MemoryStereoSource::Read(frame);
+    return MemoryStereoSource::ReadPair(frame, both);
   }
 };
 
@@ -152,12 +153,60 @@ TEST(StreamRunner, StopFlagEndsTheRunAfterTheFrameInHand) {
   EXPECT_LE(processed, 10 + 1 + options.queue_capacity + 1);
 }
 
+// Notes which thread did each camera's part of each read.
+class ThreadNotingSource : public MemoryStereoSource {
+ public:
+  using MemoryStereoSource::MemoryStereoSource;
+  bool ReadPair(StereoFrame* frame, const BothSides& both) override {
+    both([&] { left_threads.insert(std::this_thread::get_id()); },
+         [&] { right_threads.insert(std::this_thread::get_id()); });
+    return MemoryStereoSource::ReadPair(frame, both);
+  }
+  std::set<std::thread::id> left_threads, right_threads;
+};
+
+TEST(StreamRunner, EachCameraIsReadOnItsOwnThread) {
+  ThreadNotingSource source(NumberedPairs(20, 30));
+  StreamRunner(&source, {}).Run([](const StereoFrame&, StageClock*) {});
+  ASSERT_EQ(source.left_threads.size(), 1u);
+  ASSERT_EQ(source.right_threads.size(), 1u);
+  EXPECT_NE(*source.left_threads.begin(), *source.right_threads.begin());
+  EXPECT_NE(*source.left_threads.begin(), std::this_thread::get_id());
+  // A plain Read() does both parts on the caller's thread.
+  ThreadNotingSource plain(NumberedPairs(1, 30));
+  StereoFrame frame;
+  plain.Read(&frame);
+  EXPECT_EQ(plain.left_threads, plain.right_threads);
+}
+
+// An error in one camera's part reaches the caller after the other part has finished.
+TEST(StreamRunner, ACameraErrorComesThroughItsThread) {
+  class BrokenLeft : public MemoryStereoSource {
+   public:
+    using MemoryStereoSource::MemoryStereoSource;
+    bool ReadPair(StereoFrame* frame, const BothSides& both) override {
+      both([] { throw Error("left.png: not an image"); }, [&] { right_done = true; });
+      return MemoryStereoSource::ReadPair(frame, both);
+    }
+    bool right_done = false;
+  };
+  BrokenLeft source(NumberedPairs(3, 30));
+  StreamRunner runner(&source, {});
+  try {
+    runner.Run([](const StereoFrame&, StageClock*) {});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("left.png"), std::string::npos);
+  }
+  EXPECT_TRUE(source.right_done);
+}
+
 class FailingSource : public MemoryStereoSource {
  public:
   using MemoryStereoSource::MemoryStereoSource;
-  bool Read(StereoFrame* frame) override {
+  bool ReadPair(StereoFrame* frame, const BothSides& both) override {
     if (++reads_ == 4) throw Error("frame 3: cannot decode broken.png");
-    return MemoryStereoSource::Read(frame);
+    return MemoryStereoSource::ReadPair(frame, both);
   }
 
  private:
