@@ -24,4 +24,11 @@ Rigid3d operator*(const Rigid3d& a_from_b, const Rigid3d& b_from_c) {
   return Rigid3d(a_from_b.rotation * b_from_c.rotation, a_from_b * b_from_c.translation);
 }
 
+Eigen::Matrix3d EssentialMatrix(const Rigid3d& right_from_left) {
+  const Eigen::Vector3d& t = right_from_left.translation;
+  Eigen::Matrix3d skew;
+  skew << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+  return skew * right_from_left.rotation.toRotationMatrix();
+}
+
 }  // namespace stereotrack

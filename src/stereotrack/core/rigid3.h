@@ -31,4 +31,8 @@ struct Rigid3d {
 // a_from_c = a_from_b * b_from_c.
 Rigid3d operator*(const Rigid3d& a_from_b, const Rigid3d& b_from_c);
 
+// The essential matrix of two views, E = [t]x R from right_from_left: x_right^T E x_left = 0
+// for normalised coordinates (OpenCV's convention).
+Eigen::Matrix3d EssentialMatrix(const Rigid3d& right_from_left);
+
 }  // namespace stereotrack

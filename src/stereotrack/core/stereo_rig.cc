@@ -11,12 +11,6 @@ Eigen::Matrix3d CameraMatrixEigen(const Camera& camera) {
   return k;
 }
 
-Eigen::Matrix3d Skew(const Eigen::Vector3d& t) {
-  Eigen::Matrix3d s;
-  s << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-  return s;
-}
-
 double PointLineDistance(const Eigen::Vector3d& line, const Eigen::Vector2d& point) {
   return std::abs(line.dot(point.homogeneous())) / line.head<2>().norm();
 }
@@ -35,8 +29,7 @@ StereoRig::StereoRig(Camera left, Camera right, const Rigid3d& left_from_right)
 }
 
 Eigen::Matrix3d StereoRig::EssentialMatrix() const {
-  const Rigid3d right_from_left = this->right_from_left();
-  return Skew(right_from_left.translation) * right_from_left.rotation.toRotationMatrix();
+  return stereotrack::EssentialMatrix(right_from_left());
 }
 
 Eigen::Matrix3d StereoRig::FundamentalMatrix() const {
