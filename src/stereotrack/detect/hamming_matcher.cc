@@ -102,4 +102,58 @@ std::vector<std::vector<int>> RowBandCandidates(const std::vector<cv::Point2f>& 
   return candidates;
 }
 
+std::vector<std::vector<int>> EpipolarBandCandidates(const std::vector<cv::Point2f>& left,
+                                                     const std::vector<cv::Point2f>& right,
+                                                     const StereoRig& rig,
+                                                     double band_px,
+                                                     double min_depth_mm,
+                                                     double max_depth_mm) {
+  THROW_CHECK(band_px > 0 && min_depth_mm > 0 && max_depth_mm > min_depth_mm,
+              "epipolar band: expected band > 0 and 0 < min depth < max depth");
+  const Rigid3d right_from_left = rig.right_from_left();
+  const double focal = rig.right().fx();
+  const double band = band_px / focal;  // in the right camera's normalised plane
+  // Right points undistorted, sorted by their normalised y for a search by row range.
+  std::vector<Eigen::Vector2d> r(right.size());
+  for (size_t j = 0; j < right.size(); ++j)
+    r[j] = rig.right().UndistortPoint({right[j].x, right[j].y});
+  std::vector<int> by_y(right.size());
+  std::iota(by_y.begin(), by_y.end(), 0);
+  std::sort(by_y.begin(), by_y.end(), [&](int a, int b) { return r[a].y() < r[b].y(); });
+  std::vector<double> ys(by_y.size());
+  for (size_t k = 0; k < by_y.size(); ++k) ys[k] = r[by_y[k]].y();
+
+  std::vector<std::vector<int>> candidates(left.size());
+  for (size_t i = 0; i < left.size(); ++i) {
+    const Eigen::Vector3d ray = rig.left().UndistortPoint({left[i].x, left[i].y}).homogeneous();
+    // The segment of the epipolar line between the two depths, in the right normalised plane;
+    // its near end no closer than 1 mm in front of the right camera.
+    const Eigen::Vector3d rotated = right_from_left.rotation * ray;
+    const double tz = right_from_left.translation.z();
+    double near_depth = min_depth_mm;
+    if (rotated.z() * near_depth + tz < 1) {
+      if (rotated.z() <= 0) continue;  // never in front of the right camera
+      near_depth = (1 - tz) / rotated.z();
+      if (near_depth >= max_depth_mm) continue;
+    }
+    const Eigen::Vector2d a = (right_from_left * (near_depth * ray)).hnormalized();
+    const Eigen::Vector2d b = (right_from_left * (max_depth_mm * ray)).hnormalized();
+    const Eigen::Vector2d direction = b - a;
+    const double length = direction.norm();
+    if (length < 1e-12) continue;
+    const Eigen::Vector2d unit = direction / length;
+    const double y_low = std::min(a.y(), b.y()) - band, y_high = std::max(a.y(), b.y()) + band;
+    for (auto k = std::lower_bound(ys.begin(), ys.end(), y_low); k != ys.end() && *k <= y_high;
+         ++k) {
+      const int j = by_y[k - ys.begin()];
+      const Eigen::Vector2d offset = r[j] - a;
+      const double along = offset.dot(unit);
+      const double across = std::abs(offset.x() * unit.y() - offset.y() * unit.x());
+      if (across <= band && along >= -band && along <= length + band) candidates[i].push_back(j);
+    }
+    std::sort(candidates[i].begin(), candidates[i].end());
+  }
+  return candidates;
+}
+
 }  // namespace stereotrack

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "stereotrack/core/stereo_rig.h"
 #include "stereotrack/detect/hamming_distance.h"
 
 namespace stereotrack {
@@ -43,5 +44,16 @@ std::vector<std::vector<int>> RowBandCandidates(const std::vector<cv::Point2f>& 
                                                 double max_dy,
                                                 double min_disparity,
                                                 double max_disparity);
+
+// Candidates for a calibrated pair that is not rectified: right keypoints within `band_px` of
+// the left keypoint's epipolar line (both undistorted point by point; the band is measured in
+// the right image's ideal pixels) and on the part of that line where the point would lie
+// between `min_depth_mm` and `max_depth_mm` in front of the left camera.
+std::vector<std::vector<int>> EpipolarBandCandidates(const std::vector<cv::Point2f>& left,
+                                                     const std::vector<cv::Point2f>& right,
+                                                     const StereoRig& rig,
+                                                     double band_px,
+                                                     double min_depth_mm,
+                                                     double max_depth_mm);
 
 }  // namespace stereotrack

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <bitset>
 #include <filesystem>
 #include <iostream>
@@ -96,6 +98,44 @@ TEST(HammingMatcher, RowBandCandidatesKeepTheBandAndTheDisparityRange) {
   const auto candidates = RowBandCandidates(left, right, 2, 0, 64);
   EXPECT_EQ(candidates[0], (std::vector<int>{0}));  // 54 is out of the band, 120 behind, 20 too far
   EXPECT_EQ(candidates[1], (std::vector<int>{4}));
+}
+
+// An unrectified rig with lens distortion: every true match is a candidate, and the band
+// leaves few others among 2000 random right keypoints.
+TEST(HammingMatcher, EpipolarBandHoldsTheTrueMatchOfADistortedUnrectifiedRig) {
+  const Camera left(1280, 720, {900, 900, 640, 360, -0.2, 0.05, 0.001, -0.001, 0, 0, 0, 0});
+  const Camera right(1280, 720, {910, 905, 630, 370, -0.18, 0.04, 0, 0.001, 0, 0, 0, 0});
+  const Rigid3d left_from_right(
+      Eigen::AngleAxisd(0.06, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+          Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitX()).toRotationMatrix(),
+      Eigen::Vector3d(150, 4, -6));
+  const StereoRig rig(left, right, left_from_right);
+  Random random(21);
+  std::vector<cv::Point2f> lp, rp;
+  while (lp.size() < 500) {
+    const double z = random.Uniform(600, 4000);
+    const Eigen::Vector3d p(random.Uniform(-0.5, 0.5) * z, random.Uniform(-0.3, 0.3) * z, z);
+    const Eigen::Vector2d l = left.Project(p);
+    const Eigen::Vector2d r = right.Project(rig.right_from_left() * p);
+    if (l.x() < 0 || l.x() >= 1280 || l.y() < 0 || l.y() >= 720) continue;
+    if (r.x() < 0 || r.x() >= 1280 || r.y() < 0 || r.y() >= 720) continue;
+    // Keypoints are found to a fraction of a pixel.
+    lp.emplace_back(l.x() + random.Uniform(-0.5, 0.5), l.y() + random.Uniform(-0.5, 0.5));
+    rp.emplace_back(r.x() + random.Uniform(-0.5, 0.5), r.y() + random.Uniform(-0.5, 0.5));
+  }
+  while (rp.size() < 2000) rp.emplace_back(random.Uniform(0, 1280), random.Uniform(0, 720));
+  const auto candidates = EpipolarBandCandidates(lp, rp, rig, 2.0, 500, 5000);
+  size_t total = 0;
+  for (size_t i = 0; i < lp.size(); ++i) {
+    EXPECT_TRUE(std::binary_search(candidates[i].begin(), candidates[i].end(), static_cast<int>(i)))
+        << "left " << i;
+    total += candidates[i].size();
+  }
+  std::cout << "epipolar band: " << static_cast<double>(total) / lp.size()
+            << " candidates per left keypoint of 2000\n";
+  // A 4 px band over part of a line, among 2000 points: a handful, against 2000 tried.
+  EXPECT_LT(static_cast<double>(total) / lp.size(), 40);
+  EXPECT_THROW(EpipolarBandCandidates(lp, rp, rig, 2.0, 500, 100), Error);
 }
 
 const std::string kAloe = std::string(STEREOTRACK_DATA_DIR) + "/opencv_aloe_stereo/";
