@@ -93,12 +93,19 @@ class FrameQueue {
 
 bool Stopped(const std::atomic<bool>* stop) { return stop != nullptr && stop->load(); }
 
-// Sleeps until steady time `until_s`, waking every 50 ms to check `stop`.
+// Sleeps until steady time `until_s`, waking every 50 ms to check `stop`. The last half
+// millisecond is spent yielding rather than sleeping, since a sleep overshoots by a timer's
+// slack (some 0.1 ms here), which a replay would count as latency no camera has.
 void SleepUntil(double until_s, const std::atomic<bool>* stop) {
+  constexpr double kSpinS = 0.0005;
   while (!Stopped(stop)) {
     const double left = until_s - SteadySeconds();
     if (left <= 0) return;
-    std::this_thread::sleep_for(std::chrono::duration<double>(std::min(left, 0.05)));
+    if (left <= kSpinS) {
+      std::this_thread::yield();
+    } else {
+      std::this_thread::sleep_for(std::chrono::duration<double>(std::min(left - kSpinS, 0.05)));
+    }
   }
 }
 
@@ -235,6 +242,7 @@ void Capture(StereoSource* source,
 
 void RunnerOptions::Check() const {
   if (!(speed > 0)) throw UsageError(fmt::format("--speed {}: expected a number > 0", speed));
+  if (speed != 1 && !realtime) throw UsageError("--speed paces a replay: give --realtime too");
   if (queue_capacity < 1) {
     throw UsageError(fmt::format("--queue {}: expected 1 or more frames", queue_capacity));
   }

@@ -35,7 +35,7 @@ struct RunnerOptions {
   /// Label of the progress bar (offline runs only; drawn only on a terminal).
   std::string progress_label;
 
-  // Throws UsageError unless speed > 0 and queue_capacity >= 1.
+  // Throws UsageError unless speed > 0 (and 1 unless realtime) and queue_capacity >= 1.
   void Check() const;
   // True where frames are dropped rather than waited for.
   bool drops() const { return realtime || live; }

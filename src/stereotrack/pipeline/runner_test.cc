@@ -236,6 +236,8 @@ TEST(StreamRunner, BadOptionsAreUsageErrors) {
   RunnerOptions options;
   options.speed = 0;
   EXPECT_THROW(StreamRunner(&source, options), UsageError);
+  options.speed = 2;  // without realtime
+  EXPECT_THROW(StreamRunner(&source, options), UsageError);
   options.speed = 1;
   options.queue_capacity = 0;
   EXPECT_THROW(StreamRunner(&source, options), UsageError);
