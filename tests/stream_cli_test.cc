@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -42,34 +43,40 @@ std::string ReadAll(const std::string& path) {
   return text.str();
 }
 
-// A free loopback port of the given type, bound (UDP: kept, to receive on) or released (TCP).
-int FreePort(int type, int* fd_out = nullptr) {
-  const int fd = socket(AF_INET, type, 0);
+// A UDP socket bound to a free loopback port, to receive on.
+int BoundUdpSocket(int* port) {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
   sockaddr_in address = Ipv4Address("127.0.0.1", 1, "test");
   address.sin_port = 0;
   bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address));
   socklen_t length = sizeof(address);
   getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-  if (fd_out != nullptr) {
-    *fd_out = fd;
-  } else {
-    close(fd);
-  }
-  return ntohs(address.sin_port);
+  *port = ntohs(address.sin_port);
+  return fd;
 }
 
-// Connects to the server on `port`, trying for up to 20 s while the run starts up.
-int ConnectWhenUp(int port, int receive_buffer = 0) {
-  const sockaddr_in address = Ipv4Address("127.0.0.1", port, "test");
+// The port a run given `--tcp 0` serves on, from its log (waiting up to 20 s for it to start):
+// the system picks a free one, so parallel tests never share a port.
+int ServedPort(const StartedRun& run) {
+  const std::regex pattern("serving JSON lines on [0-9.]+:([0-9]+)");
   for (int attempt = 0; attempt < 2000; ++attempt) {
-    const int fd = socket(AF_INET, SOCK_STREAM, 0);
-    if (receive_buffer > 0) {
-      setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof(receive_buffer));
-    }
-    if (connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0) return fd;
-    close(fd);
+    std::smatch match;
+    const std::string log = ReadAll(run.err_path);
+    if (std::regex_search(log, match, pattern)) return std::stoi(match[1]);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  return -1;
+}
+
+// A client of the server on `port`; `receive_buffer` > 0 shrinks its receive buffer.
+int Connect(int port, int receive_buffer = 0) {
+  const sockaddr_in address = Ipv4Address("127.0.0.1", port, "test");
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  if (receive_buffer > 0) {
+    setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof(receive_buffer));
+  }
+  if (connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0) return fd;
+  close(fd);
   return -1;
 }
 
@@ -149,19 +156,19 @@ TEST_F(LiveRun, SigintMidRunLeavesEveryOutputComplete) {
 }
 
 TEST_F(LiveRun, ClientsThatStallOrLeaveDoNotStopTrackingOrTheOthers) {
-  const int tcp_port = FreePort(SOCK_STREAM);
-  int udp = -1;
-  const int udp_port = FreePort(SOCK_DGRAM, &udp);
+  int udp_port = 0;
+  const int udp = BoundUdpSocket(&udp_port);
   const std::string trace = folder_ / "trace.csv";
   const std::string jsonl = folder_ / "rows.jsonl";
-  const StartedRun run =
-      StartStereotrack(pen_ + " --jsonl " + jsonl + " --tcp " + std::to_string(tcp_port) +
-                           " --udp 127.0.0.1:" + std::to_string(udp_port) + " --stats --json",
-                       folder_.path());
+  const StartedRun run = StartStereotrack(pen_ + " --jsonl " + jsonl + " --tcp 0 --udp 127.0.0.1:" +
+                                              std::to_string(udp_port) + " --stats --json",
+                                          folder_.path());
   ASSERT_GT(run.pid, 0);
-  const int reader = ConnectWhenUp(tcp_port);
-  const int stalled = ConnectWhenUp(tcp_port, 2048);  // never reads
-  const int leaving = ConnectWhenUp(tcp_port);
+  const int tcp_port = ServedPort(run);
+  ASSERT_GT(tcp_port, 0) << ReadAll(run.err_path);
+  const int reader = Connect(tcp_port);
+  const int stalled = Connect(tcp_port, 2048);  // never reads
+  const int leaving = Connect(tcp_port);
   ASSERT_GE(reader, 0);
   ASSERT_GE(stalled, 0);
   ASSERT_GE(leaving, 0);
@@ -208,13 +215,12 @@ TEST_F(LiveRun, ClientsThatStallOrLeaveDoNotStopTrackingOrTheOthers) {
 }
 
 TEST_F(LiveRun, TheExampleClientPrintsTheStream) {
-  const int port = FreePort(SOCK_STREAM);
   const std::string jsonl = folder_ / "rows.jsonl";
-  // The client first: it waits for the server to come up.
+  const StartedRun run = StartStereotrack(pen_ + " --jsonl " + jsonl + " --tcp 0", folder_.path());
+  const int port = ServedPort(run);
+  ASSERT_GT(port, 0) << ReadAll(run.err_path);
   const StartedRun client =
       StartProgram(STREAM_CLIENT_BINARY, "127.0.0.1 " + std::to_string(port), folder_.path());
-  const StartedRun run = StartStereotrack(
-      pen_ + " --jsonl " + jsonl + " --tcp " + std::to_string(port), folder_.path());
   ASSERT_EQ(WaitStereotrack(run).exit_code, 0);
   const RunResult printed = WaitStereotrack(client);  // ends when the server closes
   ASSERT_EQ(printed.exit_code, 0) << printed.err;
