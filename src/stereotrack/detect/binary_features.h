@@ -16,6 +16,14 @@ struct BinaryFeatureOptions {
   int levels = 1;
   double scale = 1.2;
   int fast_threshold = 20;
+  /// Spread over the image: the corners are kept per cell of a grid_cols x grid_rows grid (the
+  /// strongest of each cell, an equal share each, the rest of the budget to the strongest
+  /// left), found with the lower `grid_fast_threshold` so that faint surfaces (a carpet, a
+  /// painted wall) get corners beside the high-contrast objects. 0 columns: no grid, the
+  /// strongest corners anywhere.
+  int grid_cols = 0;
+  int grid_rows = 0;
+  int grid_fast_threshold = 7;
 };
 
 struct BinaryFeatures {

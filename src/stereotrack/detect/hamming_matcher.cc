@@ -108,16 +108,36 @@ std::vector<std::vector<int>> EpipolarBandCandidates(const std::vector<cv::Point
                                                      double band_px,
                                                      double min_depth_mm,
                                                      double max_depth_mm) {
+  return EpipolarBandCandidates(UndistortAll(rig.left(), left),
+                                UndistortAll(rig.right(), right),
+                                rig,
+                                band_px,
+                                min_depth_mm,
+                                max_depth_mm);
+}
+
+std::vector<Eigen::Vector2d> UndistortAll(const Camera& camera,
+                                          const std::vector<cv::Point2f>& pixels) {
+  std::vector<Eigen::Vector2d> normalised(pixels.size());
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    normalised[i] = camera.UndistortPoint({pixels[i].x, pixels[i].y});
+  }
+  return normalised;
+}
+
+std::vector<std::vector<int>> EpipolarBandCandidates(const std::vector<Eigen::Vector2d>& left,
+                                                     const std::vector<Eigen::Vector2d>& r,
+                                                     const StereoRig& rig,
+                                                     double band_px,
+                                                     double min_depth_mm,
+                                                     double max_depth_mm) {
   THROW_CHECK(band_px > 0 && min_depth_mm > 0 && max_depth_mm > min_depth_mm,
               "epipolar band: expected band > 0 and 0 < min depth < max depth");
   const Rigid3d right_from_left = rig.right_from_left();
   const double focal = rig.right().fx();
   const double band = band_px / focal;  // in the right camera's normalised plane
-  // Right points undistorted, sorted by their normalised y for a search by row range.
-  std::vector<Eigen::Vector2d> r(right.size());
-  for (size_t j = 0; j < right.size(); ++j)
-    r[j] = rig.right().UndistortPoint({right[j].x, right[j].y});
-  std::vector<int> by_y(right.size());
+  // Right points sorted by their normalised y for a search by row range.
+  std::vector<int> by_y(r.size());
   std::iota(by_y.begin(), by_y.end(), 0);
   std::sort(by_y.begin(), by_y.end(), [&](int a, int b) { return r[a].y() < r[b].y(); });
   std::vector<double> ys(by_y.size());
@@ -125,7 +145,7 @@ std::vector<std::vector<int>> EpipolarBandCandidates(const std::vector<cv::Point
 
   std::vector<std::vector<int>> candidates(left.size());
   for (size_t i = 0; i < left.size(); ++i) {
-    const Eigen::Vector3d ray = rig.left().UndistortPoint({left[i].x, left[i].y}).homogeneous();
+    const Eigen::Vector3d ray = left[i].homogeneous();
     // The segment of the epipolar line between the two depths, in the right normalised plane;
     // its near end no closer than 1 mm in front of the right camera.
     const Eigen::Vector3d rotated = right_from_left.rotation * ray;

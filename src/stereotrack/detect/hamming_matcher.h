@@ -56,4 +56,17 @@ std::vector<std::vector<int>> EpipolarBandCandidates(const std::vector<cv::Point
                                                      double min_depth_mm,
                                                      double max_depth_mm);
 
+// The same for points already undistorted (normalised coordinates x / z, y / z of each camera),
+// as UndistortAll gives them.
+std::vector<std::vector<int>> EpipolarBandCandidates(const std::vector<Eigen::Vector2d>& left,
+                                                     const std::vector<Eigen::Vector2d>& right,
+                                                     const StereoRig& rig,
+                                                     double band_px,
+                                                     double min_depth_mm,
+                                                     double max_depth_mm);
+
+// Normalised undistorted coordinates of each pixel (Camera::UndistortPoint).
+std::vector<Eigen::Vector2d> UndistortAll(const Camera& camera,
+                                          const std::vector<cv::Point2f>& pixels);
+
 }  // namespace stereotrack

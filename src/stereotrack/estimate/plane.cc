@@ -16,13 +16,25 @@ std::optional<Plane> PlaneThrough(const Eigen::Vector3d& a,
   return plane;
 }
 
-std::optional<Plane> FitPlane(const std::vector<Eigen::Vector3d>& points) {
-  if (points.size() < 3) return std::nullopt;
+namespace {
+
+// The plane of least weighted squared distance to the points (weight(i) for points(i)).
+template <typename PointAt, typename WeightAt>
+std::optional<Plane> FitWeighted(size_t n, PointAt point, WeightAt weight) {
+  if (n < 3) return std::nullopt;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : points) centroid += p;
-  centroid /= static_cast<double>(points.size());
+  double total = 0;
+  for (size_t i = 0; i < n; ++i) {
+    centroid += weight(i) * point(i);
+    total += weight(i);
+  }
+  if (!(total > 0)) return std::nullopt;
+  centroid /= total;
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& p : points) scatter += (p - centroid) * (p - centroid).transpose();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d r = point(i) - centroid;
+    scatter += weight(i) * r * r.transpose();
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
   // Collinear points: the two smallest spreads are both (nearly) zero.
   if (solver.eigenvalues()(1) <= 1e-12 * std::max(1.0, solver.eigenvalues()(2))) {
@@ -34,8 +46,28 @@ std::optional<Plane> FitPlane(const std::vector<Eigen::Vector3d>& points) {
   return plane;
 }
 
+}  // namespace
+
+std::optional<Plane> FitPlane(const std::vector<Eigen::Vector3d>& points) {
+  return FitWeighted(
+      points.size(), [&](size_t i) { return points[i]; }, [](size_t) { return 1.0; });
+}
+
+std::optional<Plane> FitPlane(const std::vector<UncertainPoint>& points) {
+  return FitWeighted(
+      points.size(),
+      [&](size_t i) { return points[i].x; },
+      [&](size_t i) { return 1.0 / (points[i].sigma_mm * points[i].sigma_mm); });
+}
+
 std::vector<Plane> PlaneEstimator::Estimate(const std::vector<Sample>& minimal) const {
   const std::optional<Plane> plane = PlaneThrough(minimal[0], minimal[1], minimal[2]);
+  if (!plane) return {};
+  return {*plane};
+}
+
+std::vector<Plane> UncertainPlaneEstimator::Estimate(const std::vector<Sample>& minimal) const {
+  const std::optional<Plane> plane = PlaneThrough(minimal[0].x, minimal[1].x, minimal[2].x);
   if (!plane) return {};
   return {*plane};
 }

@@ -42,4 +42,30 @@ struct PlaneEstimator {
   }
 };
 
+// A point with the standard deviation of its position along the worst direction (mm): stereo
+// points grow less certain with the square of their depth.
+struct UncertainPoint {
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  double sigma_mm = 1;
+};
+
+// Weighted total least squares (weights 1 / sigma^2); nullopt as FitPlane.
+std::optional<Plane> FitPlane(const std::vector<UncertainPoint>& points);
+
+// For Ransac(): residual = distance to the plane in units of the point's sigma, so one
+// threshold (in sigmas) fits near and far points alike.
+struct UncertainPlaneEstimator {
+  using Sample = UncertainPoint;
+  using Model = Plane;
+  static constexpr int kMinNumSamples = 3;
+
+  std::vector<Plane> Estimate(const std::vector<Sample>& minimal) const;
+  double Residual(const Plane& plane, const Sample& point) const {
+    return std::abs(plane.SignedDistance(point.x)) / point.sigma_mm;
+  }
+  std::optional<Plane> Refine(const std::vector<Sample>& inliers) const {
+    return FitPlane(inliers);
+  }
+};
+
 }  // namespace stereotrack

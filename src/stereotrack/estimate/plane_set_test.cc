@@ -1,0 +1,72 @@
+#include "stereotrack/estimate/plane_set.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "stereotrack/util/random.h"
+
+namespace stereotrack {
+namespace {
+
+// Points on a plane n·x + d = 0 seen from the origin, with sigma growing as depth squared.
+void AddPlanePoints(const Eigen::Vector3d& normal,
+                    double d,
+                    const Eigen::Vector3d& centre,
+                    double half_size,
+                    int count,
+                    Random* random,
+                    std::vector<UncertainPoint>* points) {
+  const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
+  for (int i = 0; i < count; ++i) {
+    Eigen::Vector3d x = centre + random->Uniform(-half_size, half_size) * u +
+                        random->Uniform(-half_size, half_size) * v;
+    x -= (normal.dot(x) + d) * normal;  // onto the plane
+    const double sigma = 2e-6 * x.z() * x.z();
+    // The error lies along the viewing ray, as stereo's does.
+    points->push_back({x + sigma * random->Gaussian() * x.normalized(), sigma});
+  }
+}
+
+TEST(PlaneSet, FindsAFloorAndAWallNearAndFarAmongOutliers) {
+  Random random(5);
+  std::vector<UncertainPoint> points;
+  const Eigen::Vector3d floor_n = Eigen::Vector3d(0, -0.85, -0.53).normalized();
+  const Eigen::Vector3d wall_n = Eigen::Vector3d(0.2, 0, -1).normalized();
+  AddPlanePoints(floor_n, 1300, {0, 800, 2000}, 900, 500, &random, &points);
+  AddPlanePoints(wall_n, 4000, {0, -300, 4000}, 800, 250, &random, &points);
+  for (int i = 0; i < 150; ++i) {
+    const Eigen::Vector3d x(
+        random.Uniform(-1500, 1500), random.Uniform(-800, 1200), random.Uniform(800, 5000));
+    points.push_back({x, 2e-6 * x.z() * x.z()});
+  }
+  const std::vector<ExtractedPlane> planes = ExtractPlanes(points);
+  ASSERT_GE(planes.size(), 2u);
+  EXPECT_LT(PlaneAngleDeg(planes[0].plane, Plane{floor_n, 1300}), 0.5);
+  EXPECT_NEAR(planes[0].plane.d, 1300, 5);
+  EXPECT_GT(planes[0].plane.normal.dot(floor_n), 0);  // faces the origin as the truth does
+  EXPECT_LT(PlaneAngleDeg(planes[1].plane, Plane{wall_n, 4000}), 1.0);
+  EXPECT_NEAR(planes[1].plane.d, 4000, 20);
+  EXPECT_GE(planes[0].inliers.size(), 480u);
+  // Some wall points lie where the floor plane meets the wall and go to the floor.
+  EXPECT_GE(planes[1].inliers.size(), 225u);
+  // Few outliers taken in: the first 750 points are the planes'.
+  int wrong = 0;
+  for (const ExtractedPlane& plane : planes) {
+    for (int i : plane.inliers) wrong += i >= 750;
+  }
+  EXPECT_LE(wrong, 15);
+}
+
+TEST(PlaneSet, TooFewPointsAreNoPlane) {
+  Random random(6);
+  std::vector<UncertainPoint> points;
+  AddPlanePoints(Eigen::Vector3d::UnitZ(), -1000, {0, 0, 1000}, 300, 20, &random, &points);
+  EXPECT_TRUE(ExtractPlanes(points).empty());
+  PlaneSetOptions options;
+  options.min_inliers = 2;
+  EXPECT_THROW(ExtractPlanes(points, options), Error);
+}
+
+}  // namespace
+}  // namespace stereotrack
