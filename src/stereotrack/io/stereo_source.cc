@@ -172,7 +172,8 @@ FilePairing PairByNumber(const std::vector<std::string>& left,
   FilePairing pairing;
   const auto left_numbers = ByNumber(left);
   const auto right_numbers = ByNumber(right);
-  if (!left_numbers || !right_numbers) {
+  // One image a side (Middlebury's im0.png and im1.png) is a pair whatever its numbers.
+  if (!left_numbers || !right_numbers || (left.size() == 1 && right.size() == 1)) {
     THROW_CHECK(left.size() == right.size(),
                 "stereo images: the names carry no unique frame numbers, so left and right pair "
                 "by position, but there are {} left and {} right images",

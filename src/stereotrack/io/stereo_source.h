@@ -58,7 +58,8 @@ struct FilePairing {
 };
 
 // Pairs files by the last number in their names; where a side has names without numbers, or
-// a number twice, pairs by position instead (then both sides must be of one length).
+// a number twice, pairs by position instead (then both sides must be of one length). One file
+// a side is one pair.
 FilePairing PairByNumber(const std::vector<std::string>& left,
                          const std::vector<std::string>& right);
 

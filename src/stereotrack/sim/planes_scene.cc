@@ -74,24 +74,35 @@ void PlanesScene::PlaneInRig(const TruthPlane& plane,
   *d = offset;
 }
 
-std::vector<double> PlanesScene::VisibleFractions(double time_s) const {
+std::vector<int> PlanesScene::PlanesSeenAt(double time_s,
+                                           const std::vector<Eigen::Vector2d>& left_px) const {
   const Scene scene = SceneAt(time_s);
-  const Camera& camera = rig_.left();
-  std::vector<int> hits(planes_.size(), 0);
-  int total = 0;
-  for (int y = 4; y < camera.height(); y += 16) {
-    for (int x = 4; x < camera.width(); x += 16) {
-      const int object =
-          scene.FirstHit({Eigen::Vector3d::Zero(), camera.Unproject({x, y})}, nullptr);
-      ++total;
-      if (object < 0) continue;
-      for (size_t p = 0; p < planes_.size(); ++p) {
-        hits[p] += scene.objects()[object].name == planes_[p].name ? 1 : 0;
-      }
+  std::vector<int> seen;
+  seen.reserve(left_px.size());
+  for (const Eigen::Vector2d& pixel : left_px) {
+    const int object =
+        scene.FirstHit({Eigen::Vector3d::Zero(), rig_.left().Unproject(pixel)}, nullptr);
+    int plane = -1;
+    for (size_t p = 0; object >= 0 && p < planes_.size(); ++p) {
+      if (scene.objects()[object].name == planes_[p].name) plane = static_cast<int>(p);
     }
+    seen.push_back(plane);
+  }
+  return seen;
+}
+
+std::vector<double> PlanesScene::VisibleFractions(double time_s) const {
+  const Camera& camera = rig_.left();
+  std::vector<Eigen::Vector2d> grid;
+  for (int y = 4; y < camera.height(); y += 16) {
+    for (int x = 4; x < camera.width(); x += 16) grid.emplace_back(x, y);
+  }
+  std::vector<int> hits(planes_.size(), 0);
+  for (int plane : PlanesSeenAt(time_s, grid)) {
+    if (plane >= 0) ++hits[plane];
   }
   std::vector<double> fractions;
-  for (int h : hits) fractions.push_back(static_cast<double>(h) / total);
+  for (int h : hits) fractions.push_back(static_cast<double>(h) / grid.size());
   return fractions;
 }
 

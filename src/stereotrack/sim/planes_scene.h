@@ -48,6 +48,9 @@ class PlanesScene {
   // Per plane (in planes() order): the share of the left image where it is the first surface
   // seen, on a coarse grid (every 16th pixel), all planes in one pass.
   std::vector<double> VisibleFractions(double time_s) const;
+  // Per left-image pixel (raw): the index into planes() of the surface seen first there, -1 for
+  // none (the background).
+  std::vector<int> PlanesSeenAt(double time_s, const std::vector<Eigen::Vector2d>& left_px) const;
   Scene SceneAt(double time_s) const;
 
  private:

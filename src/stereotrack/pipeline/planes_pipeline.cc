@@ -1,0 +1,216 @@
+#include "stereotrack/pipeline/planes_pipeline.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <future>
+#include <opencv2/imgproc.hpp>
+
+#include "stereotrack/pipeline/planes_baseline.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/median.h"
+
+namespace stereotrack {
+namespace {
+
+cv::Mat Grey(const cv::Mat& image) {
+  if (image.channels() == 1) return image;
+  cv::Mat grey;
+  cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  return grey;
+}
+
+class PlanesTracker final : public PlanesPipeline {
+ public:
+  PlanesTracker(const StereoRig& rig, const PlanesOptions& options)
+      : rig_(rig), options_(options), labeller_(options.labels) {
+    options_.Check();
+    focal_px_ = rig_.left().fx();
+    baseline_mm_ = rig_.BaselineMm();
+    right_from_left_ = rig_.right_from_left();
+  }
+
+  PlanesResult Process(const StereoFrame& frame) override {
+    CheckPairSize(frame, rig_);
+    PlanesResult result;
+    result.frame = frame.index;
+    result.time_s = frame.time_s;
+    const cv::Mat left = Grey(frame.left), right = Grey(frame.right);
+    // One image's corners on another thread while this one finds the other's.
+    std::future<BinaryFeatures> right_features =
+        std::async(std::launch::async, [&] { return DetectOrb(right, options_.features); });
+    const BinaryFeatures left_features = DetectOrb(left, options_.features);
+    const BinaryFeatures right_found = right_features.get();
+    result.keypoints_left = static_cast<int>(left_features.keypoints.size());
+    result.keypoints_right = static_cast<int>(right_found.keypoints.size());
+    const std::vector<cv::Point2f> lp = left_features.Points(), rp = right_found.Points();
+    std::vector<std::vector<int>> candidates;
+    std::vector<Eigen::Vector2d> ln, rn;
+    if (options_.rectified) {
+      candidates = RowBandCandidates(lp,
+                                     rp,
+                                     options_.band_px,
+                                     Disparity(options_.max_depth_mm),
+                                     Disparity(options_.min_depth_mm));
+    } else {
+      ln = UndistortAll(rig_.left(), lp);
+      rn = UndistortAll(rig_.right(), rp);
+      candidates = EpipolarBandCandidates(
+          ln, rn, rig_, options_.band_px, options_.min_depth_mm, options_.max_depth_mm);
+    }
+    const std::vector<HammingMatch> matches = MatchHamming(
+        left_features.descriptors, right_found.descriptors, &candidates, options_.matching);
+    std::vector<UncertainPoint> points;
+    std::vector<int> match_of_point;
+    for (const HammingMatch& m : matches) {
+      StereoMatch match;
+      match.left_px = {lp[m.query].x, lp[m.query].y};
+      match.right_px = {rp[m.train].x, rp[m.train].y};
+      match.hamming = m.distance;
+      Eigen::Vector2d l =
+          options_.rectified ? rig_.left().UndistortPoint(match.left_px) : ln[m.query];
+      Eigen::Vector2d r = options_.rectified ? Eigen::Vector2d() : rn[m.train];
+      if (options_.subpixel) {
+        const std::optional<Eigen::Vector2d> refined =
+            RefineMatch(left, right, match.left_px, match.right_px, options_.subpixel_options);
+        if (!refined) continue;  // off by whole pixels or on a flat patch: not a reliable match
+        match.right_px = *refined;
+        r = rig_.right().UndistortPoint(match.right_px);
+      } else if (options_.rectified) {
+        r = rig_.right().UndistortPoint(match.right_px);
+      }
+      const std::optional<Eigen::Vector3d> x =
+          Triangulate(options_.triangulation, l, r, right_from_left_);
+      if (x && x->z() >= options_.min_depth_mm && x->z() <= options_.max_depth_mm) {
+        match.triangulated = true;
+        match.point_mm = *x;
+        match.sigma_mm = StereoPointSigmaMm(
+            x->z(),
+            focal_px_,
+            baseline_mm_,
+            options_.subpixel ? options_.subpixel_sigma_px : options_.whole_pixel_sigma_px);
+        points.push_back({match.point_mm, match.sigma_mm});
+        match_of_point.push_back(static_cast<int>(result.matches.size()));
+      }
+      result.matches.push_back(match);
+    }
+    result.matching_sigma_px =
+        options_.subpixel ? options_.subpixel_sigma_px : options_.whole_pixel_sigma_px;
+    if (options_.subpixel && options_.estimate_sigma) ScaleToMeasuredSigma(&points, &result);
+    labeller_.Label(ExtractPlanes(points, options_.planes), match_of_point, &result);
+    if (!result.found) {
+      result.message = fmt::format("no plane among {} points ({} and {} corners, {} matches)",
+                                   points.size(),
+                                   lp.size(),
+                                   rp.size(),
+                                   matches.size());
+      if (static_cast<int>(matches.size()) < options_.epipolar_check_below) {
+        const std::string misfit = EpipolarMisfit(left_features, right_found, lp, rp);
+        if (!misfit.empty()) result.message = misfit;
+      }
+    }
+    return result;
+  }
+
+  void Reset() override { labeller_.Reset(); }
+
+ private:
+  // xl - xr of a point at `depth_mm` on the left camera's axis, for a rectified rig.
+  double Disparity(double depth_mm) const {
+    return focal_px_ * baseline_mm_ / depth_mm + rig_.left().cx() - rig_.right().cx();
+  }
+
+  // The matching error of this pair, measured on its dominant plane: the points' sigmas are
+  // rescaled so that their spread about that plane is the one they claim (the prior sigma is
+  // generous, so the plane is found; the scale is the median absolute residual in sigmas over
+  // 0.6745, as for a normal distribution), within [0.25, 1] times the prior.
+  void ScaleToMeasuredSigma(std::vector<UncertainPoint>* points, PlanesResult* result) const {
+    PlaneSetOptions first = options_.planes;
+    first.max_planes = 1;
+    const std::vector<ExtractedPlane> dominant = ExtractPlanes(*points, first);
+    if (dominant.empty() || dominant[0].inliers.size() < 20) return;
+    std::vector<double> residuals;
+    for (int i : dominant[0].inliers) {
+      residuals.push_back(std::abs(dominant[0].plane.SignedDistance((*points)[i].x)) /
+                          (*points)[i].sigma_mm);
+    }
+    const double scale = std::clamp(Median(residuals) / 0.6745, 0.25, 1.0);
+    for (UncertainPoint& p : *points) p.sigma_mm *= scale;
+    for (StereoMatch& m : result->matches) m.sigma_mm *= scale;
+    result->matching_sigma_px = scale * options_.subpixel_sigma_px;
+  }
+
+  // When the images match well without the band but those matches lie far off the rig's
+  // epipolar lines, a message that says so; else empty.
+  std::string EpipolarMisfit(const BinaryFeatures& left,
+                             const BinaryFeatures& right,
+                             const std::vector<cv::Point2f>& lp,
+                             const std::vector<cv::Point2f>& rp) const {
+    if (lp.size() < 100 || rp.size() < 100) return {};
+    const std::vector<HammingMatch> free =
+        MatchHamming(left.descriptors, right.descriptors, nullptr, options_.matching);
+    if (free.size() < 30) return {};
+    std::vector<double> off;
+    for (const HammingMatch& m : free) {
+      off.push_back(
+          rig_.EpipolarDistancePx({lp[m.query].x, lp[m.query].y}, {rp[m.train].x, rp[m.train].y}));
+    }
+    const double median = Median(off);
+    if (median <= 5 * options_.band_px) return {};
+    return fmt::format(
+        "the images do not fit the rig's epipolar geometry: {} matches found over the whole "
+        "images lie a median {:.1f} px off their epipolar lines (the search band is {:.1f} px); "
+        "the calibration is probably wrong, or for other cameras",
+        free.size(),
+        median,
+        options_.band_px);
+  }
+
+  StereoRig rig_;
+  PlanesOptions options_;
+  PlaneLabeller labeller_;
+  double focal_px_ = 0;
+  double baseline_mm_ = 0;
+  Rigid3d right_from_left_;
+};
+
+}  // namespace
+
+void PlanesOptions::Check() const {
+  THROW_CHECK(features.max_features > 0 && band_px > 0 && min_depth_mm > 0 &&
+                  max_depth_mm > min_depth_mm && subpixel_sigma_px > 0 && whole_pixel_sigma_px > 0,
+              "planes: expected max features > 0, band > 0, 0 < min depth < max depth and "
+              "positive matching sigmas");
+  subpixel_options.Check();
+  planes.Check();
+  labels.Check();
+}
+
+double StereoPointSigmaMm(double depth_mm, double focal_px, double baseline_mm, double sigma_px) {
+  const double along = depth_mm * depth_mm / (focal_px * baseline_mm) * sigma_px;
+  const double across = depth_mm / focal_px * sigma_px;
+  return std::sqrt(along * along + across * across);
+}
+
+void CheckPairSize(const StereoFrame& frame, const StereoRig& rig) {
+  const cv::Size size = rig.image_size();
+  THROW_CHECK(frame.left.size() == size && frame.right.size() == size,
+              "frame {}: images of {}x{} and {}x{}, but the rig is for {}x{}",
+              frame.index,
+              frame.left.cols,
+              frame.left.rows,
+              frame.right.cols,
+              frame.right.rows,
+              size.width,
+              size.height);
+}
+
+std::unique_ptr<PlanesPipeline> CreatePlanesPipeline(const std::string& method,
+                                                     const StereoRig& rig,
+                                                     const PlanesOptions& options) {
+  if (method == "default") return std::make_unique<PlanesTracker>(rig, options);
+  if (method == "baseline") return std::make_unique<PlanesBaseline>(rig, options);
+  throw Error(fmt::format("planes: unknown method '{}' (expected default or baseline)", method));
+}
+
+}  // namespace stereotrack

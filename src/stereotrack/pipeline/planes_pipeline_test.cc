@@ -1,0 +1,141 @@
+// The planes pipeline on rendered room scenes (`stereotrack simulate planes`): the figures the
+// issue asks of the default method, the baseline beside it, and bad input.
+
+#include "stereotrack/pipeline/planes_pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "stereotrack/sim/default_rig.h"
+#include "stereotrack/sim/planes_scene.h"
+#include "stereotrack/sim/stereo_sequence.h"
+
+namespace stereotrack {
+namespace {
+
+struct PlaneScore {
+  std::string name;
+  double distance_mm = 0;
+  bool found = false;
+  double normal_deg = 0;
+  double offset_mm = 0;
+  /// Share of the found plane's inliers whose pixel sees this surface.
+  double precision = 0;
+  int inliers = 0;
+};
+
+// Each visible truth plane against the found plane nearest to it (in angle, then offset).
+std::vector<PlaneScore> Score(const sim::PlanesScene& scene, const PlanesResult& result) {
+  std::vector<Eigen::Vector2d> pixels;
+  for (const StereoMatch& m : result.matches) pixels.push_back(m.left_px);
+  const std::vector<int> seen = scene.PlanesSeenAt(result.time_s, pixels);
+  const std::vector<double> visible = scene.VisibleFractions(result.time_s);
+  std::vector<PlaneScore> scores;
+  for (const sim::TruthPlane& truth : scene.planes()) {
+    if (visible[truth.id] < 0.02) continue;
+    PlaneScore score;
+    score.name = truth.name;
+    Plane plane;
+    scene.PlaneInRig(truth, result.time_s, &plane.normal, &plane.d);
+    score.distance_mm = plane.d;
+    int best = -1;
+    for (size_t k = 0; k < result.planes.size(); ++k) {
+      const Plane& found = result.planes[k].plane;
+      if (found.normal.dot(plane.normal) <= 0 || PlaneAngleDeg(found, plane) > 5 ||
+          std::abs(found.d - plane.d) > 0.05 * plane.d) {
+        continue;
+      }
+      if (best < 0 || std::abs(found.d - plane.d) < std::abs(result.planes[best].plane.d - plane.d))
+        best = static_cast<int>(k);
+    }
+    if (best >= 0) {
+      score.found = true;
+      score.normal_deg = PlaneAngleDeg(result.planes[best].plane, plane);
+      score.offset_mm = result.planes[best].plane.d - plane.d;
+      int on = 0;
+      for (size_t i = 0; i < result.matches.size(); ++i) {
+        if (result.matches[i].plane != best) continue;
+        ++score.inliers;
+        on += seen[i] == truth.id;
+      }
+      score.precision = score.inliers > 0 ? static_cast<double>(on) / score.inliers : 0;
+    }
+    scores.push_back(score);
+  }
+  return scores;
+}
+
+void Print(const std::string& method, const std::vector<PlaneScore>& scores) {
+  for (const PlaneScore& s : scores) {
+    std::cout << method << " " << s.name << " at " << s.distance_mm
+              << " mm: " << (s.found ? "found" : "MISSED") << ", normal " << s.normal_deg
+              << " deg, offset " << s.offset_mm << " mm, precision " << s.precision << " of "
+              << s.inliers << "\n";
+  }
+}
+
+TEST(PlanesPipeline, FindsTheRoomsPlanesOnRenderedFrames) {
+  const StereoRig rig = sim::DefaultStereoRig();
+  const sim::PlanesScene scene(rig, sim::PlanesSceneOptions());
+  const std::vector<StereoFrame> frames = sim::RenderStereoSequence(
+      rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 0, 2, 1);
+  for (const std::string method : {"default", "baseline"}) {
+    std::unique_ptr<PlanesPipeline> pipeline = CreatePlanesPipeline(method, rig);
+    for (const StereoFrame& frame : {frames[0], frames[1]}) {
+      const PlanesResult result = pipeline->Process(frame);
+      const std::vector<PlaneScore> scores = Score(scene, result);
+      Print(method, scores);
+      if (method != "default") continue;
+      ASSERT_TRUE(result.found) << result.message;
+      for (const PlaneScore& s : scores) {
+        if (s.distance_mm > 3000) continue;
+        ASSERT_TRUE(s.found) << s.name;
+        EXPECT_LE(s.normal_deg, 1.0) << s.name;
+        EXPECT_LE(std::abs(s.offset_mm), 0.01 * s.distance_mm) << s.name;
+        EXPECT_GE(s.precision, 0.95) << s.name;
+      }
+    }
+  }
+}
+
+TEST(PlanesPipeline, IdsStayAndClassesFollowTheFloor) {
+  const StereoRig rig = sim::DefaultStereoRig();
+  const sim::PlanesScene scene(rig, sim::PlanesSceneOptions());
+  const std::vector<StereoFrame> frames = sim::RenderStereoSequence(
+      rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 0, 2, 1);
+  std::unique_ptr<PlanesPipeline> pipeline = CreatePlanesPipeline("default", rig);
+  const PlanesResult first = pipeline->Process(frames[0]);
+  const PlanesResult second = pipeline->Process(frames[1]);
+  ASSERT_TRUE(first.found && second.found);
+  int floors = 0;
+  for (const FoundPlane& p : second.planes) {
+    floors += p.kind == "floor";
+    EXPECT_GT(p.area_mm2, 0);
+    EXPECT_GE(p.hull_mm.size(), 3u);
+  }
+  EXPECT_EQ(floors, 1);
+  // The largest plane keeps its id from one frame to the next (the rig barely moved).
+  EXPECT_EQ(first.planes[0].id, second.planes[0].id);
+}
+
+TEST(PlanesPipeline, BadInput) {
+  const StereoRig rig = sim::DefaultStereoRig();
+  StereoFrame frame;
+  frame.left = cv::Mat(rig.image_size(), CV_8UC3, cv::Scalar(90, 90, 90));
+  frame.right = cv::Mat(100, 100, CV_8UC3, cv::Scalar(90, 90, 90));
+  for (const std::string method : {"default", "baseline"}) {
+    std::unique_ptr<PlanesPipeline> pipeline = CreatePlanesPipeline(method, rig);
+    EXPECT_THROW(pipeline->Process(frame), Error);
+    // A textureless pair: no planes, a message, no crash.
+    StereoFrame grey = frame;
+    grey.right = frame.left.clone();
+    const PlanesResult result = pipeline->Process(grey);
+    EXPECT_FALSE(result.found);
+    EXPECT_FALSE(result.message.empty());
+  }
+  EXPECT_THROW(CreatePlanesPipeline("fast", rig), Error);
+}
+
+}  // namespace
+}  // namespace stereotrack

@@ -1,0 +1,59 @@
+#pragma once
+
+// What the planes pipeline reports for one stereo pair: the matches it triangulated and the
+// planes it found among their points.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "stereotrack/estimate/plane.h"
+
+namespace stereotrack {
+
+struct StereoMatch {
+  /// Raw pixels (distortion not removed) in the left and right image.
+  Eigen::Vector2d left_px = Eigen::Vector2d::Zero();
+  Eigen::Vector2d right_px = Eigen::Vector2d::Zero();
+  int hamming = 0;
+  /// Triangulated in front of both cameras and within the depth range.
+  bool triangulated = false;
+  /// The point in the rig (left camera) frame (mm) and its sigma (mm).
+  Eigen::Vector3d point_mm = Eigen::Vector3d::Zero();
+  double sigma_mm = 0;
+  /// Index into PlanesResult::planes, -1 for none.
+  int plane = -1;
+};
+
+struct FoundPlane {
+  /// Stable across frames: a plane keeps its id while it is seen in consecutive frames.
+  int id = 0;
+  /// n·x + d = 0 in the rig frame, n towards the rig, d its distance (mm).
+  Plane plane;
+  int inliers = 0;
+  /// RMS distance of the inliers to the plane (mm).
+  double rms_mm = 0;
+  /// The convex hull of the inliers on the plane: its corners (rig frame, mm) and area.
+  std::vector<Eigen::Vector3d> hull_mm;
+  double area_mm2 = 0;
+  /// floor, table, wall, ceiling or other (see PlaneLabeller).
+  std::string kind;
+};
+
+struct PlanesResult {
+  int frame = 0;
+  double time_s = 0;
+  /// At least one plane.
+  bool found = false;
+  /// Why no plane, or what looks wrong (e.g. the rig does not fit the images).
+  std::string message;
+  int keypoints_left = 0;
+  int keypoints_right = 0;
+  std::vector<StereoMatch> matches;
+  /// The matching error the points' sigmas were made with (px; measured per pair by default).
+  double matching_sigma_px = 0;
+  /// Largest first.
+  std::vector<FoundPlane> planes;
+};
+
+}  // namespace stereotrack
