@@ -15,6 +15,9 @@ add_executable(stereotrack
   goal_command.cc
   pen_command.cc
   pen_job.cc
+  planes_bench.cc
+  planes_command.cc
+  planes_job.cc
   rig_command.cc
   scene_recipes.cc
   simulate_command.cc

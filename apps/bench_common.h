@@ -34,4 +34,9 @@ double MemoryFloorFps(const std::vector<StereoFrame>& frames);
 nlohmann::json BenchBall(const BenchArgs& args);
 std::string BallBenchText(const nlohmann::json& result);
 
+// bench planes: both methods on the same pairs (rendered room frames at 1280x720 and their
+// 640x480 centre crops, or the pairs of --input DIR).
+nlohmann::json BenchPlanes(const BenchArgs& args);
+std::string PlanesBenchText(const nlohmann::json& result);
+
 }  // namespace stereotrack::apps

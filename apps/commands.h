@@ -16,6 +16,7 @@ void AddDemoCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddGoalCommand(CLI::App& app);
 void AddPenCommand(CLI::App& app);
+void AddPlanesCommand(CLI::App& app);
 void AddRigCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   stereotrack::apps::AddEvalCommand(app);
   stereotrack::apps::AddGoalCommand(app);
   stereotrack::apps::AddPenCommand(app);
+  stereotrack::apps::AddPlanesCommand(app);
   stereotrack::apps::AddRigCommand(app);
   stereotrack::apps::AddSimulateCommand(app);
 

@@ -52,3 +52,8 @@ stereotrack_add_test(demo_test
   SRCS demo_test.cc
   DEPS stereotrack::io opencv_imgcodecs)
 add_dependencies(demo_test stereotrack)
+
+stereotrack_add_test(planes_cli_test
+  SRCS planes_cli_test.cc
+  DEPS stereotrack::io nlohmann_json::nlohmann_json opencv_videoio opencv_imgcodecs)
+add_dependencies(planes_cli_test stereotrack)
