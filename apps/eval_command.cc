@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "stereotrack/eval/ball_evaluation.h"
 #include "stereotrack/eval/evaluation.h"
+#include "stereotrack/eval/plane_evaluation.h"
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/goal_file.h"
 #include "stereotrack/viz/trajectory_plot.h"
@@ -25,6 +26,7 @@ struct EvalArgs {
   std::string estimate;
   std::string plot;
   std::string goal;
+  std::string points;
   bool json = false;
 };
 
@@ -32,16 +34,21 @@ json StatsJson(const ErrorStats& s) {
   return {{"count", s.count}, {"rms", s.rms}, {"median", s.median}, {"p95", s.p95}, {"max", s.max}};
 }
 
-std::string StatsText(const std::string& name, const std::string& unit, const ErrorStats& s) {
+// `what`: what was counted (frames, planes).
+std::string StatsText(const std::string& name,
+                      const std::string& unit,
+                      const ErrorStats& s,
+                      const std::string& what = "frames") {
   return fmt::format(
-      "  {:<16} RMS {:.4f} {u}, median {:.4f} {u}, 95% {:.4f} {u}, max {:.4f} {u} ({} frames)\n",
+      "  {:<16} RMS {:.4f} {u}, median {:.4f} {u}, 95% {:.4f} {u}, max {:.4f} {u} ({} {w})\n",
       name,
       s.rms,
       s.median,
       s.p95,
       s.max,
       s.count,
-      fmt::arg("u", unit));
+      fmt::arg("u", unit),
+      fmt::arg("w", what));
 }
 
 // A JSON number, or null for an infinite or undefined figure.
@@ -91,9 +98,57 @@ void AddBallMetrics(const BallEvaluation& b, json* summary, std::string* text) {
       b.saved);
 }
 
+// The planes pipeline's metrics (a planes truth.csv against a planes CSV).
+void RunPlaneEval(const EvalArgs& args, const CsvTable& truth, const CsvTable& estimate) {
+  std::optional<CsvTable> points;
+  if (!args.points.empty()) points = CsvTable::Read(args.points);
+  const PlaneEvaluation e = EvaluatePlanes(truth, estimate, points);
+  json summary = {{"truth", args.truth},
+                  {"estimate", args.estimate},
+                  {"truth_planes", e.truth_planes},
+                  {"matched", e.matched},
+                  {"detection_rate", e.DetectionRate()},
+                  {"false_planes", e.false_planes},
+                  {"normal_deg", StatsJson(e.normal_deg)},
+                  {"offset_mm", StatsJson(e.offset_mm)},
+                  {"offset_percent", StatsJson(e.offset_percent)}};
+  if (points) {
+    summary["points"] = args.points;
+    summary["inlier_precision"] = e.Precision();
+    summary["inlier_recall"] = e.Recall();
+  }
+  if (args.json) {
+    std::cout << summary.dump(2) << std::endl;
+    return;
+  }
+  std::string text =
+      fmt::format("{} against {}\n  matched {} of {} visible planes ({:.1f} %), {} false planes\n",
+                  args.estimate,
+                  args.truth,
+                  e.matched,
+                  e.truth_planes,
+                  100 * e.DetectionRate(),
+                  e.false_planes);
+  text += StatsText("normal", "deg", e.normal_deg, "planes") +
+          StatsText("offset", "mm", e.offset_mm, "planes") +
+          StatsText("offset", "%", e.offset_percent, "planes");
+  if (points) {
+    text += fmt::format(
+        "  inliers          precision {:.4f}, recall {:.4f} (points within 3 "
+        "sigma of the true plane)\n",
+        e.Precision(),
+        e.Recall());
+  }
+  std::cout << text;
+}
+
 void RunEval(const EvalArgs& args) {
   const CsvTable truth = CsvTable::Read(args.truth);
   const CsvTable estimate = CsvTable::Read(args.estimate);
+  if (IsPlaneEvaluation(truth, estimate)) {
+    RunPlaneEval(args, truth, estimate);
+    return;
+  }
   const Evaluation e = Evaluate(truth, estimate);
   json summary = {{"truth", args.truth},
                   {"estimate", args.estimate},
@@ -197,6 +252,8 @@ void AddEvalCommand(CLI::App& app) {
   command->add_option("--plot", args->plot, "PNG: top view and error over time");
   command->add_option(
       "--goal", args->goal, "goal.yaml for the ball metrics (default: beside the truth)");
+  command->add_option(
+      "--points", args->points, "planes: the points CSV (planes --points), for inlier scores");
   command->add_flag("--json", args->json, "Print the figures as JSON");
   command->callback([args] { RunEval(*args); });
 }

@@ -100,6 +100,17 @@ TEST(PlanesCli, SimulatedRoomWithEveryOutput) {
     EXPECT_LE(e.angle_deg, 1.0) << truth.Text(r, "class");
     EXPECT_LE(e.offset_fraction, 0.01) << truth.Text(r, "class");
   }
+  // eval's plane metrics over all three frames.
+  const RunResult scored = RunStereotrack("eval --truth " + scene + "/truth.csv --estimate " + out +
+                                          " --points " + points + " --json");
+  ASSERT_EQ(scored.exit_code, 0) << scored.err;
+  const nlohmann::json e = nlohmann::json::parse(scored.out);
+  EXPECT_EQ(e["matched"].get<int>(), e["truth_planes"].get<int>());
+  EXPECT_GE(e["truth_planes"].get<int>(), 9);
+  EXPECT_LE(e["normal_deg"]["max"].get<double>(), 1.0);
+  EXPECT_LE(e["offset_percent"]["p95"].get<double>(), 1.0);
+  EXPECT_GE(e["inlier_precision"].get<double>(), 0.95);
+  EXPECT_GE(e["inlier_recall"].get<double>(), 0.9);
   EXPECT_GT(CsvTable::Read(matches).NumRows(), 300);
   const CsvTable cloud = CsvTable::Read(points);
   EXPECT_GT(cloud.NumRows(), 300);

@@ -6,6 +6,7 @@
 // uncertainty (stereo depth error grows with depth squared), so one threshold in sigmas serves
 // near and far surfaces.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,12 @@ struct PlaneSetOptions {
   /// Planes closer than this in angle (deg) and whose inliers lie within max_sigmas of the
   /// other plane on median are one surface.
   double merge_angle_deg = 4;
+  /// With the points' image positions given: a plane keeps only the largest group of its
+  /// inliers linked in the image by steps of at most this many times the points' mean
+  /// spacing (the square root of their bounding box's area per point); the others go back to
+  /// the pool. So one plane does not join, say, the toys on a table with the far end of the
+  /// floor. 0: off.
+  double link_spacings = 2.5;
   /// Trials per plane and the seed of the first (the next planes use the following seeds).
   int max_trials = 2000;
   uint64_t seed = 1;
@@ -42,8 +49,10 @@ struct ExtractedPlane {
 };
 
 // Planes by inlier count, largest first. Fewer points than a plane needs: none.
+// `pixels`: where each point was seen (the left image), for the linking above; nullptr: none.
 std::vector<ExtractedPlane> ExtractPlanes(const std::vector<UncertainPoint>& points,
-                                          const PlaneSetOptions& options = {});
+                                          const PlaneSetOptions& options = {},
+                                          const std::vector<Eigen::Vector2d>* pixels = nullptr);
 
 // The angle between two planes' normals (deg), 0..90 (orientation ignored).
 double PlaneAngleDeg(const Plane& a, const Plane& b);

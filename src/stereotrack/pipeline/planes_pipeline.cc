@@ -61,6 +61,7 @@ class PlanesTracker final : public PlanesPipeline {
     const std::vector<HammingMatch> matches = MatchHamming(
         left_features.descriptors, right_found.descriptors, &candidates, options_.matching);
     std::vector<UncertainPoint> points;
+    std::vector<Eigen::Vector2d> pixels;
     std::vector<int> match_of_point;
     for (const HammingMatch& m : matches) {
       StereoMatch match;
@@ -90,14 +91,17 @@ class PlanesTracker final : public PlanesPipeline {
             baseline_mm_,
             options_.subpixel ? options_.subpixel_sigma_px : options_.whole_pixel_sigma_px);
         points.push_back({match.point_mm, match.sigma_mm});
+        pixels.push_back(match.left_px);
         match_of_point.push_back(static_cast<int>(result.matches.size()));
       }
       result.matches.push_back(match);
     }
     result.matching_sigma_px =
         options_.subpixel ? options_.subpixel_sigma_px : options_.whole_pixel_sigma_px;
-    if (options_.subpixel && options_.estimate_sigma) ScaleToMeasuredSigma(&points, &result);
-    labeller_.Label(ExtractPlanes(points, options_.planes), match_of_point, &result);
+    if (options_.subpixel && options_.estimate_sigma) {
+      ScaleToMeasuredSigma(pixels, &points, &result);
+    }
+    labeller_.Label(ExtractPlanes(points, options_.planes, &pixels), match_of_point, &result);
     if (!result.found) {
       result.message = fmt::format("no plane among {} points ({} and {} corners, {} matches)",
                                    points.size(),
@@ -124,10 +128,12 @@ class PlanesTracker final : public PlanesPipeline {
   // rescaled so that their spread about that plane is the one they claim (the prior sigma is
   // generous, so the plane is found; the scale is the median absolute residual in sigmas over
   // 0.6745, as for a normal distribution), within [0.25, 1] times the prior.
-  void ScaleToMeasuredSigma(std::vector<UncertainPoint>* points, PlanesResult* result) const {
+  void ScaleToMeasuredSigma(const std::vector<Eigen::Vector2d>& pixels,
+                            std::vector<UncertainPoint>* points,
+                            PlanesResult* result) const {
     PlaneSetOptions first = options_.planes;
     first.max_planes = 1;
-    const std::vector<ExtractedPlane> dominant = ExtractPlanes(*points, first);
+    const std::vector<ExtractedPlane> dominant = ExtractPlanes(*points, first, &pixels);
     if (dominant.empty() || dominant[0].inliers.size() < 20) return;
     std::vector<double> residuals;
     for (int i : dominant[0].inliers) {
