@@ -2,7 +2,7 @@
 // exists, runs it (default and baseline methods), scores it against the truth, prints one table
 // (pipeline, frames, accuracy, pairs per second) and writes the pictures and an index.html into
 // demo_out/. Also calibrates OpenCV's sample stereo rig from the reference data and a simulated
-// rig from its own images. Marker pen and planes join when their issues land.
+// rig from its own images. The marker pen joins when its issue lands.
 
 #include <fmt/format.h>
 
@@ -13,15 +13,18 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <opencv2/videoio.hpp>
 
 #include "ball_job.h"
 #include "calibration_job.h"
 #include "commands.h"
 #include "demo_pictures.h"
 #include "pen_job.h"
+#include "planes_job.h"
 #include "simulation_job.h"
 #include "stereotrack/eval/ball_evaluation.h"
 #include "stereotrack/eval/evaluation.h"
+#include "stereotrack/eval/plane_evaluation.h"
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/goal_file.h"
@@ -41,7 +44,7 @@ struct DemoArgs {
   int pen_frames = 90;
   int shots = 3;
   /// Which parts run: calibration, pen, ball.
-  std::vector<std::string> only = {"calibration", "pen", "ball"};
+  std::vector<std::string> only = {"calibration", "pen", "ball", "planes"};
 
   bool Runs(const std::string& part) const {
     return std::find(only.begin(), only.end(), part) != only.end();
@@ -277,6 +280,53 @@ void RenderAndTrackBall(const DemoArgs& args, DemoReport* report) {
                "paths in ball_shots.png)\n";
 }
 
+void RenderAndFindPlanes(const DemoArgs& args, DemoReport* report) {
+  SimulationJob simulation;
+  simulation.scene = "planes";
+  simulation.out = args.out + "/sim_planes";
+  simulation.frames = 10;
+  simulation.seed = 3;
+  auto start = std::chrono::steady_clock::now();
+  std::cout << "\n(5) " << RunSimulation(simulation)
+            << fmt::format(" in {:.1f} s\n", SecondsSince(start));
+  const CsvTable truth = CsvTable::Read(simulation.out + "/truth.csv");
+  for (const char* method : {"default", "baseline"}) {
+    PlanesJob job;
+    job.input = simulation.out;
+    job.method = method;
+    job.out = fmt::format("{}/planes_{}.csv", args.out, method);
+    job.points = fmt::format("{}/planes_points_{}.csv", args.out, method);
+    job.stats = true;
+    if (job.method == "default") job.overlay = args.out + "/planes_overlay.avi";
+    const nlohmann::json summary = RunPlanes(job);
+    const PlaneEvaluation e =
+        EvaluatePlanes(truth, CsvTable::Read(job.out), CsvTable::Read(job.points));
+    const std::string accuracy = fmt::format(
+        "{} of {} planes, normal 95% {:.2f} deg, offset 95% {:.2f} %, inliers {:.1f} % right",
+        e.matched,
+        e.truth_planes,
+        e.normal_deg.p95,
+        e.offset_percent.p95,
+        100 * e.Precision());
+    std::cout << fmt::format(
+        "    planes --method {:<8}: {}; {:.0f} pairs/s\n", method, accuracy, TrackingRate(summary));
+    report->rows.push_back(
+        {"planes", method, summary["frames"].get<int>(), accuracy, TrackingRate(summary)});
+    if (job.method == "default") {
+      // The overlay's first frame as a picture.
+      cv::VideoCapture video(job.overlay);
+      cv::Mat first;
+      if (video.read(first)) {
+        WriteImageFile(args.out + "/planes_overlay.png", first);
+        report->pictures.push_back(
+            {"planes_overlay.png", "Planes found in a simulated room: points and extents"});
+      }
+    }
+  }
+  std::cout << "    (targets: normal 1 deg, offset 1 % of the distance, 95 % inlier precision; "
+               "overlay in planes_overlay.avi)\n";
+}
+
 std::string TableText(const std::vector<DemoRow>& rows) {
   std::string text = fmt::format(
       "{:<28} {:<9} {:>6}  {:<72} {:>8}\n", "pipeline", "method", "frames", "accuracy", "pairs/s");
@@ -325,8 +375,8 @@ void RunDemo(const DemoArgs& args) {
   }
   if (args.Runs("pen")) RenderAndTrackPen(args, &report);
   if (args.Runs("ball")) RenderAndTrackBall(args, &report);
+  if (args.Runs("planes")) RenderAndFindPlanes(args, &report);
   report.rows.push_back({"markerpen", "-", 0, "not built yet (issue 5)", 0});
-  report.rows.push_back({"planes", "-", 0, "not built yet (issue 6)", 0});
   std::cout << "\n" << TableText(report.rows);
   WriteIndexHtml(args.out + "/index.html", report);
   std::cout << fmt::format("\nfiles in {}/, pictures in {}/index.html\n", args.out, args.out);
@@ -349,9 +399,9 @@ void AddDemoCommand(CLI::App& app) {
   command->add_option("--shots", args->shots, "Goal shots of the ball scene")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  command->add_option("--only", args->only, "Parts to run: calibration, pen, ball")
+  command->add_option("--only", args->only, "Parts to run: calibration, pen, ball, planes")
       ->delimiter(',')
-      ->check(CLI::IsMember({"calibration", "pen", "ball"}));
+      ->check(CLI::IsMember({"calibration", "pen", "ball", "planes"}));
   command->callback([args] { RunDemo(*args); });
 }
 

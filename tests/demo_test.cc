@@ -17,13 +17,15 @@ namespace {
 TEST(Demo, PrintsTheTableAndWritesThePicturesAndIndex) {
   TestFolder folder;
   const std::string out = folder / "demo_out";
-  const RunResult r = RunStereotrack("demo --only pen,ball --pen-frames 20 --shots 1 --out " + out);
+  const RunResult r = RunStereotrack("demo --only pen,ball,planes --pen-frames 20 --shots 1 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("pipeline"), std::string::npos) << r.out;
   // The default ball tracker predicts the one shot to 2 cm 100 ms before it crosses.
   EXPECT_NE(r.out.find("100 ms before crossing 1 of 1 shots within 2 cm"), std::string::npos)
       << r.out;
-  for (const char* picture : {"pen_handwriting.png", "ball_shots.png"}) {
+  // Every visible plane of the room found by the default method.
+  EXPECT_NE(r.out.find("default       10  40 of 40 planes"), std::string::npos) << r.out;
+  for (const char* picture : {"pen_handwriting.png", "ball_shots.png", "planes_overlay.png"}) {
     const cv::Mat image = cv::imread(out + "/" + picture);
     EXPECT_FALSE(image.empty()) << picture;
     EXPECT_GE(image.cols, 1000) << picture;
