@@ -11,6 +11,7 @@
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/goal_file.h"
+#include "stereotrack/io/markerpen_file.h"
 #include "stereotrack/io/pen_file.h"
 #include "stereotrack/io/pose_csv.h"
 #include "stereotrack/io/svc_file.h"
@@ -19,10 +20,6 @@
 
 namespace stereotrack::apps {
 namespace {
-
-void WriteVector(cv::FileStorage& fs, const std::string& key, const std::vector<double>& values) {
-  fs << key << cv::Mat(values, true).reshape(1, 1);
-}
 
 // pen.yaml from the simulated pen: its true band positions, the reference's colour rule.
 void WritePenYaml(const std::string& path, const sim::PenModel& model) {
@@ -60,27 +57,19 @@ void WriteGoalYaml(const std::string& path,
   WriteGoalFile(path, goal);
 }
 
-// markerpen.yaml (issue "marker pen"): each marker's corners in the pen frame, in the order
-// OpenCV's detector reports them, and the tip.
+// markerpen.yaml (issue "marker pen") of a simulated layout, with the body it sits on.
 void WriteMarkerPenYaml(const std::string& path, const sim::MarkerLayout& layout, double edge_mm) {
-  AtomicFileStorage file(path);
-  cv::FileStorage& fs = file.storage();
-  cv::Mat ids(1, static_cast<int>(layout.ids.size()), CV_32S);
-  cv::Mat corners(static_cast<int>(layout.ids.size()), 12, CV_64F);
-  for (size_t m = 0; m < layout.ids.size(); ++m) {
-    ids.at<int>(0, static_cast<int>(m)) = layout.ids[m];
-    for (int c = 0; c < 4; ++c) {
-      for (int k = 0; k < 3; ++k)
-        corners.at<double>(static_cast<int>(m), 3 * c + k) = layout.corners[m][c][k];
-    }
-  }
-  fs << "dictionary" << layout.dictionary << "marker_length_mm" << layout.marker_length_mm
-     << "marker_ids" << ids << "marker_corners_mm" << corners;
-  WriteVector(fs, "tip_mm", {layout.tip_mm.x(), layout.tip_mm.y(), layout.tip_mm.z()});
-  fs << "polyhedron"
-     << "truncated_icosahedron"
-     << "edge_mm" << edge_mm << "shaft_face" << layout.shaft_face;
-  file.Commit();
+  MarkerPenModel model;
+  model.dictionary = layout.dictionary;
+  model.marker_length_mm = layout.marker_length_mm;
+  model.ids = layout.ids;
+  model.corners = layout.corners;
+  model.tip_mm = layout.tip_mm;
+  WriteMarkerPenFile(path, model, [&](cv::FileStorage& fs) {
+    fs << "polyhedron"
+       << "truncated_icosahedron"
+       << "edge_mm" << edge_mm << "shaft_face" << layout.shaft_face;
+  });
 }
 
 std::vector<std::vector<std::string>> OneRow(const std::vector<double>& values) {

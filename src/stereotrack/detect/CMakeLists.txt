@@ -1,5 +1,5 @@
 stereotrack_add_library(detect
-  SRCS aruco.cc ball_detector.cc binary_features.cc hamming_distance.cc hamming_matcher.cc
+  SRCS aruco.cc ball_detector.cc binary_features.cc hamming_distance.cc hamming_matcher.cc marker_edges.cc
        pen_acquisition.cc pen_image.cc subpixel_match.cc
   DEPS stereotrack::core stereotrack::imgproc opencv_aruco opencv_features2d opencv_imgproc)
 
