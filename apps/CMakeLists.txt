@@ -13,6 +13,8 @@ add_executable(stereotrack
   overlay_sink.cc
   eval_command.cc
   goal_command.cc
+  markerpen_command.cc
+  markerpen_job.cc
   pen_command.cc
   pen_job.cc
   planes_bench.cc

@@ -15,6 +15,7 @@ void AddCalibrateCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddGoalCommand(CLI::App& app);
+void AddMarkerPenCommand(CLI::App& app);
 void AddPenCommand(CLI::App& app);
 void AddPlanesCommand(CLI::App& app);
 void AddRigCommand(CLI::App& app);

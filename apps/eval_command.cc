@@ -158,6 +158,7 @@ void RunEval(const EvalArgs& args) {
                   {"false_detections", e.false_detections}};
   if (e.position_mm.count > 0) summary["position_mm"] = StatsJson(e.position_mm);
   if (e.rotation_deg.count > 0) summary["rotation_deg"] = StatsJson(e.rotation_deg);
+  if (e.tip_mm.count > 0) summary["tip_mm"] = StatsJson(e.tip_mm);
   if (e.axis_deg.count > 0) summary["axis_deg"] = StatsJson(e.axis_deg);
   if (e.azimuth_frames_upright > 0) summary["azimuth_frames_upright"] = e.azimuth_frames_upright;
   for (const auto& [column, stats] : e.angles_deg) summary["angles"][column] = StatsJson(stats);
@@ -207,6 +208,7 @@ void RunEval(const EvalArgs& args) {
                   e.false_detections);
   if (e.position_mm.count > 0) text += StatsText("3D position", "mm", e.position_mm);
   if (e.rotation_deg.count > 0) text += StatsText("rotation", "deg", e.rotation_deg);
+  if (e.tip_mm.count > 0) text += StatsText("tip", "mm", e.tip_mm);
   for (const auto& [column, stats] : e.angles_deg) text += StatsText(column, "deg", stats);
   if (e.azimuth_frames_upright > 0) {
     text +=

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   stereotrack::apps::AddDemoCommand(app);
   stereotrack::apps::AddEvalCommand(app);
   stereotrack::apps::AddGoalCommand(app);
+  stereotrack::apps::AddMarkerPenCommand(app);
   stereotrack::apps::AddPenCommand(app);
   stereotrack::apps::AddPlanesCommand(app);
   stereotrack::apps::AddRigCommand(app);

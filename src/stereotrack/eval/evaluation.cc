@@ -14,6 +14,10 @@ bool HasPosition(const CsvTable& table) {
   return table.Has("x_mm") && table.Has("y_mm") && table.Has("z_mm");
 }
 
+bool HasTip(const CsvTable& table) {
+  return table.Has("tip_x_mm") && table.Has("tip_y_mm") && table.Has("tip_z_mm");
+}
+
 bool HasQuaternion(const CsvTable& table) {
   return table.Has("qw") && table.Has("qx") && table.Has("qy") && table.Has("qz");
 }
@@ -139,6 +143,8 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
   }
   std::vector<double> position_errors;
   std::vector<double> rotation_errors;
+  std::vector<double> tip_errors;
+  const bool tips = HasTip(truth) && HasTip(estimate);
   std::vector<double> axis_errors;
   std::map<std::string, std::vector<double>> angle_errors;
   for (int e = 0; e < estimate.NumRows(); ++e) {
@@ -183,6 +189,14 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
           std::remainder(estimate.Number(e, column) - truth.Number(t, column), 360.0);
       angle_errors[column].push_back(std::abs(difference));
     }
+    if (tips) {
+      const Eigen::Vector3d a(
+          truth.Number(t, "tip_x_mm"), truth.Number(t, "tip_y_mm"), truth.Number(t, "tip_z_mm"));
+      const Eigen::Vector3d b(estimate.Number(e, "tip_x_mm"),
+                              estimate.Number(e, "tip_y_mm"),
+                              estimate.Number(e, "tip_z_mm"));
+      tip_errors.push_back((a - b).norm());
+    }
     if (quaternions) {
       rotation_errors.push_back(QuaternionAt(truth, t).angularDistance(QuaternionAt(estimate, e)) *
                                 180.0 / M_PI);
@@ -208,6 +222,7 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
   }
   result.position_mm = Summarise(std::move(position_errors));
   result.rotation_deg = Summarise(std::move(rotation_errors));
+  result.tip_mm = Summarise(std::move(tip_errors));
   result.axis_deg = Summarise(std::move(axis_errors));
   for (auto& [column, errors] : angle_errors)
     result.angles_deg[column] = Summarise(std::move(errors));

@@ -2,7 +2,8 @@
 
 // Scores a pipeline's trajectory CSV against a simulated scene's truth.csv (same column names,
 // DESIGN.md): rows matched by frame; 3D position error, angle errors for every *_deg column
-// both files have, rotation error where both carry a quaternion (qw qx qy qz), and detection
+// both files have, rotation error where both carry a quaternion (qw qx qy qz), tip error
+// where both carry tip_x_mm.. (the marker pen), and detection
 // rate and false detections from the `found` columns; precision and recall of event columns
 // (pen_down). Empty cells in the estimate (a value it could not give) are left out.
 
@@ -75,6 +76,9 @@ struct Evaluation {
   std::map<std::string, BinaryStats> events;
   /// Angle of the rotation between estimate and truth quaternions (degrees).
   ErrorStats rotation_deg;
+  /// Distance between the tips (tip_x_mm, tip_y_mm, tip_z_mm: the marker pen) where both
+  /// files have them (mm).
+  ErrorStats tip_mm;
   /// Per detected frame, for plots: frame, time, truth and estimate positions.
   struct Match {
     int frame;

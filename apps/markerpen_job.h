@@ -1,0 +1,36 @@
+#pragma once
+
+// stereotrack markerpen track: the marker pen's pose per frame from one camera, written as a
+// CSV row by row (so an interrupted run leaves a valid file) and optionally sent as JSON lines.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "stereotrack/io/line_outputs.h"
+#include "stereotrack/pipeline/markerpen_pipeline.h"
+
+namespace stereotrack::apps {
+
+struct MarkerPenJob {
+  /// A folder with camera.yaml, markerpen.yaml and cam/, or a frame source (folder of images,
+  /// 'glob', video, v4l2:, gst:) when --camera and --model are given.
+  std::string input;
+  std::string camera;
+  std::string model;
+  std::string method = "default";
+  double fps = 30;
+  std::string out;
+  LineOutputOptions outputs;
+  MarkerPenOptions options;
+};
+
+// frame,time_s,found,x_mm,y_mm,z_mm,qw,qx,qy,qz,tip_x_mm,tip_y_mm,tip_z_mm,markers,rms_px, then
+// the tip's standard deviations and whether the frame was searched whole.
+const std::vector<std::string>& MarkerPenColumns();
+
+// Throws UsageError for missing flags, Error for bad files (naming them); frames without the
+// pen are rows with found = 0. Returns the summary that --json prints.
+nlohmann::json RunMarkerPenTrack(const MarkerPenJob& job);
+
+}  // namespace stereotrack::apps

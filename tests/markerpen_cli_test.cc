@@ -1,0 +1,89 @@
+// stereotrack markerpen end to end: a simulated pen in free motion tracked and scored with
+// eval's pose and tip metrics, and bad input.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "run_binary.h"
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/test_folder.h"
+
+namespace stereotrack {
+namespace {
+
+TEST(MarkerPenCli, TracksAFreelyMovingPenAndEvalScoresIt) {
+  TestFolder folder;
+  const std::string scene = folder / "pen";
+  const RunResult simulated =
+      RunStereotrack("simulate markerpen --motion free --frames 8 --out " + scene);
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
+  const std::string out = folder / "pose.csv";
+  const RunResult tracked =
+      RunStereotrack("markerpen track --input " + scene + " --out " + out + " --json");
+  ASSERT_EQ(tracked.exit_code, 0) << tracked.err;
+  EXPECT_EQ(nlohmann::json::parse(tracked.out)["found"].get<int>(), 8);
+  const RunResult scored =
+      RunStereotrack("eval --truth " + scene + "/truth.csv --estimate " + out + " --json");
+  ASSERT_EQ(scored.exit_code, 0) << scored.err;
+  const nlohmann::json e = nlohmann::json::parse(scored.out);
+  EXPECT_EQ(e["detected"].get<int>(), 8);
+  EXPECT_LE(e["tip_mm"]["rms"].get<double>(), 0.5);
+  EXPECT_LE(e["rotation_deg"]["rms"].get<double>(), 0.1);
+}
+
+TEST(MarkerPenCli, BadInput) {
+  TestFolder folder;
+  const std::string scene = folder / "pen";
+  ASSERT_EQ(
+      RunStereotrack("simulate markerpen --motion static --frames 1 --out " + scene).exit_code, 0);
+  const std::string out = folder / "pose.csv";
+  // A model with marker 1 twice.
+  {
+    std::ifstream in(scene + "/markerpen.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    const size_t ids = yaml.find("marker_ids");
+    ASSERT_NE(ids, std::string::npos);
+    const size_t data = yaml.find("data: [", ids);
+    const size_t first_comma = yaml.find(',', data);
+    // "data: [ 1, 2, ..." -> "data: [ 1, 1, ...".
+    const size_t second = yaml.find_first_not_of(' ', first_comma + 1);
+    yaml.replace(second, yaml.find(',', second) - second, "1");
+    std::ofstream(folder / "duplicate.yaml") << yaml;
+  }
+  RunResult run =
+      RunStereotrack("markerpen track --input " + scene + "/cam --camera " + scene +
+                     "/camera.yaml --model " + (folder / "duplicate.yaml") + " --out " + out);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("twice"), std::string::npos) << run.err;
+  // Frames of another size than the camera file says.
+  const std::string small = folder / "small";
+  std::filesystem::create_directories(small);
+  cv::imwrite(small + "/000000.png", cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128)));
+  run = RunStereotrack("markerpen track --input " + small + " --camera " + scene +
+                       "/camera.yaml --model " + scene + "/markerpen.yaml --out " + out);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("1920x1200"), std::string::npos) << run.err;
+  // Frames without markers: rows with found = 0, a warning, exit 0.
+  const std::string blank = folder / "blank";
+  std::filesystem::create_directories(blank);
+  cv::imwrite(blank + "/000000.png", cv::Mat(1200, 1920, CV_8UC3, cv::Scalar(200, 200, 200)));
+  run = RunStereotrack("markerpen track --input " + blank + " --camera " + scene +
+                       "/camera.yaml --model " + scene + "/markerpen.yaml --out " + out);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("not found"), std::string::npos) << run.err;
+  const CsvTable rows = CsvTable::Read(out);
+  ASSERT_EQ(rows.NumRows(), 1);
+  EXPECT_EQ(rows.Number(0, "found"), 0);
+  // No --model for a plain frame folder: a usage error.
+  EXPECT_EQ(RunStereotrack("markerpen track --input " + blank + " --out " + out).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace stereotrack
