@@ -7,9 +7,86 @@
 
 #include "commands.h"
 #include "markerpen_job.h"
+#include "stereotrack/estimate/pose_pivot.h"
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/markerpen_file.h"
+#include "stereotrack/util/error.h"
 #include "stream_flags.h"
 
 namespace stereotrack::apps {
+
+namespace {
+
+struct TipArgs {
+  std::string poses;
+  std::string model;
+  std::string out;
+  double max_residual_mm = 1.0;
+  double min_rotation_deg = 15;
+  bool json = false;
+};
+
+// The poses of the rows with found = 1 of a `markerpen track` CSV.
+std::vector<Rigid3d> ReadPoses(const std::string& path) {
+  const CsvTable table = CsvTable::Read(path);
+  std::vector<Rigid3d> poses;
+  for (int r = 0; r < table.NumRows(); ++r) {
+    if (table.Number(r, "found") != 1) continue;
+    poses.emplace_back(
+        Eigen::Quaterniond(table.Number(r, "qw"),
+                           table.Number(r, "qx"),
+                           table.Number(r, "qy"),
+                           table.Number(r, "qz"))
+            .normalized(),
+        Eigen::Vector3d(table.Number(r, "x_mm"), table.Number(r, "y_mm"), table.Number(r, "z_mm")));
+  }
+  return poses;
+}
+
+void RunCalibrateTip(const TipArgs& args) {
+  if (!args.out.empty() && args.model.empty()) {
+    throw UsageError("markerpen calibrate-tip: --out writes a model; give --model to start from");
+  }
+  PosePivotOptions options;
+  options.max_residual_mm = args.max_residual_mm;
+  options.min_rotation_deg = args.min_rotation_deg;
+  const PosePivotResult r = CalibratePosePivot(ReadPoses(args.poses), options);
+  if (!r.success) throw Error(fmt::format("{}: {}", args.poses, r.message));
+  if (!args.out.empty()) {
+    MarkerPenModel model = ReadMarkerPenFile(args.model);
+    model.tip_mm = r.tip_in_body;
+    WriteMarkerPenFile(args.out, model);
+  }
+  const nlohmann::json summary = {
+      {"tip_mm", {r.tip_in_body.x(), r.tip_in_body.y(), r.tip_in_body.z()}},
+      {"pivot_in_camera_mm", {r.pivot_in_camera.x(), r.pivot_in_camera.y(), r.pivot_in_camera.z()}},
+      {"rms_mm", r.rms_mm},
+      {"inliers", r.inliers},
+      {"rotation_spread_deg", r.rotation_spread_deg},
+      {"sphere_centre_mm", {r.sphere_centre.x(), r.sphere_centre.y(), r.sphere_centre.z()}},
+      {"sphere_radius_mm", r.sphere_radius_mm},
+      {"sphere_rms_mm", r.sphere_rms_mm}};
+  if (args.json) {
+    std::cout << summary.dump(2) << std::endl;
+    return;
+  }
+  std::cout << fmt::format(
+      "tip in the pen frame ({:.3f}, {:.3f}, {:.3f}) mm, {:.3f} mm from the centre; RMS {:.3f} mm "
+      "over {} poses turning {:.1f} degrees; sphere fit of the centres: radius {:.3f} mm, RMS "
+      "{:.3f} mm{}\n",
+      r.tip_in_body.x(),
+      r.tip_in_body.y(),
+      r.tip_in_body.z(),
+      r.tip_in_body.norm(),
+      r.rms_mm,
+      r.inliers,
+      r.rotation_spread_deg,
+      r.sphere_radius_mm,
+      r.sphere_rms_mm,
+      args.out.empty() ? "" : "; wrote " + args.out);
+}
+
+}  // namespace
 
 void AddMarkerPenCommand(CLI::App& app) {
   CLI::App* command =
@@ -48,6 +125,21 @@ void AddMarkerPenCommand(CLI::App& app) {
                              summary["fps"].get<double>(),
                              job->out);
   });
+
+  auto tip = std::make_shared<TipArgs>();
+  CLI::App* calibrate_tip = command->add_subcommand(
+      "calibrate-tip", "The tip from poses of the pen turning about it (pivot calibration)");
+  calibrate_tip->add_option("--poses", tip->poses, "Pose CSV of `markerpen track`")->required();
+  calibrate_tip->add_option("--model", tip->model, "markerpen.yaml to update");
+  calibrate_tip->add_option("--out", tip->out, "Write the model with the calibrated tip here");
+  calibrate_tip->add_option("--max-residual-mm", tip->max_residual_mm, "RANSAC inlier distance")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  calibrate_tip->add_option("--min-rotation-deg", tip->min_rotation_deg, "Least rotation accepted")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  calibrate_tip->add_flag("--json", tip->json, "Print the result as JSON on stdout");
+  calibrate_tip->callback([tip] { RunCalibrateTip(*tip); });
 }
 
 }  // namespace stereotrack::apps

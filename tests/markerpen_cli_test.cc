@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -34,6 +35,33 @@ TEST(MarkerPenCli, TracksAFreelyMovingPenAndEvalScoresIt) {
   EXPECT_EQ(e["detected"].get<int>(), 8);
   EXPECT_LE(e["tip_mm"]["rms"].get<double>(), 0.5);
   EXPECT_LE(e["rotation_deg"]["rms"].get<double>(), 0.1);
+}
+
+// The tip by pivoting: 24 frames over 6 s of the pen turning about its tip.
+TEST(MarkerPenCli, CalibratesTheTipByPivoting) {
+  TestFolder folder;
+  const std::string scene = folder / "pivot";
+  ASSERT_EQ(RunStereotrack("simulate markerpen --motion pivot --frames 24 --fps 4 --out " + scene)
+                .exit_code,
+            0);
+  const std::string poses = folder / "pose.csv";
+  ASSERT_EQ(RunStereotrack("markerpen track --input " + scene + " --out " + poses).exit_code, 0);
+  const std::string calibrated = folder / "calibrated.yaml";
+  const RunResult run = RunStereotrack("markerpen calibrate-tip --poses " + poses + " --model " +
+                                       scene + "/markerpen.yaml --out " + calibrated + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  cv::FileStorage truth(scene + "/markerpen.yaml", cv::FileStorage::READ);
+  cv::FileStorage found(calibrated, cv::FileStorage::READ);
+  cv::Mat a, b;
+  truth["tip_mm"] >> a;
+  found["tip_mm"] >> b;
+  ASSERT_EQ(b.total(), 3u);
+  EXPECT_LE(cv::norm(a - b), 0.2);  // the target
+  // Asked for more rotation than the poses have: no number, a message.
+  const RunResult degenerate =
+      RunStereotrack("markerpen calibrate-tip --poses " + poses + " --min-rotation-deg 60");
+  EXPECT_EQ(degenerate.exit_code, 1);
+  EXPECT_NE(degenerate.err.find("not determined"), std::string::npos) << degenerate.err;
 }
 
 TEST(MarkerPenCli, BadInput) {
