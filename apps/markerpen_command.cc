@@ -2,12 +2,17 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
 #include <iostream>
 #include <memory>
+#include <opencv2/core/eigen.hpp>
 
 #include "commands.h"
 #include "markerpen_job.h"
 #include "stereotrack/estimate/pose_pivot.h"
+#include "stereotrack/estimate/rigid_alignment.h"
+#include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/markerpen_file.h"
 #include "stereotrack/util/error.h"
@@ -86,6 +91,80 @@ void RunCalibrateTip(const TipArgs& args) {
       args.out.empty() ? "" : "; wrote " + args.out);
 }
 
+struct RobotArgs {
+  std::string pairs;
+  std::string out;
+  double max_residual_mm = 2.0;
+  bool json = false;
+};
+
+void RunCalibrateRobot(const RobotArgs& args) {
+  const CsvTable table = CsvTable::Read(args.pairs);
+  std::vector<Eigen::Vector3d> camera, robot;
+  for (int r = 0; r < table.NumRows(); ++r) {
+    camera.emplace_back(table.Number(r, "camera_x_mm"),
+                        table.Number(r, "camera_y_mm"),
+                        table.Number(r, "camera_z_mm"));
+    robot.emplace_back(table.Number(r, "robot_x_mm"),
+                       table.Number(r, "robot_y_mm"),
+                       table.Number(r, "robot_z_mm"));
+  }
+  RigidAlignmentOptions options;
+  options.max_residual_mm = args.max_residual_mm;
+  const RigidAlignmentResult r = AlignRigidRobust(camera, robot, options);
+  if (!r.success) throw Error(fmt::format("{}: {}", args.pairs, r.message));
+  const Rigid3d& m = r.b_from_a;
+  if (!args.out.empty()) {
+    AtomicFileStorage file(args.out);
+    cv::Mat rotation, translation;
+    cv::eigen2cv(Eigen::Matrix3d(m.rotation.toRotationMatrix()), rotation);
+    cv::eigen2cv(m.translation, translation);
+    file.storage() << "frame"
+                   << "robot_from_camera: x_robot = R x_camera + T (mm)"
+                   << "R" << rotation << "T" << translation << "rms_mm" << r.rms_mm;
+    file.Commit();
+  }
+  nlohmann::json points = nlohmann::json::array();
+  std::string rows;
+  for (size_t i = 0; i < camera.size(); ++i) {
+    const double loo = r.leave_one_out_mm[i];
+    points.push_back(
+        {{"residual_mm", r.residuals_mm[i]},
+         {"inlier", r.inliers[i] != 0},
+         {"leave_one_out_mm", std::isfinite(loo) ? nlohmann::json(loo) : nlohmann::json()}});
+    rows += fmt::format("  pair {:>2}: residual {:7.3f} mm, leave-one-out {:7.3f} mm{}\n",
+                        i,
+                        r.residuals_mm[i],
+                        loo,
+                        r.inliers[i] ? "" : "  (outlier)");
+  }
+  const Eigen::Vector3d angle_axis =
+      Eigen::AngleAxisd(m.rotation).angle() * Eigen::AngleAxisd(m.rotation).axis();
+  if (args.json) {
+    std::cout << nlohmann::json{{"translation_mm",
+                                 {m.translation.x(), m.translation.y(), m.translation.z()}},
+                                {"quaternion",
+                                 {m.rotation.w(), m.rotation.x(), m.rotation.y(), m.rotation.z()}},
+                                {"rms_mm", r.rms_mm},
+                                {"pairs", points}}
+                     .dump(2)
+              << std::endl;
+    return;
+  }
+  std::cout << fmt::format(
+                   "robot_from_camera: T ({:.3f}, {:.3f}, {:.3f}) mm, rotation vector ({:.5f}, "
+                   "{:.5f}, {:.5f}) rad; RMS {:.3f} mm{}\n",
+                   m.translation.x(),
+                   m.translation.y(),
+                   m.translation.z(),
+                   angle_axis.x(),
+                   angle_axis.y(),
+                   angle_axis.z(),
+                   r.rms_mm,
+                   args.out.empty() ? "" : "; wrote " + args.out)
+            << rows;
+}
+
 }  // namespace
 
 void AddMarkerPenCommand(CLI::App& app) {
@@ -140,6 +219,22 @@ void AddMarkerPenCommand(CLI::App& app) {
       ->capture_default_str();
   calibrate_tip->add_flag("--json", tip->json, "Print the result as JSON on stdout");
   calibrate_tip->callback([tip] { RunCalibrateTip(*tip); });
+
+  auto robot = std::make_shared<RobotArgs>();
+  CLI::App* calibrate_robot = command->add_subcommand(
+      "calibrate-robot", "The camera-to-robot motion from tip points touched by the robot");
+  calibrate_robot
+      ->add_option("--pairs",
+                   robot->pairs,
+                   "CSV: camera_x_mm,camera_y_mm,camera_z_mm,robot_x_mm,robot_y_mm,robot_z_mm "
+                   "(at least 3 pairs, 7 or more advised)")
+      ->required();
+  calibrate_robot->add_option("--out", robot->out, "robot_from_camera.yaml to write (R, T in mm)");
+  calibrate_robot->add_option("--max-residual-mm", robot->max_residual_mm, "RANSAC inlier distance")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  calibrate_robot->add_flag("--json", robot->json, "Print the result as JSON on stdout");
+  calibrate_robot->callback([robot] { RunCalibrateRobot(*robot); });
 }
 
 }  // namespace stereotrack::apps

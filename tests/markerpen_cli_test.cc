@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -62,6 +63,62 @@ TEST(MarkerPenCli, CalibratesTheTipByPivoting) {
       RunStereotrack("markerpen calibrate-tip --poses " + poses + " --min-rotation-deg 60");
   EXPECT_EQ(degenerate.exit_code, 1);
   EXPECT_NE(degenerate.err.find("not determined"), std::string::npos) << degenerate.err;
+}
+
+// Camera-to-robot from 7 tip points with 0.1 mm noise, one pair mistyped by 20 mm.
+TEST(MarkerPenCli, CalibratesTheCameraToTheRobot) {
+  TestFolder folder;
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d t(300, -200, 500);
+  const std::vector<Eigen::Vector3d> camera = {{-150, -100, 550},
+                                               {120, -80, 600},
+                                               {180, 120, 700},
+                                               {-60, 140, 780},
+                                               {0, 0, 650},
+                                               {-190, 30, 720},
+                                               {90, -140, 520},
+                                               {40, 60, 600}};
+  const double noise[8][3] = {{0.1, -0.05, 0.02},
+                              {-0.08, 0.1, 0.0},
+                              {0.03, 0.07, -0.1},
+                              {-0.1, -0.02, 0.05},
+                              {0.06, -0.09, 0.1},
+                              {0.0, 0.1, -0.06},
+                              {0.09, 0.0, 0.08},
+                              {-0.04, 0.05, 0.0}};
+  {
+    std::ofstream pairs(folder / "pairs.csv");
+    pairs << "camera_x_mm,camera_y_mm,camera_z_mm,robot_x_mm,robot_y_mm,robot_z_mm\n";
+    for (size_t i = 0; i < camera.size(); ++i) {
+      Eigen::Vector3d robot = r * camera[i] + t;
+      if (i == 7) robot.z() += 20;
+      pairs << camera[i].x() + noise[i][0] << "," << camera[i].y() + noise[i][1] << ","
+            << camera[i].z() + noise[i][2] << "," << robot.x() << "," << robot.y() << ","
+            << robot.z() << "\n";
+    }
+  }
+  const RunResult run =
+      RunStereotrack("markerpen calibrate-robot --pairs " + (folder / "pairs.csv") + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  const Eigen::Vector3d found(j["translation_mm"][0].get<double>(),
+                              j["translation_mm"][1].get<double>(),
+                              j["translation_mm"][2].get<double>());
+  const Eigen::Quaterniond q(j["quaternion"][0].get<double>(),
+                             j["quaternion"][1].get<double>(),
+                             j["quaternion"][2].get<double>(),
+                             j["quaternion"][3].get<double>());
+  // The workspace centre maps within 0.5 mm of where the true motion takes it.
+  const Eigen::Vector3d centre(0, 0, 650);
+  EXPECT_LT((q * centre + found - (r * centre + t)).norm(), 0.5);
+  EXPECT_FALSE(j["pairs"][7]["inlier"].get<bool>());
+  // Two pairs: refused.
+  std::ofstream(folder / "two.csv")
+      << "camera_x_mm,camera_y_mm,camera_z_mm,robot_x_mm,robot_y_mm,robot_z_mm\n"
+         "0,0,500,1,2,3\n10,0,500,11,2,3\n";
+  const RunResult two = RunStereotrack("markerpen calibrate-robot --pairs " + (folder / "two.csv"));
+  EXPECT_EQ(two.exit_code, 1);
+  EXPECT_NE(two.err.find("at least 3"), std::string::npos) << two.err;
 }
 
 TEST(MarkerPenCli, BadInput) {
