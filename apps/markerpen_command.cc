@@ -14,7 +14,10 @@
 #include "stereotrack/estimate/rigid_alignment.h"
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
+#include "stereotrack/io/file_storage_reader.h"
 #include "stereotrack/io/markerpen_file.h"
+#include "stereotrack/io/ur_script.h"
+#include "stereotrack/track/teach_path.h"
 #include "stereotrack/util/error.h"
 #include "stream_flags.h"
 
@@ -165,6 +168,100 @@ void RunCalibrateRobot(const RobotArgs& args) {
             << rows;
 }
 
+struct TeachArgs {
+  std::string poses;
+  std::string model;
+  std::string robot;
+  std::string out;
+  std::string urscript;
+  TeachPathOptions path;
+  UrScriptOptions ur;
+};
+
+// robot_from_camera of `calibrate-robot` (R, T in mm).
+Rigid3d ReadRobotFromCamera(const std::string& path) {
+  const FileStorageReader reader(path);
+  const cv::Mat r = reader.Matrix("R", 3, 3), t = reader.Matrix("T", 3, 1);
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d translation;
+  cv::cv2eigen(r, rotation);
+  cv::cv2eigen(t, translation);
+  return Rigid3d(rotation, translation);
+}
+
+void RunTeach(const TeachArgs& args) {
+  if (args.out.empty() && args.urscript.empty()) {
+    throw UsageError("markerpen teach: give --out FILE.csv and/or --urscript FILE.script");
+  }
+  const MarkerPenModel model = ReadMarkerPenFile(args.model);
+  const Rigid3d robot_from_camera =
+      args.robot.empty() ? Rigid3d() : ReadRobotFromCamera(args.robot);
+  const Rigid3d pen_from_tool(Eigen::Quaterniond::Identity(), model.tip_mm);
+  const CsvTable table = CsvTable::Read(args.poses);
+  std::vector<ToolPose> recorded;
+  for (int r = 0; r < table.NumRows(); ++r) {
+    if (table.Number(r, "found") != 1) continue;
+    const Rigid3d cam_from_pen(
+        Eigen::Quaterniond(table.Number(r, "qw"),
+                           table.Number(r, "qx"),
+                           table.Number(r, "qy"),
+                           table.Number(r, "qz"))
+            .normalized(),
+        Eigen::Vector3d(table.Number(r, "x_mm"), table.Number(r, "y_mm"), table.Number(r, "z_mm")));
+    recorded.push_back(
+        {table.Number(r, "time_s"), robot_from_camera * cam_from_pen * pen_from_tool});
+  }
+  THROW_CHECK(recorded.size() >= 2,
+              "{}: {} frames with the pen found; a path needs 2 or more",
+              args.poses,
+              recorded.size());
+  const std::vector<ToolPose> path = TeachPath(recorded, args.path);
+  if (!args.out.empty()) {
+    CsvWriter csv(args.out,
+                  {"index",
+                   "time_s",
+                   "x_mm",
+                   "y_mm",
+                   "z_mm",
+                   "qw",
+                   "qx",
+                   "qy",
+                   "qz",
+                   "rx_rad",
+                   "ry_rad",
+                   "rz_rad"});
+    for (size_t i = 0; i < path.size(); ++i) {
+      const Rigid3d& p = path[i].robot_from_tool;
+      const Eigen::AngleAxisd a(p.rotation);
+      const Eigen::Vector3d v = a.angle() * a.axis();
+      csv.Row(std::vector<double>{double(i),
+                                  path[i].time_s,
+                                  p.translation.x(),
+                                  p.translation.y(),
+                                  p.translation.z(),
+                                  p.rotation.w(),
+                                  p.rotation.x(),
+                                  p.rotation.y(),
+                                  p.rotation.z(),
+                                  v.x(),
+                                  v.y(),
+                                  v.z()});
+    }
+    csv.Close();
+  }
+  if (!args.urscript.empty()) {
+    std::vector<Rigid3d> poses;
+    for (const ToolPose& p : path) poses.push_back(p.robot_from_tool);
+    WriteTextFile(args.urscript, UrScript(poses, args.ur));
+  }
+  std::cout << fmt::format("{} recorded poses -> {} waypoints in the {} frame{}{}\n",
+                           recorded.size(),
+                           path.size(),
+                           args.robot.empty() ? "camera" : "robot",
+                           args.out.empty() ? "" : "; wrote " + args.out,
+                           args.urscript.empty() ? "" : "; wrote " + args.urscript);
+}
+
 }  // namespace
 
 void AddMarkerPenCommand(CLI::App& app) {
@@ -235,6 +332,29 @@ void AddMarkerPenCommand(CLI::App& app) {
       ->capture_default_str();
   calibrate_robot->add_flag("--json", robot->json, "Print the result as JSON on stdout");
   calibrate_robot->callback([robot] { RunCalibrateRobot(*robot); });
+
+  auto teach = std::make_shared<TeachArgs>();
+  CLI::App* teach_command = command->add_subcommand(
+      "teach", "A robot path from a tracked pen: down-sampled, smoothed, as CSV and URScript");
+  teach_command->add_option("--poses", teach->poses, "Pose CSV of `markerpen track`")->required();
+  teach_command->add_option("--model", teach->model, "markerpen.yaml (for the tip)")->required();
+  teach_command->add_option(
+      "--robot", teach->robot, "robot_from_camera.yaml of calibrate-robot (default: camera frame)");
+  teach_command->add_option("--out", teach->out, "Waypoints CSV (mm, quaternion, rotation vector)");
+  teach_command->add_option("--urscript", teach->urscript, "Universal Robots script of movel");
+  teach_command->add_option("--smooth-mm", teach->path.smooth_mm, "Smoothing length")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  teach_command->add_option("--step-mm", teach->path.step_mm, "Waypoint spacing")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  teach_command->add_option("--step-deg", teach->path.step_deg, "Waypoint turn")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  teach_command->add_option("--speed-m-s", teach->ur.speed_m_s, "Tool speed in the script")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  teach_command->callback([teach] { RunTeach(*teach); });
 }
 
 }  // namespace stereotrack::apps

@@ -36,6 +36,22 @@ TEST(MarkerPenCli, TracksAFreelyMovingPenAndEvalScoresIt) {
   EXPECT_EQ(e["detected"].get<int>(), 8);
   EXPECT_LE(e["tip_mm"]["rms"].get<double>(), 0.5);
   EXPECT_LE(e["rotation_deg"]["rms"].get<double>(), 0.1);
+  // The track as a taught path: waypoints in CSV and as URScript movel lines (metres).
+  const std::string path = folder / "path.csv", script = folder / "path.script";
+  const RunResult taught = RunStereotrack("markerpen teach --poses " + out + " --model " + scene +
+                                          "/markerpen.yaml --out " + path + " --urscript " +
+                                          script + " --step-mm 1");
+  ASSERT_EQ(taught.exit_code, 0) << taught.err;
+  const CsvTable waypoints = CsvTable::Read(path);
+  EXPECT_GE(waypoints.NumRows(), 2);
+  std::ifstream in(script);
+  std::string line;
+  int moves = 0;
+  while (std::getline(in, line)) moves += line.rfind("  movel(p[", 0) == 0;
+  EXPECT_EQ(moves, waypoints.NumRows());
+  // The first waypoint is the tip of the first tracked frame, in metres in the script.
+  const CsvTable poses = CsvTable::Read(out);
+  EXPECT_NEAR(waypoints.Number(0, "x_mm"), poses.Number(0, "tip_x_mm"), 1.0);
 }
 
 // The tip by pivoting: 24 frames over 6 s of the pen turning about its tip.

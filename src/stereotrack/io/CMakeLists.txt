@@ -2,7 +2,7 @@ stereotrack_add_library(io
   SRCS atomic_file.cc capture_source.cc csv.cc file_storage_reader.cc frame_source.cc goal_file.cc
        image_files_source.cc image_list.cc ipv4_address.cc line_outputs.cc markerpen_file.cc middlebury_calib.cc pen_file.cc ply_file.cc pose_csv.cc rig_file.cc
        ros_camera_info.cc serial_line_port.cc stereo_source.cc stroke_files.cc svc_file.cc tcp_line_client.cc tcp_line_server.cc
-       udp_line_sender.cc
+       udp_line_sender.cc ur_script.cc
   DEPS stereotrack::core opencv_imgcodecs opencv_videoio
   PRIVATE_DEPS spdlog::spdlog)
 
