@@ -13,6 +13,7 @@ add_executable(stereotrack
   overlay_sink.cc
   eval_command.cc
   goal_command.cc
+  markerpen_bench.cc
   markerpen_command.cc
   markerpen_job.cc
   pen_command.cc

@@ -145,7 +145,7 @@ void AddBenchCommand(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* command = app.add_subcommand(
       "bench", "Baseline against default method on the same frames, in one process");
-  command->add_option("pipeline", args->pipeline, "Pipeline: pen, ball or planes")
+  command->add_option("pipeline", args->pipeline, "Pipeline: pen, ball, markerpen or planes")
       ->required()
       ->check(CLI::IsMember({"pen", "ball", "markerpen", "planes"}));
   command->add_option("--input", args->input, "Scene folder (default: render one in memory)");
@@ -170,6 +170,11 @@ void AddBenchCommand(CLI::App& app) {
     if (args->pipeline == "ball") {
       const nlohmann::json r = BenchBall(*args);
       std::cout << (args->json ? r.dump(2) + "\n" : BallBenchText(r));
+      return;
+    }
+    if (args->pipeline == "markerpen") {
+      const nlohmann::json r = BenchMarkerPen(*args);
+      std::cout << (args->json ? r.dump(2) + "\n" : MarkerPenBenchText(r));
       return;
     }
     if (args->pipeline == "planes") {

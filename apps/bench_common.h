@@ -39,4 +39,9 @@ std::string BallBenchText(const nlohmann::json& result);
 nlohmann::json BenchPlanes(const BenchArgs& args);
 std::string PlanesBenchText(const nlohmann::json& result);
 
+// bench markerpen: baseline, default (tracking), default acquiring every frame and default
+// without the border-line corners, on the same rendered frames, with their tip errors.
+nlohmann::json BenchMarkerPen(const BenchArgs& args);
+std::string MarkerPenBenchText(const nlohmann::json& result);
+
 }  // namespace stereotrack::apps
