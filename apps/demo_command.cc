@@ -2,7 +2,7 @@
 // exists, runs it (default and baseline methods), scores it against the truth, prints one table
 // (pipeline, frames, accuracy, pairs per second) and writes the pictures and an index.html into
 // demo_out/. Also calibrates OpenCV's sample stereo rig from the reference data and a simulated
-// rig from its own images. The marker pen joins when its issue lands.
+// rig from its own images.
 
 #include <fmt/format.h>
 
@@ -19,6 +19,7 @@
 #include "calibration_job.h"
 #include "commands.h"
 #include "demo_pictures.h"
+#include "markerpen_job.h"
 #include "pen_job.h"
 #include "planes_job.h"
 #include "simulation_job.h"
@@ -44,7 +45,7 @@ struct DemoArgs {
   int pen_frames = 90;
   int shots = 3;
   /// Which parts run: calibration, pen, ball.
-  std::vector<std::string> only = {"calibration", "pen", "ball", "planes"};
+  std::vector<std::string> only = {"calibration", "pen", "ball", "markerpen", "planes"};
 
   bool Runs(const std::string& part) const {
     return std::find(only.begin(), only.end(), part) != only.end();
@@ -280,6 +281,37 @@ void RenderAndTrackBall(const DemoArgs& args, DemoReport* report) {
                "paths in ball_shots.png)\n";
 }
 
+void RenderAndTrackMarkerPen(const DemoArgs& args, DemoReport* report) {
+  SimulationJob simulation;
+  simulation.scene = "markerpen";
+  simulation.out = args.out + "/sim_markerpen";
+  simulation.frames = 20;
+  simulation.seed = 5;
+  auto start = std::chrono::steady_clock::now();
+  std::cout << "\n(5) " << RunSimulation(simulation)
+            << fmt::format(" in {:.1f} s\n", SecondsSince(start));
+  const CsvTable truth = CsvTable::Read(simulation.out + "/truth.csv");
+  for (const char* method : {"default", "baseline"}) {
+    MarkerPenJob job;
+    job.input = simulation.out;
+    job.method = method;
+    job.out = fmt::format("{}/markerpen_{}.csv", args.out, method);
+    const nlohmann::json summary = RunMarkerPenTrack(job);
+    const Evaluation e = Evaluate(truth, CsvTable::Read(job.out));
+    const std::string accuracy =
+        fmt::format("tip RMS {:.3f} mm, rotation RMS {:.3f} deg, found {} of {}",
+                    e.tip_mm.rms,
+                    e.rotation_deg.rms,
+                    e.detected,
+                    e.truth_frames);
+    const double fps = summary["fps"].get<double>();
+    std::cout << fmt::format(
+        "    markerpen --method {:<8}: {}; {:.0f} frames/s\n", method, accuracy, fps);
+    report->rows.push_back({"markerpen", method, summary["frames"].get<int>(), accuracy, fps});
+  }
+  std::cout << "    (targets: tip RMS 0.5 mm, rotation RMS 0.1 deg in free motion)\n";
+}
+
 void RenderAndFindPlanes(const DemoArgs& args, DemoReport* report) {
   SimulationJob simulation;
   simulation.scene = "planes";
@@ -287,7 +319,7 @@ void RenderAndFindPlanes(const DemoArgs& args, DemoReport* report) {
   simulation.frames = 10;
   simulation.seed = 3;
   auto start = std::chrono::steady_clock::now();
-  std::cout << "\n(5) " << RunSimulation(simulation)
+  std::cout << "\n(6) " << RunSimulation(simulation)
             << fmt::format(" in {:.1f} s\n", SecondsSince(start));
   const CsvTable truth = CsvTable::Read(simulation.out + "/truth.csv");
   for (const char* method : {"default", "baseline"}) {
@@ -375,8 +407,8 @@ void RunDemo(const DemoArgs& args) {
   }
   if (args.Runs("pen")) RenderAndTrackPen(args, &report);
   if (args.Runs("ball")) RenderAndTrackBall(args, &report);
+  if (args.Runs("markerpen")) RenderAndTrackMarkerPen(args, &report);
   if (args.Runs("planes")) RenderAndFindPlanes(args, &report);
-  report.rows.push_back({"markerpen", "-", 0, "not built yet (issue 5)", 0});
   std::cout << "\n" << TableText(report.rows);
   WriteIndexHtml(args.out + "/index.html", report);
   std::cout << fmt::format("\nfiles in {}/, pictures in {}/index.html\n", args.out, args.out);
@@ -399,9 +431,10 @@ void AddDemoCommand(CLI::App& app) {
   command->add_option("--shots", args->shots, "Goal shots of the ball scene")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  command->add_option("--only", args->only, "Parts to run: calibration, pen, ball, planes")
+  command
+      ->add_option("--only", args->only, "Parts to run: calibration, pen, ball, markerpen, planes")
       ->delimiter(',')
-      ->check(CLI::IsMember({"calibration", "pen", "ball", "planes"}));
+      ->check(CLI::IsMember({"calibration", "pen", "ball", "markerpen", "planes"}));
   command->callback([args] { RunDemo(*args); });
 }
 

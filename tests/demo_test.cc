@@ -17,11 +17,14 @@ namespace {
 TEST(Demo, PrintsTheTableAndWritesThePicturesAndIndex) {
   TestFolder folder;
   const std::string out = folder / "demo_out";
-  const RunResult r = RunStereotrack("demo --only pen,ball,planes --pen-frames 20 --shots 1 --out " + out);
+  const RunResult r = RunStereotrack(
+      "demo --only pen,ball,markerpen,planes --pen-frames 20 --shots 1 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("pipeline"), std::string::npos) << r.out;
   // The default ball tracker predicts the one shot to 2 cm 100 ms before it crosses.
   EXPECT_NE(r.out.find("100 ms before crossing 1 of 1 shots within 2 cm"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("markerpen                    default       20"), std::string::npos)
       << r.out;
   // Every visible plane of the room found by the default method.
   EXPECT_NE(r.out.find("default       10  40 of 40 planes"), std::string::npos) << r.out;
