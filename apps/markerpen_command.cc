@@ -302,6 +302,38 @@ void AddMarkerPenCommand(CLI::App& app) {
                              job->out);
   });
 
+  auto geometry = std::make_shared<MarkerPenJob>();
+  auto geometry_json = std::make_shared<bool>(false);
+  CLI::App* calibrate_geometry = command->add_subcommand(
+      "calibrate-geometry", "Where the markers really sit on the body (bundle adjustment)");
+  calibrate_geometry
+      ->add_option("--input",
+                   geometry->input,
+                   "Folder with camera.yaml, markerpen.yaml (the design), cam/; or frames with "
+                   "--camera and --model")
+      ->required();
+  calibrate_geometry->add_option("--camera", geometry->camera, "Camera file");
+  calibrate_geometry->add_option("--model", geometry->model, "markerpen.yaml as designed");
+  calibrate_geometry->add_option("--out", geometry->out, "markerpen.yaml to write (required)");
+  calibrate_geometry->add_flag("--json", *geometry_json, "Print the summary as JSON on stdout");
+  calibrate_geometry->callback([geometry, geometry_json] {
+    const nlohmann::json s = RunMarkerPenGeometry(*geometry);
+    if (*geometry_json) {
+      std::cout << s.dump(2) << std::endl;
+      return;
+    }
+    std::cout << fmt::format(
+        "{} marker views in {} of {} frames: reprojection RMS {:.3f} -> {:.3f} px; {} markers "
+        "seen too rarely kept as designed; wrote {}\n",
+        s["marker_views"].get<int>(),
+        s["frames_used"].get<int>(),
+        s["frames"].get<int>(),
+        s["rms_px_before"].get<double>(),
+        s["rms_px_after"].get<double>(),
+        s["markers_kept_nominal"].get<int>(),
+        geometry->out);
+  });
+
   auto tip = std::make_shared<TipArgs>();
   CLI::App* calibrate_tip = command->add_subcommand(
       "calibrate-tip", "The tip from poses of the pen turning about it (pivot calibration)");

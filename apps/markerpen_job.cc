@@ -1,14 +1,18 @@
 #include "markerpen_job.h"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <filesystem>
+#include <opencv2/imgproc.hpp>
 
+#include "stereotrack/estimate/marker_layout_adjustment.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/frame_source.h"
 #include "stereotrack/io/markerpen_file.h"
 #include "stereotrack/io/rig_file.h"
+#include "stereotrack/pipeline/marker_pose.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/timing.h"
 
@@ -80,21 +84,29 @@ const std::vector<std::string>& MarkerPenColumns() {
   return columns;
 }
 
+// Fills the camera, model and frame paths from --input DIR where they were not given; returns
+// the frame source.
+std::string ResolveInput(MarkerPenJob* job, const std::string& command) {
+  std::string frames = job->input;
+  if (!job->input.empty() && fs::is_directory(job->input) &&
+      fs::exists(fs::path(job->input) / "markerpen.yaml")) {
+    if (job->camera.empty()) job->camera = (fs::path(job->input) / "camera.yaml").string();
+    if (job->model.empty()) job->model = (fs::path(job->input) / "markerpen.yaml").string();
+    frames = (fs::path(job->input) / "cam").string();
+  }
+  if (frames.empty() || job->camera.empty() || job->model.empty()) {
+    throw UsageError(fmt::format(
+        "markerpen {}: give --input DIR (camera.yaml, markerpen.yaml, cam/), or --input SRC "
+        "with --camera and --model",
+        command));
+  }
+  if (job->out.empty()) throw UsageError(fmt::format("markerpen {}: give --out FILE", command));
+  return frames;
+}
+
 nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
   MarkerPenJob job = given;
-  std::string frames = job.input;
-  if (!job.input.empty() && fs::is_directory(job.input) &&
-      fs::exists(fs::path(job.input) / "markerpen.yaml")) {
-    if (job.camera.empty()) job.camera = (fs::path(job.input) / "camera.yaml").string();
-    if (job.model.empty()) job.model = (fs::path(job.input) / "markerpen.yaml").string();
-    frames = (fs::path(job.input) / "cam").string();
-  }
-  if (frames.empty() || job.camera.empty() || job.model.empty()) {
-    throw UsageError(
-        "markerpen track: give --input DIR (camera.yaml, markerpen.yaml, cam/), or --input SRC "
-        "with --camera and --model");
-  }
-  if (job.out.empty()) throw UsageError("markerpen track: give --out FILE");
+  const std::string frames = ResolveInput(&job, "track");
   const Camera camera = ReadCamera(job.camera);
   const MarkerPenModel model = ReadMarkerPenFile(job.model);
   std::unique_ptr<MarkerPenPipeline> pipeline =
@@ -137,6 +149,56 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
           {"acquisitions", acquisitions},
           {"track_seconds", track_seconds},
           {"fps", track_seconds > 0 ? processed / track_seconds : 0.0},
+          {"output", job.out}};
+}
+
+nlohmann::json RunMarkerPenGeometry(const MarkerPenJob& given) {
+  MarkerPenJob job = given;
+  const std::string frames = ResolveInput(&job, "calibrate-geometry");
+  const Camera camera = ReadCamera(job.camera);
+  const MarkerPenModel model = ReadMarkerPenFile(job.model);
+  std::unique_ptr<MarkerPenPipeline> pipeline =
+      CreateMarkerPenPipeline("default", camera, model, job.options);
+  const ArucoDetector detector(model.dictionary, true);
+  FrameSourceOptions source_options;
+  source_options.fps = job.fps;
+  std::unique_ptr<FrameSource> source = OpenFrameSource(frames, source_options);
+  std::vector<Rigid3d> poses;
+  std::vector<LayoutObservation> observations;
+  int processed = 0;
+  Frame frame;
+  while (source->Read(&frame)) {
+    ++processed;
+    pipeline->Reset();  // every frame on its own: the layout's errors must not carry over
+    const MarkerPenResult result = pipeline->Process(frame);
+    if (!result.found || result.markers < 2) continue;
+    cv::Mat grey = frame.image;
+    if (grey.channels() == 3) cv::cvtColor(frame.image, grey, cv::COLOR_BGR2GRAY);
+    const MarkerDetections found =
+        DetectMarkers(detector, grey, cv::Rect(0, 0, grey.cols, grey.rows), camera, true);
+    for (size_t d = 0; d < found.ids.size(); ++d) {
+      const std::optional<int> m = model.IndexOf(found.ids[d]);
+      if (!m) continue;
+      LayoutObservation o;
+      o.frame = static_cast<int>(poses.size());
+      o.marker = *m;
+      for (int c = 0; c < 4; ++c) o.corners_px[c] = {found.corners[d][c].x, found.corners[d][c].y};
+      observations.push_back(o);
+    }
+    poses.push_back(result.cam_from_pen);
+  }
+  const LayoutAdjustmentResult r = AdjustMarkerLayout(camera, model, poses, observations);
+  if (!r.success) throw Error(fmt::format("{}: {}", frames, r.message));
+  WriteMarkerPenFile(job.out, r.model);
+  int kept_nominal = 0;
+  for (int n : r.frames_per_marker) kept_nominal += n < 3;
+  return {{"frames", processed},
+          {"frames_used", poses.size()},
+          {"marker_views", r.observations},
+          {"rms_px_before", r.rms_px_before},
+          {"rms_px_after", r.rms_px_after},
+          {"markers_kept_nominal", kept_nominal},
+          {"frames_per_marker", r.frames_per_marker},
           {"output", job.out}};
 }
 

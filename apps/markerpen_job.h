@@ -33,4 +33,9 @@ const std::vector<std::string>& MarkerPenColumns();
 // pen are rows with found = 0. Returns the summary that --json prints.
 nlohmann::json RunMarkerPenTrack(const MarkerPenJob& job);
 
+// markerpen calibrate-geometry: the glued marker layout by bundle adjustment over the frames
+// (each tracked on its own with the given model), written to job.out. Throws Error where the
+// frames show too little of the pen.
+nlohmann::json RunMarkerPenGeometry(const MarkerPenJob& job);
+
 }  // namespace stereotrack::apps

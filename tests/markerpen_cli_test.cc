@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -38,9 +39,9 @@ TEST(MarkerPenCli, TracksAFreelyMovingPenAndEvalScoresIt) {
   EXPECT_LE(e["rotation_deg"]["rms"].get<double>(), 0.1);
   // The track as a taught path: waypoints in CSV and as URScript movel lines (metres).
   const std::string path = folder / "path.csv", script = folder / "path.script";
-  const RunResult taught = RunStereotrack("markerpen teach --poses " + out + " --model " + scene +
-                                          "/markerpen.yaml --out " + path + " --urscript " +
-                                          script + " --step-mm 1");
+  const RunResult taught =
+      RunStereotrack("markerpen teach --poses " + out + " --model " + scene +
+                     "/markerpen.yaml --out " + path + " --urscript " + script + " --step-mm 1");
   ASSERT_EQ(taught.exit_code, 0) << taught.err;
   const CsvTable waypoints = CsvTable::Read(path);
   EXPECT_GE(waypoints.NumRows(), 2);
@@ -79,6 +80,67 @@ TEST(MarkerPenCli, CalibratesTheTipByPivoting) {
       RunStereotrack("markerpen calibrate-tip --poses " + poses + " --min-rotation-deg 60");
   EXPECT_EQ(degenerate.exit_code, 1);
   EXPECT_NE(degenerate.err.find("not determined"), std::string::npos) << degenerate.err;
+}
+
+// Corners (31 x 4) of a markerpen.yaml.
+std::vector<Eigen::Vector3d> Corners(const std::string& path) {
+  cv::FileStorage fs(path, cv::FileStorage::READ);
+  cv::Mat m;
+  fs["marker_corners_mm"] >> m;
+  std::vector<Eigen::Vector3d> corners;
+  for (int r = 0; r < m.rows; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      corners.emplace_back(
+          m.at<double>(r, 3 * c), m.at<double>(r, 3 * c + 1), m.at<double>(r, 3 * c + 2));
+    }
+  }
+  return corners;
+}
+
+// The glued layout from 30 frames of free motion, starting from the design.
+TEST(MarkerPenCli, CalibratesTheMarkerLayout) {
+  TestFolder folder;
+  const std::string scene = folder / "free";
+  ASSERT_EQ(RunStereotrack("simulate markerpen --motion free --frames 30 --fps 3 --out " + scene)
+                .exit_code,
+            0);
+  const std::string refined = folder / "refined.yaml";
+  const RunResult run = RunStereotrack("markerpen calibrate-geometry --input " + scene +
+                                       "/cam --camera " + scene + "/camera.yaml --model " + scene +
+                                       "/markerpen_nominal.yaml --out " + refined + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json s = nlohmann::json::parse(run.out);
+  EXPECT_LT(s["rms_px_after"].get<double>(), 0.5 * s["rms_px_before"].get<double>());
+  // Markers seen in 10 frames or more, against the true layout (aligned as a whole).
+  const std::vector<Eigen::Vector3d> truth = Corners(scene + "/markerpen.yaml");
+  const std::vector<Eigen::Vector3d> design = Corners(scene + "/markerpen_nominal.yaml");
+  const std::vector<Eigen::Vector3d> found = Corners(refined);
+  std::vector<int> well_seen;
+  for (int m = 0; m < 31; ++m) {
+    if (s["frames_per_marker"][m].get<int>() >= 10) well_seen.push_back(m);
+  }
+  ASSERT_GE(well_seen.size(), 8u);
+  auto worst = [&](const std::vector<Eigen::Vector3d>& layout) {
+    Eigen::Matrix3Xd a(3, 4 * well_seen.size()), b(3, 4 * well_seen.size());
+    for (size_t k = 0; k < well_seen.size(); ++k) {
+      for (int c = 0; c < 4; ++c) {
+        a.col(4 * k + c) = layout[4 * well_seen[k] + c];
+        b.col(4 * k + c) = truth[4 * well_seen[k] + c];
+      }
+    }
+    const Eigen::Matrix4d t = Eigen::umeyama(a, b, false);
+    double w = 0;
+    for (int i = 0; i < a.cols(); ++i) {
+      w = std::max(
+          w, (t.topLeftCorner<3, 3>() * a.col(i) + t.topRightCorner<3, 1>() - b.col(i)).norm());
+    }
+    return w;
+  };
+  const double before = worst(design), after = worst(found);
+  std::cout << "layout: worst corner of well-seen markers " << before << " mm as designed, "
+            << after << " mm calibrated\n";
+  EXPECT_LT(after, 0.1);
+  EXPECT_LT(after, 0.3 * before);
 }
 
 // Camera-to-robot from 7 tip points with 0.1 mm noise, one pair mistyped by 20 mm.

@@ -5,6 +5,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
+#include "stereotrack/detect/marker_edges.h"
+
 namespace stereotrack {
 namespace {
 
@@ -26,6 +28,24 @@ Rigid3d FromRvecTvec(const cv::Mat& rvec, const cv::Mat& tvec) {
 }
 
 }  // namespace
+
+MarkerDetections DetectMarkers(const ArucoDetector& detector,
+                               const cv::Mat& grey,
+                               const cv::Rect& window,
+                               const Camera& camera,
+                               bool edge_refinement) {
+  MarkerDetections found = detector.Detect(grey(window));
+  MarkerDetections refined;
+  for (size_t k = 0; k < found.ids.size(); ++k) {
+    for (cv::Point2f& p : found.corners[k]) p += cv::Point2f(window.x, window.y);
+    if (!edge_refinement) continue;
+    if (const auto lines = RefineMarkerCorners(grey, camera, found.corners[k])) {
+      refined.ids.push_back(found.ids[k]);
+      refined.corners.push_back(*lines);
+    }
+  }
+  return refined.ids.size() >= 2 ? refined : found;
+}
 
 MarkerCorrespondences Correspond(const MarkerDetections& detections,
                                  const MarkerPenModel& model,

@@ -21,6 +21,16 @@ struct MarkerCorrespondences {
   std::vector<cv::Point2d> image;   ///< raw pixels
 };
 
+// Markers found in `window` of `grey`, in whole-image pixels; with `edge_refinement` each
+// marker's corners moved onto its border lines where they are clear (RefineMarkerCorners), and
+// where two or more markers are refined so, the others (seen too obliquely or too small for
+// clear lines, whose corners are the least exact) left out.
+MarkerDetections DetectMarkers(const ArucoDetector& detector,
+                               const cv::Mat& grey,
+                               const cv::Rect& window,
+                               const Camera& camera,
+                               bool edge_refinement);
+
 // The detections of markers the model carries (others ignored), shifted by `offset` (a window's
 // corner).
 MarkerCorrespondences Correspond(const MarkerDetections& detections,

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
-#include "stereotrack/detect/marker_edges.h"
 #include "stereotrack/pipeline/marker_pose.h"
 #include "stereotrack/pipeline/markerpen_baseline.h"
 #include "stereotrack/util/error.h"
@@ -78,22 +77,8 @@ class MarkerPenTracker final : public MarkerPenPipeline {
   void Reset() override { previous_.reset(); }
 
  private:
-  // Markers found in `window` of `grey`, in whole-image pixels, each corner moved onto its
-  // marker's border lines where they are clear (RefineMarkerCorners).
-  // Where two or more markers are refined so, the others (seen too obliquely or too small for
-  // clear lines, whose corners are the least exact) are left out.
   MarkerDetections Detect(const cv::Mat& grey, const cv::Rect& window) const {
-    MarkerDetections found = detector_.Detect(grey(window));
-    MarkerDetections refined;
-    for (size_t k = 0; k < found.ids.size(); ++k) {
-      for (cv::Point2f& p : found.corners[k]) p += cv::Point2f(window.x, window.y);
-      if (!options_.edge_refinement) continue;
-      if (const auto lines = RefineMarkerCorners(grey, camera_, found.corners[k])) {
-        refined.ids.push_back(found.ids[k]);
-        refined.corners.push_back(*lines);
-      }
-    }
-    return refined.ids.size() >= 2 ? refined : found;
+    return DetectMarkers(detector_, grey, window, camera_, options_.edge_refinement);
   }
 
   // The image box of every model corner under `pose`, grown by the margin, clipped.
