@@ -16,6 +16,7 @@ add_executable(stereotrack
   markerpen_bench.cc
   markerpen_command.cc
   markerpen_job.cc
+  markerpen_net.cc
   pen_command.cc
   pen_job.cc
   planes_bench.cc

@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "markerpen_job.h"
+#include "markerpen_net.h"
 #include "stereotrack/estimate/pose_pivot.h"
 #include "stereotrack/estimate/rigid_alignment.h"
 #include "stereotrack/io/atomic_file.h"
@@ -301,6 +302,27 @@ void AddMarkerPenCommand(CLI::App& app) {
                              summary["fps"].get<double>(),
                              job->out);
   });
+
+  auto net = std::make_shared<NetArgs>();
+  CLI::App* net_command = command->add_subcommand(
+      "net", "The printable net of the marker body (SVG at true size) and its markerpen.yaml");
+  net_command
+      ->add_option("--polyhedron", net->polyhedron, "truncated-icosahedron, dodecahedron or cube")
+      ->check(CLI::IsMember({"truncated-icosahedron", "dodecahedron", "cube"}))
+      ->capture_default_str();
+  net_command->add_option("--edge-mm", net->edge_mm, "Edge length")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  net_command->add_option("--marker-mm", net->marker_mm, "Marker side (default: fits the faces)")
+      ->check(CLI::PositiveNumber);
+  net_command->add_option("--shaft-length-mm", net->shaft_length_mm, "Shaft face to tip")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  net_command->add_option("--dictionary", net->dictionary, "ArUco dictionary")
+      ->capture_default_str();
+  net_command->add_option("--svg", net->svg, "The net to print");
+  net_command->add_option("--model", net->model, "markerpen.yaml of the body as designed");
+  net_command->callback([net] { RunNet(*net); });
 
   auto geometry = std::make_shared<MarkerPenJob>();
   auto geometry_json = std::make_shared<bool>(false);

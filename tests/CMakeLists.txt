@@ -60,5 +60,5 @@ add_dependencies(planes_cli_test stereotrack)
 
 stereotrack_add_test(markerpen_cli_test
   SRCS markerpen_cli_test.cc
-  DEPS stereotrack::io nlohmann_json::nlohmann_json opencv_imgcodecs)
+  DEPS stereotrack::detect stereotrack::io nlohmann_json::nlohmann_json opencv_imgcodecs)
 add_dependencies(markerpen_cli_test stereotrack)
