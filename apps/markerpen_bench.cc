@@ -71,13 +71,7 @@ nlohmann::json BenchMarkerPen(const BenchArgs& args) {
   const Camera camera = sim::MarkerPenCamera();
   sim::MarkerPenSceneOptions scene_options;
   const sim::MarkerPenScene scene(camera, scene_options);
-  const sim::MarkerLayout& layout = scene.glued();
-  MarkerPenModel model;
-  model.dictionary = layout.dictionary;
-  model.marker_length_mm = layout.marker_length_mm;
-  model.ids = layout.ids;
-  model.corners = layout.corners;
-  model.tip_mm = layout.tip_mm;
+  const MarkerPenModel model = scene.glued().Model();
   const sim::Renderer renderer(camera, sim::RenderOptions());
   std::vector<Frame> frames;
   std::vector<Rigid3d> truth;

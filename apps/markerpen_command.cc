@@ -35,19 +35,21 @@ struct TipArgs {
   bool json = false;
 };
 
-// The poses of the rows with found = 1 of a `markerpen track` CSV.
-std::vector<Rigid3d> ReadPoses(const std::string& path) {
+// The rows with found = 1 of a `markerpen track` CSV: time and cam_from_pen.
+std::vector<std::pair<double, Rigid3d>> ReadPoses(const std::string& path) {
   const CsvTable table = CsvTable::Read(path);
-  std::vector<Rigid3d> poses;
+  std::vector<std::pair<double, Rigid3d>> poses;
   for (int r = 0; r < table.NumRows(); ++r) {
     if (table.Number(r, "found") != 1) continue;
     poses.emplace_back(
-        Eigen::Quaterniond(table.Number(r, "qw"),
-                           table.Number(r, "qx"),
-                           table.Number(r, "qy"),
-                           table.Number(r, "qz"))
-            .normalized(),
-        Eigen::Vector3d(table.Number(r, "x_mm"), table.Number(r, "y_mm"), table.Number(r, "z_mm")));
+        table.Number(r, "time_s"),
+        Rigid3d(Eigen::Quaterniond(table.Number(r, "qw"),
+                                   table.Number(r, "qx"),
+                                   table.Number(r, "qy"),
+                                   table.Number(r, "qz"))
+                    .normalized(),
+                Eigen::Vector3d(
+                    table.Number(r, "x_mm"), table.Number(r, "y_mm"), table.Number(r, "z_mm"))));
   }
   return poses;
 }
@@ -59,7 +61,9 @@ void RunCalibrateTip(const TipArgs& args) {
   PosePivotOptions options;
   options.max_residual_mm = args.max_residual_mm;
   options.min_rotation_deg = args.min_rotation_deg;
-  const PosePivotResult r = CalibratePosePivot(ReadPoses(args.poses), options);
+  std::vector<Rigid3d> poses;
+  for (const auto& [time_s, pose] : ReadPoses(args.poses)) poses.push_back(pose);
+  const PosePivotResult r = CalibratePosePivot(poses, options);
   if (!r.success) throw Error(fmt::format("{}: {}", args.poses, r.message));
   if (!args.out.empty()) {
     MarkerPenModel model = ReadMarkerPenFile(args.model);
@@ -198,19 +202,9 @@ void RunTeach(const TeachArgs& args) {
   const Rigid3d robot_from_camera =
       args.robot.empty() ? Rigid3d() : ReadRobotFromCamera(args.robot);
   const Rigid3d pen_from_tool(Eigen::Quaterniond::Identity(), model.tip_mm);
-  const CsvTable table = CsvTable::Read(args.poses);
   std::vector<ToolPose> recorded;
-  for (int r = 0; r < table.NumRows(); ++r) {
-    if (table.Number(r, "found") != 1) continue;
-    const Rigid3d cam_from_pen(
-        Eigen::Quaterniond(table.Number(r, "qw"),
-                           table.Number(r, "qx"),
-                           table.Number(r, "qy"),
-                           table.Number(r, "qz"))
-            .normalized(),
-        Eigen::Vector3d(table.Number(r, "x_mm"), table.Number(r, "y_mm"), table.Number(r, "z_mm")));
-    recorded.push_back(
-        {table.Number(r, "time_s"), robot_from_camera * cam_from_pen * pen_from_tool});
+  for (const auto& [time_s, cam_from_pen] : ReadPoses(args.poses)) {
+    recorded.push_back({time_s, robot_from_camera * cam_from_pen * pen_from_tool});
   }
   THROW_CHECK(recorded.size() >= 2,
               "{}: {} frames with the pen found; a path needs 2 or more",

@@ -59,14 +59,8 @@ void RunNet(const NetArgs& args) {
   sim::MarkerLayout layout = sim::NominalLayout(body, options);
   layout.dictionary = args.dictionary;
   const ArucoDetector detector(args.dictionary);
-  MarkerPenModel model;
-  model.dictionary = layout.dictionary;
-  model.marker_length_mm = layout.marker_length_mm;
-  model.ids = layout.ids;
-  model.corners = layout.corners;
-  model.tip_mm = layout.tip_mm;
   if (!args.model.empty()) {
-    WriteMarkerPenFile(args.model, model, [&](cv::FileStorage& fs) {
+    WriteMarkerPenFile(args.model, layout.Model(), [&](cv::FileStorage& fs) {
       fs << "polyhedron" << args.polyhedron << "edge_mm" << args.edge_mm << "shaft_face"
          << layout.shaft_face;
     });

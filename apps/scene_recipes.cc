@@ -59,13 +59,7 @@ void WriteGoalYaml(const std::string& path,
 
 // markerpen.yaml (issue "marker pen") of a simulated layout, with the body it sits on.
 void WriteMarkerPenYaml(const std::string& path, const sim::MarkerLayout& layout, double edge_mm) {
-  MarkerPenModel model;
-  model.dictionary = layout.dictionary;
-  model.marker_length_mm = layout.marker_length_mm;
-  model.ids = layout.ids;
-  model.corners = layout.corners;
-  model.tip_mm = layout.tip_mm;
-  WriteMarkerPenFile(path, model, [&](cv::FileStorage& fs) {
+  WriteMarkerPenFile(path, layout.Model(), [&](cv::FileStorage& fs) {
     fs << "polyhedron"
        << "truncated_icosahedron"
        << "edge_mm" << edge_mm << "shaft_face" << layout.shaft_face;

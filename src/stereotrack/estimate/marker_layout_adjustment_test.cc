@@ -12,16 +12,6 @@
 namespace stereotrack {
 namespace {
 
-MarkerPenModel ModelOf(const sim::MarkerLayout& layout) {
-  MarkerPenModel model;
-  model.dictionary = layout.dictionary;
-  model.marker_length_mm = layout.marker_length_mm;
-  model.ids = layout.ids;
-  model.corners = layout.corners;
-  model.tip_mm = layout.tip_mm;
-  return model;
-}
-
 Rigid3d Align(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to) {
   Eigen::Matrix3Xd a(3, from.size()), b(3, to.size());
   for (size_t i = 0; i < from.size(); ++i) a.col(i) = from[i], b.col(i) = to[i];
@@ -35,7 +25,7 @@ Rigid3d Align(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen:
 TEST(MarkerLayoutAdjustment, RecoversTheGlueErrors) {
   const Camera camera = sim::MarkerPenCamera();
   const sim::MarkerPenScene scene(camera, sim::MarkerPenSceneOptions());
-  const MarkerPenModel glued = ModelOf(scene.glued()), nominal = ModelOf(scene.nominal());
+  const MarkerPenModel glued = scene.glued().Model(), nominal = scene.nominal().Model();
   Random random(4);
   std::vector<Rigid3d> truth, start;
   std::vector<LayoutObservation> observations;

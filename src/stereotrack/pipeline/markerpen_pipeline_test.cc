@@ -17,16 +17,6 @@
 namespace stereotrack {
 namespace {
 
-MarkerPenModel ModelOf(const sim::MarkerLayout& layout) {
-  MarkerPenModel model;
-  model.dictionary = layout.dictionary;
-  model.marker_length_mm = layout.marker_length_mm;
-  model.ids = layout.ids;
-  model.corners = layout.corners;
-  model.tip_mm = layout.tip_mm;
-  return model;
-}
-
 struct PenRun {
   int found = 0;
   /// Tip: per-axis mean error (bias) and standard deviation (mm); RMS of the 3D error (mm).
@@ -42,7 +32,7 @@ PenRun RunMarkerPen(const std::string& method,
   const Camera camera = sim::MarkerPenCamera();
   const sim::MarkerPenScene scene(camera, options);
   std::unique_ptr<MarkerPenPipeline> pipeline =
-      CreateMarkerPenPipeline(method, camera, ModelOf(scene.glued()));
+      CreateMarkerPenPipeline(method, camera, scene.glued().Model());
   const sim::Renderer renderer(camera, sim::RenderOptions());
   std::vector<Eigen::Vector3d> errors;
   double rotation = 0;
@@ -114,7 +104,7 @@ TEST(MarkerPenPipeline, FreeMotion) {
 TEST(MarkerPenPipeline, BadInput) {
   const Camera camera = sim::MarkerPenCamera();
   const sim::MarkerPenScene scene(camera, sim::MarkerPenSceneOptions());
-  MarkerPenModel model = ModelOf(scene.glued());
+  MarkerPenModel model = scene.glued().Model();
   for (const std::string method : {"default", "baseline"}) {
     std::unique_ptr<MarkerPenPipeline> pipeline = CreateMarkerPenPipeline(method, camera, model);
     Frame small;

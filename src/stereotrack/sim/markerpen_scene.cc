@@ -51,6 +51,16 @@ void MarkerPenSceneOptions::Check() const {
   THROW_CHECK(light > 0 && light <= 2, "marker pen scene: light must be 0..2, got {}", light);
 }
 
+MarkerPenModel MarkerLayout::Model() const {
+  MarkerPenModel model;
+  model.dictionary = dictionary;
+  model.marker_length_mm = marker_length_mm;
+  model.ids = ids;
+  model.corners = corners;
+  model.tip_mm = tip_mm;
+  return model;
+}
+
 MarkerLayout NominalLayout(const Polyhedron& body, const MarkerPenSceneOptions& options) {
   MarkerLayout layout;
   layout.marker_length_mm = options.marker_length_mm;

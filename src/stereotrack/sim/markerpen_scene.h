@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "stereotrack/core/camera.h"
+#include "stereotrack/core/marker_pen_model.h"
 #include "stereotrack/core/rigid3.h"
 #include "stereotrack/sim/polyhedra.h"
 #include "stereotrack/sim/scene.h"
@@ -32,6 +33,9 @@ struct MarkerLayout {
   /// The face that holds the shaft, and the tip in the pen frame.
   int shaft_face = 0;
   Eigen::Vector3d tip_mm = Eigen::Vector3d::Zero();
+
+  // The layout as the tracker's model (markerpen.yaml's content).
+  MarkerPenModel Model() const;
 };
 
 struct MarkerPenSceneOptions {
