@@ -20,6 +20,7 @@
 #include "stereotrack/io/ur_script.h"
 #include "stereotrack/track/teach_path.h"
 #include "stereotrack/util/error.h"
+#include "stop_signal.h"
 #include "stream_flags.h"
 
 namespace stereotrack::apps {
@@ -282,8 +283,11 @@ void AddMarkerPenCommand(CLI::App& app) {
       ->capture_default_str();
   track->add_option("--out", job->out, "Pose CSV, one row per frame (required)");
   AddOutputFlags(track, &job->outputs, "each frame's pose");
+  track->add_option("--overlay", job->overlay, "The camera with the pen's axes, as a video");
+  track->add_flag("--view", job->view, "Show the overlay in a window (keys: space n r q)");
   track->add_flag("--json", *json_output, "Print the summary as JSON on stdout");
   track->callback([job, json_output] {
+    job->stop = StopOnSignals();
     const nlohmann::json summary = RunMarkerPenTrack(*job);
     if (*json_output) {
       std::cout << summary.dump(2) << std::endl;

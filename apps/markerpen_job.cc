@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
+#include "overlay_sink.h"
 #include "stereotrack/estimate/marker_layout_adjustment.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/frame_source.h"
@@ -15,6 +16,7 @@
 #include "stereotrack/pipeline/marker_pose.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/timing.h"
+#include "stereotrack/viz/markerpen_overlay.h"
 
 namespace stereotrack::apps {
 namespace {
@@ -116,16 +118,32 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
   std::unique_ptr<FrameSource> source = OpenFrameSource(frames, source_options);
   LineOutputs outputs(job.outputs);
   CsvWriter table(job.out, MarkerPenColumns());
+  OverlaySink pictures("stereotrack markerpen", job.view, job.overlay, job.fps);
+  RateMeter meter;
   int processed = 0, found = 0, acquisitions = 0;
   double track_seconds = 0;
   Frame frame;
   try {
-    while (source->Read(&frame)) {
+    while (!(job.stop && job.stop->load()) && source->Read(&frame)) {
       const auto start = std::chrono::steady_clock::now();
       const MarkerPenResult result = pipeline->Process(frame);
       track_seconds += SecondsSince(start);
       table.Row(Cells(result));
       outputs.Send(PoseLine(result));
+      if (pictures.active()) {
+        MarkerPenOverlay picture;
+        picture.found = result.found;
+        picture.cam_from_pen = result.cam_from_pen;
+        picture.tip_in_pen = model.tip_mm;
+        picture.status = fmt::format("frame {}  {} markers  {}",
+                                     frame.index,
+                                     result.markers,
+                                     meter.Text(1000 * SecondsSince(start)));
+        if (pictures.Show(DrawMarkerPenOverlay(frame.image, camera, picture), job.stop) ==
+            ViewerAction::kResetTrack) {
+          pipeline->Reset();
+        }
+      }
       ++processed;
       found += result.found;
       acquisitions += result.acquired;
@@ -133,23 +151,27 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
   } catch (const Error&) {
     table.Close();  // the rows so far stay
     outputs.Close();
+    pictures.Close();
     throw;
   }
   table.Close();
   outputs.Close();
+  pictures.Close();
   if (processed > 0 && found == 0) {
     spdlog::warn("markerpen: the pen was not found in any of {} frames (dictionary {}, ids of {})",
                  processed,
                  model.dictionary,
                  job.model);
   }
-  return {{"method", job.method},
-          {"frames", processed},
-          {"found", found},
-          {"acquisitions", acquisitions},
-          {"track_seconds", track_seconds},
-          {"fps", track_seconds > 0 ? processed / track_seconds : 0.0},
-          {"output", job.out}};
+  nlohmann::json summary = {{"method", job.method},
+                            {"frames", processed},
+                            {"found", found},
+                            {"acquisitions", acquisitions},
+                            {"track_seconds", track_seconds},
+                            {"fps", track_seconds > 0 ? processed / track_seconds : 0.0},
+                            {"output", job.out}};
+  pictures.AddTo(&summary);
+  return summary;
 }
 
 nlohmann::json RunMarkerPenGeometry(const MarkerPenJob& given) {

@@ -3,6 +3,7 @@
 // stereotrack markerpen track: the marker pen's pose per frame from one camera, written as a
 // CSV row by row (so an interrupted run leaves a valid file) and optionally sent as JSON lines.
 
+#include <atomic>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -23,6 +24,11 @@ struct MarkerPenJob {
   std::string out;
   LineOutputOptions outputs;
   MarkerPenOptions options;
+  /// The overlay (the pen's axes and tip): a window and/or a video (.mp4 or .avi).
+  bool view = false;
+  std::string overlay;
+  /// Set (by a signal, or the viewer's quit key) to stop after the frame in hand.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // frame,time_s,found,x_mm,y_mm,z_mm,qw,qx,qy,qz,tip_x_mm,tip_y_mm,tip_z_mm,markers,rms_px, then

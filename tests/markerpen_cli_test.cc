@@ -29,10 +29,13 @@ TEST(MarkerPenCli, TracksAFreelyMovingPenAndEvalScoresIt) {
       RunStereotrack("simulate markerpen --motion free --frames 8 --out " + scene);
   ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
   const std::string out = folder / "pose.csv";
-  const RunResult tracked =
-      RunStereotrack("markerpen track --input " + scene + " --out " + out + " --json");
+  const std::string video = folder / "overlay.avi";
+  const RunResult tracked = RunStereotrack("markerpen track --input " + scene + " --out " + out +
+                                           " --overlay " + video + " --json");
   ASSERT_EQ(tracked.exit_code, 0) << tracked.err;
-  EXPECT_EQ(nlohmann::json::parse(tracked.out)["found"].get<int>(), 8);
+  const nlohmann::json summary = nlohmann::json::parse(tracked.out);
+  EXPECT_EQ(summary["found"].get<int>(), 8);
+  EXPECT_EQ(summary["overlay_frames"].get<int>(), 8);
   const RunResult scored =
       RunStereotrack("eval --truth " + scene + "/truth.csv --estimate " + out + " --json");
   ASSERT_EQ(scored.exit_code, 0) << scored.err;
