@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "markerpen_job.h"
 #include "markerpen_net.h"
+#include "stereotrack/estimate/hand_eye.h"
 #include "stereotrack/estimate/pose_pivot.h"
 #include "stereotrack/estimate/rigid_alignment.h"
 #include "stereotrack/io/atomic_file.h"
@@ -102,12 +103,73 @@ void RunCalibrateTip(const TipArgs& args) {
 
 struct RobotArgs {
   std::string pairs;
+  std::string stations;
   std::string out;
   double max_residual_mm = 2.0;
   bool json = false;
 };
 
+// robot_from_camera.yaml: R, T (mm) and the fit's RMS.
+void WriteRobotFromCamera(const std::string& path, const Rigid3d& m, double rms_mm) {
+  AtomicFileStorage file(path);
+  cv::Mat rotation, translation;
+  cv::eigen2cv(Eigen::Matrix3d(m.rotation.toRotationMatrix()), rotation);
+  cv::eigen2cv(m.translation, translation);
+  file.storage() << "frame"
+                 << "robot_from_camera: x_robot = R x_camera + T (mm)"
+                 << "R" << rotation << "T" << translation << "rms_mm" << rms_mm;
+  file.Commit();
+}
+
+// The hand-eye alternative: full pen poses in the camera and gripper poses in the base.
+void RunHandEye(const RobotArgs& args) {
+  const CsvTable table = CsvTable::Read(args.stations);
+  std::vector<Rigid3d> pens, grippers;
+  auto pose = [&](int r, const std::string& prefix) {
+    return Rigid3d(Eigen::Quaterniond(table.Number(r, prefix + "qw"),
+                                      table.Number(r, prefix + "qx"),
+                                      table.Number(r, prefix + "qy"),
+                                      table.Number(r, prefix + "qz"))
+                       .normalized(),
+                   Eigen::Vector3d(table.Number(r, prefix + "x_mm"),
+                                   table.Number(r, prefix + "y_mm"),
+                                   table.Number(r, prefix + "z_mm")));
+  };
+  for (int r = 0; r < table.NumRows(); ++r) {
+    pens.push_back(pose(r, ""));
+    grippers.push_back(pose(r, "robot_"));
+  }
+  const HandEyeResult h = RobotWorldHandEye(pens, grippers);
+  if (!h.success) throw Error(fmt::format("{}: {}", args.stations, h.message));
+  const Rigid3d m = h.cam_from_base.Inverse();
+  if (!args.out.empty()) WriteRobotFromCamera(args.out, m, h.rms_mm);
+  const Eigen::Vector3d pen_in_gripper = h.pen_from_gripper.Inverse().translation;
+  const nlohmann::json j = {
+      {"translation_mm", {m.translation.x(), m.translation.y(), m.translation.z()}},
+      {"quaternion", {m.rotation.w(), m.rotation.x(), m.rotation.y(), m.rotation.z()}},
+      {"pen_in_gripper_mm", {pen_in_gripper.x(), pen_in_gripper.y(), pen_in_gripper.z()}},
+      {"rms_mm", h.rms_mm},
+      {"rms_deg", h.rms_deg}};
+  std::cout << (args.json ? j.dump(2) + "\n"
+                          : fmt::format("robot_from_camera (hand-eye, {} stations): T ({:.3f}, "
+                                        "{:.3f}, {:.3f}) mm; RMS {:.3f} mm, {:.4f} deg{}\n",
+                                        pens.size(),
+                                        m.translation.x(),
+                                        m.translation.y(),
+                                        m.translation.z(),
+                                        h.rms_mm,
+                                        h.rms_deg,
+                                        args.out.empty() ? "" : "; wrote " + args.out));
+}
+
 void RunCalibrateRobot(const RobotArgs& args) {
+  if (args.pairs.empty() == args.stations.empty()) {
+    throw UsageError("markerpen calibrate-robot: give --pairs (points) or --stations (poses)");
+  }
+  if (!args.stations.empty()) {
+    RunHandEye(args);
+    return;
+  }
   const CsvTable table = CsvTable::Read(args.pairs);
   std::vector<Eigen::Vector3d> camera, robot;
   for (int r = 0; r < table.NumRows(); ++r) {
@@ -123,16 +185,7 @@ void RunCalibrateRobot(const RobotArgs& args) {
   const RigidAlignmentResult r = AlignRigidRobust(camera, robot, options);
   if (!r.success) throw Error(fmt::format("{}: {}", args.pairs, r.message));
   const Rigid3d& m = r.b_from_a;
-  if (!args.out.empty()) {
-    AtomicFileStorage file(args.out);
-    cv::Mat rotation, translation;
-    cv::eigen2cv(Eigen::Matrix3d(m.rotation.toRotationMatrix()), rotation);
-    cv::eigen2cv(m.translation, translation);
-    file.storage() << "frame"
-                   << "robot_from_camera: x_robot = R x_camera + T (mm)"
-                   << "R" << rotation << "T" << translation << "rms_mm" << r.rms_mm;
-    file.Commit();
-  }
+  if (!args.out.empty()) WriteRobotFromCamera(args.out, m, r.rms_mm);
   nlohmann::json points = nlohmann::json::array();
   std::string rows;
   for (size_t i = 0; i < camera.size(); ++i) {
@@ -372,12 +425,16 @@ void AddMarkerPenCommand(CLI::App& app) {
   auto robot = std::make_shared<RobotArgs>();
   CLI::App* calibrate_robot = command->add_subcommand(
       "calibrate-robot", "The camera-to-robot motion from tip points touched by the robot");
-  calibrate_robot
-      ->add_option("--pairs",
-                   robot->pairs,
-                   "CSV: camera_x_mm,camera_y_mm,camera_z_mm,robot_x_mm,robot_y_mm,robot_z_mm "
-                   "(at least 3 pairs, 7 or more advised)")
-      ->required();
+  calibrate_robot->add_option(
+      "--pairs",
+      robot->pairs,
+      "CSV: camera_x_mm,camera_y_mm,camera_z_mm,robot_x_mm,robot_y_mm,robot_z_mm (at least 3 "
+      "pairs, 7 or more advised)");
+  calibrate_robot->add_option(
+      "--stations",
+      robot->stations,
+      "Or full poses (OpenCV's robot-world hand-eye, the pen in the gripper): CSV with "
+      "x_mm,y_mm,z_mm,qw,qx,qy,qz (pen in camera) and robot_x_mm..robot_qz (gripper in base)");
   calibrate_robot->add_option("--out", robot->out, "robot_from_camera.yaml to write (R, T in mm)");
   calibrate_robot->add_option("--max-residual-mm", robot->max_residual_mm, "RANSAC inlier distance")
       ->check(CLI::PositiveNumber)

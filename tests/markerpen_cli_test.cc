@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include <sstream>
 
 #include "run_binary.h"
+#include "stereotrack/core/rigid3.h"
 #include "stereotrack/detect/aruco.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/test_folder.h"
@@ -250,6 +252,43 @@ TEST(MarkerPenCli, CalibratesTheCameraToTheRobot) {
   const RunResult two = RunStereotrack("markerpen calibrate-robot --pairs " + (folder / "two.csv"));
   EXPECT_EQ(two.exit_code, 1);
   EXPECT_NE(two.err.find("at least 3"), std::string::npos) << two.err;
+}
+
+// The hand-eye alternative from 10 stations of full poses (the pen in the gripper).
+TEST(MarkerPenCli, CalibratesTheCameraToTheRobotFromFullPoses) {
+  TestFolder folder;
+  const Rigid3d cam_from_base(
+      Eigen::Quaterniond(Eigen::AngleAxisd(2.0, Eigen::Vector3d(0.1, 0.9, -0.4).normalized())),
+      Eigen::Vector3d(100, -250, 1100));
+  const Rigid3d gripper_from_pen(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 90));
+  {
+    std::ofstream csv(folder / "stations.csv");
+    csv << "x_mm,y_mm,z_mm,qw,qx,qy,qz,robot_x_mm,robot_y_mm,robot_z_mm,robot_qw,robot_qx,"
+           "robot_qy,robot_qz\n";
+    csv.precision(12);
+    for (int i = 0; i < 10; ++i) {
+      const Eigen::Vector3d axis(std::cos(1.3 * i), std::sin(1.3 * i), 0.5 * (i % 3) - 0.5);
+      const Rigid3d base_from_gripper(
+          Eigen::Quaterniond(Eigen::AngleAxisd(0.3 + 0.08 * i, axis.normalized())),
+          Eigen::Vector3d(400 + 20 * i, -100 + 25 * i, 200 + 10 * (i % 4)));
+      const Rigid3d pen = cam_from_base * base_from_gripper * gripper_from_pen;
+      const Rigid3d& g = base_from_gripper;
+      csv << pen.translation.x() << "," << pen.translation.y() << "," << pen.translation.z() << ","
+          << pen.rotation.w() << "," << pen.rotation.x() << "," << pen.rotation.y() << ","
+          << pen.rotation.z() << "," << g.translation.x() << "," << g.translation.y() << ","
+          << g.translation.z() << "," << g.rotation.w() << "," << g.rotation.x() << ","
+          << g.rotation.y() << "," << g.rotation.z() << "\n";
+    }
+  }
+  const RunResult run = RunStereotrack("markerpen calibrate-robot --stations " +
+                                       (folder / "stations.csv") + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  const Eigen::Vector3d truth = cam_from_base.Inverse().translation;
+  EXPECT_NEAR(j["translation_mm"][0].get<double>(), truth.x(), 0.5);
+  EXPECT_NEAR(j["translation_mm"][1].get<double>(), truth.y(), 0.5);
+  EXPECT_NEAR(j["translation_mm"][2].get<double>(), truth.z(), 0.5);
+  EXPECT_NEAR(j["pen_in_gripper_mm"][2].get<double>(), 90, 0.5);
 }
 
 TEST(MarkerPenCli, BadInput) {
