@@ -35,9 +35,13 @@ class MarkerPenTracker final : public MarkerPenPipeline {
       const cv::Rect window = Window(*previous_);
       c = Correspond(Detect(grey, window), model_);
     }
-    if (c.markers.empty()) {
+    // The whole frame where the window shows fewer than two markers (the pen lost, or moved
+    // further than the window's margin): one marker alone gives a weak pose.
+    if (c.markers.size() < 2) {
       result.acquired = true;
-      c = Correspond(Detect(grey, cv::Rect(0, 0, grey.cols, grey.rows)), model_);
+      MarkerCorrespondences whole =
+          Correspond(Detect(grey, cv::Rect(0, 0, grey.cols, grey.rows)), model_);
+      if (whole.markers.size() > c.markers.size()) c = std::move(whole);
     }
     result.markers = static_cast<int>(c.markers.size());
     if (c.markers.empty()) {
