@@ -1,12 +1,14 @@
 // Rendering a 1280x720 stereo pair at 2x2 supersampling on one core (/1) and two (/2): adaptive
 // supersampling (the default) against supersampling every pixel (the baseline), on the same scene
 // in one process, for the pen scene (the figure: <= 100 ms per pair) and the calibration
-// scene. Run: build/bench/render_bench. Compare ratios within one run.
+// scene. Run: build/bench/render_bench --benchmark_repetitions=5. Compare ratios within one run.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <memory>
 #include <opencv2/core/utility.hpp>
+#include <vector>
 
 #include "stereotrack/sim/calibration_scene.h"
 #include "stereotrack/sim/default_rig.h"
@@ -54,18 +56,49 @@ void BM_CalibrationPairAdaptive(benchmark::State& state) {
   RenderPair(state, CalibrationSceneAt(), true);
 }
 
+// One core: the CPU time of the benchmark's thread, which a shared machine's other load does
+// not inflate the way it does wall time; two cores: wall time. With --benchmark_repetitions,
+// the minimum is the figure least disturbed by that load.
+double Minimum(const std::vector<double>& values) {
+  return *std::min_element(values.begin(), values.end());
+}
+
 BENCHMARK(BM_PenPairFullSupersampling)
     ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_PenPairFullSupersampling)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(BM_PenPairAdaptive)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->UseRealTime()
+    ->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_PenPairAdaptive)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_PenPairAdaptive)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", Minimum);
 BENCHMARK(BM_CalibrationPairFullSupersampling)
     ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_CalibrationPairFullSupersampling)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(BM_CalibrationPairAdaptive)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->UseRealTime()
+    ->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_CalibrationPairAdaptive)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_CalibrationPairAdaptive)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", Minimum);
 
 }  // namespace
 }  // namespace stereotrack::sim

@@ -77,11 +77,11 @@ void PlanesScene::PlaneInRig(const TruthPlane& plane,
 std::vector<int> PlanesScene::PlanesSeenAt(double time_s,
                                            const std::vector<Eigen::Vector2d>& left_px) const {
   const Scene scene = SceneAt(time_s);
+  const SceneView view(scene, Rigid3d());
   std::vector<int> seen;
   seen.reserve(left_px.size());
   for (const Eigen::Vector2d& pixel : left_px) {
-    const int object =
-        scene.FirstHit({Eigen::Vector3d::Zero(), rig_.left().Unproject(pixel)}, nullptr);
+    const int object = view.FirstHit(rig_.left().Unproject(pixel), nullptr);
     int plane = -1;
     for (size_t p = 0; object >= 0 && p < planes_.size(); ++p) {
       if (scene.objects()[object].name == planes_[p].name) plane = static_cast<int>(p);

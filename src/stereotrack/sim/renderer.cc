@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -76,6 +77,117 @@ Renderer::Renderer(const Camera& camera, const RenderOptions& options)
   cv::merge(std::vector<cv::Mat>{vignetting_, vignetting_, vignetting_}, vignetting_);
 }
 
+namespace {
+
+// The edge mask of one row: 255 where the 3x3 neighbourhood of a pixel (rows `above`, `here`,
+// `below` of radiance, BGR floats, and object ids; the image border replicated) holds another
+// object id or a channel whose max - min exceeds `contrast`, else 0. Separable: the extremes
+// over the three rows per column, then over three columns.
+class EdgeRow {
+ public:
+  explicit EdgeRow(int width)
+      : width_(width),
+        high_(width * 3 + 6),
+        low_(width * 3 + 6),
+        id_high_(width + 2),
+        id_low_(width + 2),
+        spread_(width * 3) {}
+
+  void operator()(const float* const colour[3],
+                  const int* const id[3],
+                  float contrast,
+                  uchar* out) {
+    const int values = width_ * 3;
+    // Column extremes, with one replicated pixel (three values) at each end.
+    for (int i = 0; i < values; ++i) {
+      high_[i + 3] = std::max(std::max(colour[0][i], colour[1][i]), colour[2][i]);
+      low_[i + 3] = std::min(std::min(colour[0][i], colour[1][i]), colour[2][i]);
+    }
+    for (int x = 0; x < width_; ++x) {
+      id_high_[x + 1] = std::max(std::max(id[0][x], id[1][x]), id[2][x]);
+      id_low_[x + 1] = std::min(std::min(id[0][x], id[1][x]), id[2][x]);
+    }
+    for (int k = 0; k < 3; ++k) {
+      high_[k] = high_[k + 3];
+      low_[k] = low_[k + 3];
+      high_[values + 3 + k] = high_[values + k];
+      low_[values + 3 + k] = low_[values + k];
+    }
+    id_high_[0] = id_high_[1];
+    id_low_[0] = id_low_[1];
+    id_high_[width_ + 1] = id_high_[width_];
+    id_low_[width_ + 1] = id_low_[width_];
+    for (int i = 0; i < values; ++i) {
+      const float h = std::max(std::max(high_[i], high_[i + 3]), high_[i + 6]);
+      const float l = std::min(std::min(low_[i], low_[i + 3]), low_[i + 6]);
+      spread_[i] = h - l > contrast ? 1 : 0;
+    }
+    for (int x = 0; x < width_; ++x) {
+      const int other_object = std::max(std::max(id_high_[x], id_high_[x + 1]), id_high_[x + 2]) !=
+                               std::min(std::min(id_low_[x], id_low_[x + 1]), id_low_[x + 2]);
+      const int any = other_object | spread_[3 * x] | spread_[3 * x + 1] | spread_[3 * x + 2];
+      out[x] = static_cast<uchar>(255 * any);
+    }
+  }
+
+ private:
+  int width_;
+  std::vector<float> high_;
+  std::vector<float> low_;
+  std::vector<int> id_high_;
+  std::vector<int> id_low_;
+  std::vector<int> spread_;
+};
+
+// One row of the sensor: signal = radiance x vignetting x gain (or the exposed radiance as it
+// is where `vignetting` is null), plus sqrt(read variance + shot x signal) x the standard
+// normal made of `uniforms` (see ApplySensor), rounded to 8 bits. Four values at a time where
+// the CPU has SIMD (OpenCV's universal intrinsics: the same IEEE operations as the scalar
+// tail, so the bytes do not depend on it).
+void ExposeRow(const float* in,
+               const float* vignetting,
+               float gain,
+               float read_variance,
+               float shot,
+               const int32_t* uniforms,
+               int values,
+               uchar* out) {
+  auto gaussian = [](float sum) { return (sum / 65535.0f - 2.0f) * 1.7320508f; };
+  int i = 0;
+#if CV_SIMD128
+  const cv::v_float32x4 v_gain = cv::v_setall_f32(gain);
+  const cv::v_float32x4 v_read = cv::v_setall_f32(read_variance);
+  const cv::v_float32x4 v_shot = cv::v_setall_f32(shot);
+  const cv::v_float32x4 v_zero = cv::v_setzero_f32();
+  const cv::v_float32x4 v_scale = cv::v_setall_f32(65535.0f);
+  const cv::v_float32x4 v_two = cv::v_setall_f32(2.0f);
+  const cv::v_float32x4 v_unit = cv::v_setall_f32(1.7320508f);
+  for (; i + 16 <= values; i += 16) {
+    cv::v_int32x4 rounded[4];
+    for (int k = 0; k < 4; ++k) {
+      const int j = i + 4 * k;
+      cv::v_float32x4 signal = cv::v_load(in + j);
+      if (vignetting) signal = signal * cv::v_load(vignetting + j) * v_gain;
+      const cv::v_float32x4 normal =
+          (cv::v_cvt_f32(cv::v_load(uniforms + j)) / v_scale - v_two) * v_unit;
+      signal = signal + cv::v_sqrt(v_read + v_shot * cv::v_max(signal, v_zero)) * normal;
+      rounded[k] = cv::v_round(signal);
+    }
+    cv::v_store(
+        out + i,
+        cv::v_pack_u(cv::v_pack(rounded[0], rounded[1]), cv::v_pack(rounded[2], rounded[3])));
+  }
+#endif
+  for (; i < values; ++i) {
+    float signal = vignetting ? in[i] * vignetting[i] * gain : in[i];
+    signal += std::sqrt(read_variance + shot * std::max(signal, 0.0f)) *
+              gaussian(static_cast<float>(uniforms[i]));
+    out[i] = cv::saturate_cast<uchar>(signal);
+  }
+}
+
+}  // namespace
+
 Eigen::Vector2d Renderer::SamplePosition(int x, int y, int sample) const {
   const int s = options_.supersampling;
   return {x + ((sample % s) + 0.5) / s - 0.5, y + ((sample / s) + 0.5) / s - 0.5};
@@ -87,17 +199,12 @@ Eigen::Vector3d Renderer::SampleRay(int x, int y, int sample) const {
   return Eigen::Vector3d(r[0], r[1], r[2]).normalized();
 }
 
-Colour Renderer::Supersample(const Scene& scene,
-                             const Rigid3d& world_from_camera,
-                             const Eigen::Matrix3d& rotation,
-                             int x,
-                             int y) const {
+Colour Renderer::Supersample(const SceneView& view, int x, int y) const {
   const int samples = options_.supersampling * options_.supersampling;
   const float* ray = &rays_[(static_cast<size_t>(y) * camera_.width() + x) * samples * 3];
   Colour sum = Colour::Zero();
   for (int k = 0; k < samples; ++k, ray += 3) {
-    const Eigen::Vector3d direction(ray[0], ray[1], ray[2]);
-    sum += scene.Trace({world_from_camera.translation, rotation * direction});
+    sum += view.Trace(Eigen::Vector3d(ray[0], ray[1], ray[2]));
   }
   return sum / static_cast<float>(samples);
 }
@@ -105,59 +212,61 @@ Colour Renderer::Supersample(const Scene& scene,
 cv::Mat Renderer::RenderRadiance(const Scene& scene, const Rigid3d& world_from_camera) const {
   const int width = camera_.width();
   const int height = camera_.height();
-  const Eigen::Matrix3d rotation = world_from_camera.rotation.toRotationMatrix();
-  cv::Mat radiance(height, width, CV_32FC3);
+  const SceneView view(scene, world_from_camera);
   if (!options_.adaptive || options_.supersampling == 1) {
+    cv::Mat radiance(height, width, CV_32FC3);
     cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
       for (int y = rows.start; y < rows.end; ++y) {
         cv::Vec3f* out = radiance.ptr<cv::Vec3f>(y);
         for (int x = 0; x < width; ++x) {
-          const Colour c = Supersample(scene, world_from_camera, rotation, x, y);
+          const Colour c = Supersample(view, x, y);
           out[x] = cv::Vec3f(c.x(), c.y(), c.z());
         }
       }
     });
     return radiance;
   }
-  // Pass 1: one sample at each pixel centre, with the object it hit.
-  cv::Mat centre(height, width, CV_32FC3);
-  cv::Mat object(height, width, CV_32SC1);
+  // One sample at each pixel centre, with the object it hit; then all samples where a 3x3
+  // neighbour hit another object or differs in radiance. Row by row over a window of three
+  // traced rows, so each row is masked and refined while it is in the cache; a range of rows
+  // traces one row beyond each of its ends (the image border replicated).
+  cv::Mat radiance(height, width, CV_32FC3);
   cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
-    for (int y = rows.start; y < rows.end; ++y) {
-      cv::Vec3f* out = centre.ptr<cv::Vec3f>(y);
-      int* id = object.ptr<int>(y);
+    cv::Mat centre(3, width, CV_32FC3);
+    cv::Mat object(3, width, CV_32SC1);
+    auto trace_row = [&](int y) {
+      y = std::clamp(y, 0, height - 1);
+      cv::Vec3f* out = centre.ptr<cv::Vec3f>(y % 3);
+      int* id = object.ptr<int>(y % 3);
       const float* ray = &centre_rays_[static_cast<size_t>(y) * width * 3];
       for (int x = 0; x < width; ++x, ray += 3) {
-        const Eigen::Vector3d direction(ray[0], ray[1], ray[2]);
-        const Colour c = scene.Trace({world_from_camera.translation, rotation * direction}, &id[x]);
+        const Colour c = view.Trace(Eigen::Vector3d(ray[0], ray[1], ray[2]), &id[x]);
         out[x] = cv::Vec3f(c.x(), c.y(), c.z());
       }
-    }
-  });
-  // Pass 2: all samples where a 3x3 neighbour hit another object or differs in radiance:
-  // the spread (max - min) over the neighbourhood, by morphology on whole images.
-  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
-  cv::Mat high;
-  cv::Mat low;
-  cv::dilate(centre, high, kernel, {-1, -1}, 1, cv::BORDER_REPLICATE);
-  cv::erode(centre, low, kernel, {-1, -1}, 1, cv::BORDER_REPLICATE);
-  cv::Mat spread = cv::Mat(high - low).reshape(1, height * width);
-  cv::reduce(spread, spread, 1, cv::REDUCE_MAX);
-  cv::Mat edge = spread.reshape(1, height) > options_.adaptive_contrast;
-  cv::Mat ids;
-  object.convertTo(ids, CV_32F);
-  cv::dilate(ids, high, kernel, {-1, -1}, 1, cv::BORDER_REPLICATE);
-  cv::erode(ids, low, kernel, {-1, -1}, 1, cv::BORDER_REPLICATE);
-  edge |= high != low;
-  centre.copyTo(radiance);
-  cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
+    };
+    EdgeRow edge_row(width);
+    std::vector<uchar> edge(width);
+    if (rows.start > 0) trace_row(rows.start - 1);
+    trace_row(rows.start);
     for (int y = rows.start; y < rows.end; ++y) {
-      const uchar* is_edge = edge.ptr<uchar>(y);
+      if (y + 1 < height) trace_row(y + 1);
+      const int neighbours[3] = {std::max(y - 1, 0), y, std::min(y + 1, height - 1)};
+      const float* colour[3];
+      const int* id[3];
+      for (int i = 0; i < 3; ++i) {
+        colour[i] = centre.ptr<float>(neighbours[i] % 3);
+        id[i] = object.ptr<int>(neighbours[i] % 3);
+      }
+      edge_row(colour, id, options_.adaptive_contrast, edge.data());
       cv::Vec3f* out = radiance.ptr<cv::Vec3f>(y);
+      const cv::Vec3f* here = centre.ptr<cv::Vec3f>(y % 3);
       for (int x = 0; x < width; ++x) {
-        if (!is_edge[x]) continue;
-        const Colour c = Supersample(scene, world_from_camera, rotation, x, y);
-        out[x] = cv::Vec3f(c.x(), c.y(), c.z());
+        if (edge[x]) {
+          const Colour c = Supersample(view, x, y);
+          out[x] = cv::Vec3f(c.x(), c.y(), c.z());
+        } else {
+          out[x] = here[x];
+        }
       }
     }
   });
@@ -191,6 +300,7 @@ cv::Mat Renderer::ApplySensor(const cv::Mat& radiance, uint64_t noise_seed) cons
     cv::multiply(radiance, vignetting_, blurred, options_.gain_dn);
     cv::GaussianBlur(blurred, blurred, cv::Size(), options_.defocus_sigma_px);
   }
+  const bool exposed = !blurred.empty();
   const bool noisy = options_.read_noise_dn > 0 || options_.shot_noise > 0;
   const float read_variance = static_cast<float>(options_.read_noise_dn * options_.read_noise_dn);
   const float shot = static_cast<float>(options_.shot_noise);
@@ -198,28 +308,33 @@ cv::Mat Renderer::ApplySensor(const cv::Mat& radiance, uint64_t noise_seed) cons
   const int values = radiance.cols * 3;
   cv::Mat image(radiance.size(), CV_8UC3);
   cv::parallel_for_(cv::Range(0, radiance.rows), [&](const cv::Range& rows) {
+    std::vector<int32_t> uniforms(values, 2 * 65535);  // the mean of four: no noise
+    cv::Mat exposure_row;
     for (int y = rows.start; y < rows.end; ++y) {
-      const float* in = blurred.empty() ? radiance.ptr<float>(y) : blurred.ptr<float>(y);
-      const float* vignetting = vignetting_.ptr<float>(y);
-      uchar* out = image.ptr<uchar>(y);
-      uint64_t state = Random::Mix(noise_seed, static_cast<uint64_t>(y));
-      for (int i = 0; i < values; ++i) {
-        float signal = blurred.empty() ? in[i] * vignetting[i] * gain : in[i];
-        if (noisy) {
-          // Standard normal approximated by the sum of four uniforms (Irwin–Hall, scaled to
-          // unit variance; tails end at 3.5 sigma): a tenth of the cost of Box–Muller.
+      if (noisy) {
+        // Standard normal approximated by the sum of four 16-bit uniforms (Irwin–Hall, scaled
+        // to unit variance below; tails end at 3.5 sigma): a tenth of the cost of Box–Muller.
+        uint64_t state = Random::Mix(noise_seed, static_cast<uint64_t>(y));
+        for (int32_t& sum : uniforms) {
           state += 0x9e3779b97f4a7c15ULL;
           uint64_t z = state;
           z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
           z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
           z ^= z >> 31;
-          const float sum = static_cast<float>((z & 0xffff) + ((z >> 16) & 0xffff) +
-                                               ((z >> 32) & 0xffff) + (z >> 48));
-          const float gaussian = (sum / 65535.0f - 2.0f) * 1.7320508f;
-          signal += std::sqrt(read_variance + shot * std::max(signal, 0.0f)) * gaussian;
+          sum = static_cast<int32_t>((z & 0xffff) + ((z >> 16) & 0xffff) + ((z >> 32) & 0xffff) +
+                                     (z >> 48));
         }
-        out[i] = cv::saturate_cast<uchar>(signal);
       }
+      const float* in = exposed ? blurred.ptr<float>(y) : radiance.ptr<float>(y);
+      const float* vignetting = vignetting_.ptr<float>(y);
+      ExposeRow(in,
+                exposed ? nullptr : vignetting,
+                gain,
+                read_variance,
+                shot,
+                uniforms.data(),
+                values,
+                image.ptr<uchar>(y));
     }
   });
   if (options_.jpeg_quality > 0) {

@@ -78,11 +78,7 @@ class Renderer {
  private:
   cv::Mat ApplySensor(const cv::Mat& radiance, uint64_t noise_seed) const;
   // The mean of all samples of pixel (x, y).
-  Colour Supersample(const Scene& scene,
-                     const Rigid3d& world_from_camera,
-                     const Eigen::Matrix3d& rotation,
-                     int x,
-                     int y) const;
+  Colour Supersample(const SceneView& view, int x, int y) const;
 
   Camera camera_;
   RenderOptions options_;

@@ -8,34 +8,46 @@ Texture Uniform(const Colour& colour) {
   return [colour](const LocalHit&) { return colour; };
 }
 
-void Scene::Add(Object object) {
-  const auto [centre, radius] = std::visit(
-      [](const auto& shape) {
-        return std::make_pair(shape.BoundingCentre(), shape.BoundingRadius());
-      },
-      object.shape);
-  bounds_.push_back({object.world_from_object * centre,
-                     radius * 1.0001 + 1e-6,
-                     object.world_from_object.rotation.conjugate().toRotationMatrix(),
-                     object.world_from_object.translation});
-  objects_.push_back(std::move(object));
+void Scene::Add(Object object) { objects_.push_back(std::move(object)); }
+
+SceneView::SceneView(const Scene& scene, const Rigid3d& world_from_camera) : scene_(scene) {
+  const Eigen::Matrix3d world_from_camera_rotation = world_from_camera.rotation.toRotationMatrix();
+  parts_.reserve(scene.objects().size());
+  for (const Object& object : scene.objects()) {
+    const auto [centre, radius] = std::visit(
+        [](const auto& shape) {
+          return std::make_pair(shape.BoundingCentre(), shape.BoundingRadius());
+        },
+        object.shape);
+    const Eigen::Matrix3d object_from_world =
+        object.world_from_object.rotation.conjugate().toRotationMatrix();
+    const Eigen::Vector3d centre_in_camera =
+        world_from_camera_rotation.transpose() *
+        (object.world_from_object * centre - world_from_camera.translation);
+    const double bound = radius * 1.0001 + 1e-6;
+    parts_.push_back(
+        {centre_in_camera,
+         centre_in_camera.squaredNorm(),
+         bound,
+         bound * bound,
+         object_from_world * world_from_camera_rotation,
+         object_from_world * (world_from_camera.translation - object.world_from_object.translation),
+         object_from_world * scene.lighting.to_light});
+  }
 }
 
-Scene::Closest Scene::FindClosest(const Ray& world_ray) const {
+SceneView::Closest SceneView::FindClosest(const Eigen::Vector3d& direction) const {
   Closest closest;
   closest.t = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < objects_.size(); ++i) {
+  for (size_t i = 0; i < parts_.size(); ++i) {
     // Bounding sphere first: most rays miss most objects.
-    const Eigen::Vector3d to_centre = bounds_[i].centre - world_ray.origin;
-    const double along = to_centre.dot(world_ray.direction);
-    const double radius = bounds_[i].radius;
-    if (along < -radius || along - radius > closest.t) continue;
-    if (to_centre.squaredNorm() - along * along > radius * radius) continue;
-    const Eigen::Matrix3d& object_from_world = bounds_[i].object_from_world;
-    const Ray local{object_from_world * (world_ray.origin - bounds_[i].world_origin),
-                    object_from_world * world_ray.direction};
-    const std::optional<LocalHit> hit =
-        std::visit([&](const auto& shape) { return shape.Intersect(local); }, objects_[i].shape);
+    const Part& part = parts_[i];
+    const double along = part.centre.dot(direction);
+    if (along < -part.radius || along - part.radius > closest.t) continue;
+    if (part.centre_squared - along * along > part.radius_squared) continue;
+    const Ray local{part.origin, part.object_from_camera * direction};
+    const std::optional<LocalHit> hit = std::visit(
+        [&](const auto& shape) { return shape.Intersect(local); }, scene_.objects()[i].shape);
     if (hit && hit->t < closest.t) {
       closest.object = static_cast<int>(i);
       closest.t = hit->t;
@@ -45,21 +57,21 @@ Scene::Closest Scene::FindClosest(const Ray& world_ray) const {
   return closest;
 }
 
-int Scene::FirstHit(const Ray& world_ray, double* t) const {
-  const Closest closest = FindClosest(world_ray);
+int SceneView::FirstHit(const Eigen::Vector3d& direction, double* t) const {
+  const Closest closest = FindClosest(direction);
   if (t) *t = closest.t;
   return closest.object;
 }
 
-Colour Scene::Trace(const Ray& world_ray, int* object_index) const {
-  const Closest closest = FindClosest(world_ray);
+Colour SceneView::Trace(const Eigen::Vector3d& direction, int* object_index) const {
+  const Closest closest = FindClosest(direction);
   if (object_index) *object_index = closest.object;
-  if (closest.object < 0) return background;
-  const Object& object = objects_[closest.object];
-  const Eigen::Vector3d normal =
-      bounds_[closest.object].object_from_world.transpose() * closest.hit.normal;
-  const float cosine = static_cast<float>(std::max(0.0, normal.dot(lighting.to_light)));
-  return object.texture(closest.hit) * (lighting.ambient + lighting.diffuse * cosine);
+  if (closest.object < 0) return scene_.background;
+  const Lighting& lighting = scene_.lighting;
+  const float cosine =
+      static_cast<float>(std::max(0.0, closest.hit.normal.dot(parts_[closest.object].to_light)));
+  return scene_.objects()[closest.object].texture(closest.hit) *
+         (lighting.ambient + lighting.diffuse * cosine);
 }
 
 }  // namespace stereotrack::sim

@@ -44,33 +44,51 @@ class Scene {
  public:
   void Add(Object object);
   const std::vector<Object>& objects() const { return objects_; }
+
   Lighting lighting;
   /// Radiance where a ray hits nothing.
   Colour background = Colour(0.45f, 0.45f, 0.45f);
 
-  // The shaded colour seen along a world ray (linear, 0..1 before exposure); *object gets
-  // the index of the object hit (-1 for the background) when given.
-  Colour Trace(const Ray& world_ray, int* object = nullptr) const;
-  // The closest object hit and its world distance (index -1 if none).
-  int FirstHit(const Ray& world_ray, double* t) const;
+ private:
+  std::vector<Object> objects_;
+};
+
+// A scene as one camera sees it: every object's pose folded with the camera's once, so a ray
+// from the camera centre costs one bounding-sphere test per object and one rotation per object
+// it may hit. Holds a reference to the scene, which must outlive the view.
+class SceneView {
+ public:
+  SceneView(const Scene& scene, const Rigid3d& world_from_camera);
+
+  // The shaded colour seen along a unit ray in the camera frame (linear, 0..1 before
+  // exposure); *object gets the index of the object hit (-1 for the background) when given.
+  Colour Trace(const Eigen::Vector3d& direction, int* object = nullptr) const;
+  // The closest object along the ray (index -1 if none) and its distance in mm.
+  int FirstHit(const Eigen::Vector3d& direction, double* t) const;
 
  private:
-  // Per object, precomputed at Add: its bounding sphere in the world and the transform of a
-  // world ray into its frame (a matrix is cheaper per ray than a quaternion).
-  struct Bounds {
+  // Per object: its bounding sphere relative to the camera centre (with the squares the test
+  // needs), the rotation of camera rays into its frame, the camera centre and the light
+  // direction in its frame.
+  struct Part {
     Eigen::Vector3d centre;
+    double centre_squared;
     double radius;
-    Eigen::Matrix3d object_from_world;
-    Eigen::Vector3d world_origin;
+    double radius_squared;
+    Eigen::Matrix3d object_from_camera;
+    Eigen::Vector3d origin;
+    Eigen::Vector3d to_light;
   };
   struct Closest {
     int object = -1;
     double t = 0;
     LocalHit hit;
   };
-  Closest FindClosest(const Ray& world_ray) const;
-  std::vector<Object> objects_;
-  std::vector<Bounds> bounds_;
+
+  Closest FindClosest(const Eigen::Vector3d& direction) const;
+
+  const Scene& scene_;
+  std::vector<Part> parts_;
 };
 
 }  // namespace stereotrack::sim

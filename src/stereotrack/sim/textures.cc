@@ -79,18 +79,22 @@ Texture NoiseTexture(const Colour& base, double feature_mm, float contrast, uint
                                 0.35f * (ValueNoise(3 * u, 3 * v, seed + 1, 3 * kFeatures) - 0.5f);
     }
   }
+  const double samples_per_mm = kPerFeature / feature_mm;  // a product per ray, not a quotient
   return [=](const LocalHit& hit) {
-    const double u = hit.uv.x() / feature_mm * kPerFeature;
-    const double v = hit.uv.y() / feature_mm * kPerFeature;
-    const double fu = std::floor(u);
-    const double fv = std::floor(v);
-    const int x0 = static_cast<int>(static_cast<int64_t>(fu) & (kSize - 1));
-    const int y0 = static_cast<int>(static_cast<int64_t>(fv) & (kSize - 1));
+    const double u = hit.uv.x() * samples_per_mm;
+    const double v = hit.uv.y() * samples_per_mm;
+    // The cell by truncation, moved down for negative coordinates: a floor without a call.
+    int64_t iu = static_cast<int64_t>(u);
+    int64_t iv = static_cast<int64_t>(v);
+    iu -= u < static_cast<double>(iu);
+    iv -= v < static_cast<double>(iv);
+    const int x0 = static_cast<int>(iu & (kSize - 1));
+    const int y0 = static_cast<int>(iv & (kSize - 1));
     const int x1 = (x0 + 1) & (kSize - 1);
     const int y1 = (y0 + 1) & (kSize - 1);
-    const float a = static_cast<float>(u - fu);
-    const float b = static_cast<float>(v - fv);
-    const std::vector<float>& t = *table;
+    const float a = static_cast<float>(u - static_cast<double>(iu));
+    const float b = static_cast<float>(v - static_cast<double>(iv));
+    const float* t = table->data();
     const float n = (t[y0 * kSize + x0] * (1 - a) + t[y0 * kSize + x1] * a) * (1 - b) +
                     (t[y1 * kSize + x0] * (1 - a) + t[y1 * kSize + x1] * a) * b;
     return Colour((base * (1.0f + contrast * 2.0f * n)).cwiseMax(0.0f).cwiseMin(1.0f));
