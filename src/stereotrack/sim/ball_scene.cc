@@ -16,9 +16,12 @@ constexpr double kGravity = 9810.0;  // mm/s^2
 constexpr double kAirDensity = 1.2;  // kg/m^3
 constexpr double kStep = 0.0005;     // s
 
-// Acceleration with gravity and quadratic drag, a = g - k |v| v (k in 1/mm).
-Eigen::Vector3d Acceleration(const Eigen::Vector3d& velocity, double k) {
-  return Eigen::Vector3d(0, 0, -kGravity) - k * velocity.norm() * velocity;
+// Acceleration with gravity, quadratic drag and the Magnus lift, a = g - k |v| v + m x v (k in
+// 1/mm; m = c omega, zero without lift).
+Eigen::Vector3d Acceleration(const Eigen::Vector3d& velocity,
+                             double k,
+                             const Eigen::Vector3d& magnus) {
+  return Eigen::Vector3d(0, 0, -kGravity) - k * velocity.norm() * velocity + magnus.cross(velocity);
 }
 
 // The 12 directions of a football's pentagons (an icosahedron's vertices).
@@ -38,6 +41,11 @@ std::array<Eigen::Vector3d, 12> PentagonDirections() {
 
 }  // namespace
 
+double MagnusCoefficient(const BallSceneOptions& options) {
+  const double radius_m = 0.5 * options.ball_diameter_mm / 1000;
+  return 0.5 * kAirDensity * M_PI * radius_m * radius_m * radius_m / options.ball_mass_kg;
+}
+
 void BallSceneOptions::Check() const {
   THROW_CHECK(shots >= 1, "ball scene: shots must be >= 1, got {}", shots);
   THROW_CHECK(min_speed_m_s > 0 && max_speed_m_s >= min_speed_m_s,
@@ -47,6 +55,9 @@ void BallSceneOptions::Check() const {
   THROW_CHECK(rest_s >= 0 && gap_s >= 0, "ball scene: rest and gap times must be >= 0 s");
   THROW_CHECK(ball_diameter_mm > 0 && ball_mass_kg > 0 && drag_coefficient >= 0,
               "ball scene: the ball needs a positive size and mass");
+  THROW_CHECK(max_spin_rad_s >= 0 && max_spin_rad_s <= 200,
+              "ball scene: the largest spin must be 0..200 rad/s, got {}",
+              max_spin_rad_s);
 }
 
 BallScene::BallScene(const BallSceneOptions& options, const StereoRig& rig)
@@ -80,7 +91,11 @@ BallScene::BallScene(const BallSceneOptions& options, const StereoRig& rig)
     shot.spin_axis =
         Eigen::Vector3d(random.Uniform(-1, 1), random.Uniform(-1, 1), random.Uniform(-1, 1))
             .normalized();
-    shot.spin_rad_s = random.Uniform(0, 60);
+    shot.spin_rad_s = random.Uniform(0, 1) * options_.max_spin_rad_s;
+    const Eigen::Vector3d magnus =
+        options_.magnus
+            ? Eigen::Vector3d(MagnusCoefficient(options_) * shot.spin_rad_s * shot.spin_axis)
+            : Eigen::Vector3d::Zero();
     // Aim: choose the launch elevation so that the flight with drag crosses at the target
     // height (secant on the elevation, from the drag-free aim).
     const Eigen::Vector3d horizontal(target.x() - shot.spot.x(), target.y() - shot.spot.y(), 0);
@@ -99,13 +114,13 @@ BallScene::BallScene(const BallSceneOptions& options, const StereoRig& rig)
         out->positions.push_back(p);
         out->velocities.push_back(v);
         // RK4 on (p, v).
-        const Eigen::Vector3d a1 = Acceleration(v, k);
+        const Eigen::Vector3d a1 = Acceleration(v, k, magnus);
         const Eigen::Vector3d v2 = v + 0.5 * kStep * a1;
-        const Eigen::Vector3d a2 = Acceleration(v2, k);
+        const Eigen::Vector3d a2 = Acceleration(v2, k, magnus);
         const Eigen::Vector3d v3 = v + 0.5 * kStep * a2;
-        const Eigen::Vector3d a3 = Acceleration(v3, k);
+        const Eigen::Vector3d a3 = Acceleration(v3, k, magnus);
         const Eigen::Vector3d v4 = v + kStep * a3;
-        const Eigen::Vector3d a4 = Acceleration(v4, k);
+        const Eigen::Vector3d a4 = Acceleration(v4, k, magnus);
         const Eigen::Vector3d p_next = p + kStep / 6 * (v + 2 * v2 + 2 * v3 + v4);
         Eigen::Vector3d v_next = v + kStep / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
         if (!crossed && p.x() > 0 && p_next.x() <= 0) {

@@ -33,6 +33,12 @@ struct BallSceneOptions {
   double ball_diameter_mm = 220;
   double ball_mass_kg = 0.43;
   double drag_coefficient = 0.25;
+  /// Each shot spins at a rate drawn from 0..max_spin_rad_s about a random axis (the texture
+  /// turns with it). With `magnus` the spin also bends the flight: a = c (omega x v), c = rho A
+  /// r / (2 m), the lift of a lift coefficient equal to the spin parameter r |omega| / |v| (the
+  /// usual low-spin approximation for a football; 60 rad/s at 20 m/s bends by about 7 m/s^2).
+  double max_spin_rad_s = 60;
+  bool magnus = false;
   double goal_width_mm = 7320;
   double goal_height_mm = 2440;
   /// Kick speed range (m/s) and distance range of the kick spot from the goal line (mm).
@@ -66,6 +72,10 @@ struct BallState {
   Eigen::Quaterniond spin_rotation = Eigen::Quaterniond::Identity();  ///< Texture orientation.
 };
 
+// The Magnus coefficient c of BallSceneOptions::magnus (dimensionless: omega in rad/s times
+// v in mm/s gives mm/s^2).
+double MagnusCoefficient(const BallSceneOptions& options);
+
 // A shot's flight, integrated once with a fine step.
 struct Shot {
   double kick_time_s = 0;  ///< When the ball leaves its spot.
@@ -73,7 +83,7 @@ struct Shot {
   Eigen::Vector3d spot;    ///< Resting centre before the kick.
   Eigen::Vector3d cross;   ///< Where the centre crosses the goal plane x = 0.
   double cross_time_s = 0;
-  Eigen::Vector3d spin_axis;
+  Eigen::Vector3d spin_axis;  ///< Unit, goal frame; constant through the flight.
   double spin_rad_s = 0;
   std::vector<double> times;  ///< Flight samples (s from the kick) with their states.
   std::vector<Eigen::Vector3d> positions;

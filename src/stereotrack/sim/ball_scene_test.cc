@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "stereotrack/sim/default_rig.h"
 #include "stereotrack/sim/renderer.h"
 
@@ -36,6 +38,37 @@ TEST_F(BallSceneTest, FlightsObeyGravityAndDrag) {
         << a.transpose() << " vs " << expected.transpose();
     // The crossing is where the centre meets the goal plane.
     EXPECT_NEAR(scene_.StateAt(shot.kick_time_s + shot.cross_time_s).position.x(), 0.0, 1.0);
+  }
+}
+
+TEST(BallSceneMagnusTest, SpinBendsTheFlightByTheMagnusLift) {
+  BallSceneOptions options;
+  options.shots = 4;
+  options.magnus = true;
+  const BallScene curving(options, ZedLikeRig());
+  options.magnus = false;
+  const BallScene straight(options, ZedLikeRig());
+  const double k =
+      0.5 * 1.2 * options.drag_coefficient * M_PI * 0.11 * 0.11 / options.ball_mass_kg / 1000;
+  const double c = MagnusCoefficient(options);
+  EXPECT_NEAR(c, 0.5 * 1.2 * M_PI * std::pow(0.11, 3) / 0.43, 1e-12);
+  for (int s = 0; s < options.shots; ++s) {
+    const Shot& shot = curving.shots()[s];
+    // The same draws with and without lift: the spin is the shot's, not the option's.
+    EXPECT_EQ(shot.spin_axis, straight.shots()[s].spin_axis);
+    EXPECT_EQ(shot.spin_rad_s, straight.shots()[s].spin_rad_s);
+    const double h = 0.002;
+    const double t = shot.kick_time_s + 0.05;
+    const Eigen::Vector3d a = (curving.StateAt(t + h).position - 2 * curving.StateAt(t).position +
+                               curving.StateAt(t - h).position) /
+                              (h * h);
+    const Eigen::Vector3d v = curving.StateAt(t).velocity;
+    const Eigen::Vector3d lift = c * shot.spin_rad_s * shot.spin_axis.cross(v);
+    const Eigen::Vector3d expected = Eigen::Vector3d(0, 0, -9810) - k * v.norm() * v + lift;
+    // The lift is there (not just drag and gravity) and is the modelled one.
+    EXPECT_LT((a - expected).norm(), 0.01 * expected.norm() + 0.05 * lift.norm())
+        << a.transpose() << " vs " << expected.transpose();
+    EXPECT_GT((a - (expected - lift)).norm(), 0.5 * lift.norm()) << "lift " << lift.norm();
   }
 }
 
