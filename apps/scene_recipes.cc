@@ -72,6 +72,30 @@ std::vector<std::vector<std::string>> OneRow(const std::vector<double>& values) 
   return {cells};
 }
 
+// Each shot's spin as a row of a Nx4 matrix: the axis (goal frame) and the rate in rad/s.
+cv::Mat ShotSpins(const sim::BallScene& scene) {
+  cv::Mat spins(static_cast<int>(scene.shots().size()), 4, CV_64F);
+  for (int i = 0; i < spins.rows; ++i) {
+    const sim::Shot& shot = scene.shots()[i];
+    spins.at<double>(i, 0) = shot.spin_axis.x();
+    spins.at<double>(i, 1) = shot.spin_axis.y();
+    spins.at<double>(i, 2) = shot.spin_axis.z();
+    spins.at<double>(i, 3) = shot.spin_rad_s;
+  }
+  return spins;
+}
+
+// The text of --text with each two-character "\\n" a line break (a shell passes it literally).
+std::string WithNewlines(const std::string& text) {
+  std::string lines;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const bool line_break = text[i] == '\\' && i + 1 < text.size() && text[i + 1] == 'n';
+    lines += line_break ? '\n' : text[i];
+    i += line_break;
+  }
+  return lines;
+}
+
 }  // namespace
 
 SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
@@ -108,12 +132,15 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
   const StereoRig rig = sim::DefaultStereoRig();
   sim::PenSceneOptions options = args.options;
   options.seed = seed;
-  THROW_CHECK(args.ruler + args.pivot + !args.trajectory.empty() <= 1,
-              "simulate pen: give at most one of --ruler, --pivot and --trajectory");
-  std::vector<HandwritingSample> recording = args.ruler                 ? sim::RulerLines()
-                                             : args.pivot               ? sim::PivotMotion()
-                                             : !args.trajectory.empty() ? ReadSvc(args.trajectory)
-                                                                        : sim::BuiltInHandwriting();
+  THROW_CHECK(args.ruler + args.pivot + !args.trajectory.empty() + !args.text.empty() <= 1,
+              "simulate pen: give at most one of --ruler, --pivot, --trajectory and --text");
+  std::vector<HandwritingSample> recording =
+      args.ruler                 ? sim::RulerLines()
+      : args.pivot               ? sim::PivotMotion()
+      : !args.trajectory.empty() ? ReadSvc(args.trajectory)
+      : !args.text.empty()
+          ? sim::TextHandwriting(ReadHersheyFont(args.font), WithNewlines(args.text), args.writing)
+          : sim::BuiltInHandwriting();
   auto scene = std::make_shared<sim::PenScene>(rig, std::move(recording), options);
   SceneRecipe recipe;
   recipe.rig = rig;
@@ -149,6 +176,10 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
     fs << "trajectory"
        << (args.ruler                ? std::string("ruler: 50 mm along x, then 50 mm along y")
            : args.pivot              ? std::string("pivot about the tip")
+           : !args.text.empty()      ? fmt::format("text \"{}\" in {}, {} mm letters",
+                                              args.text,
+                                              args.font,
+                                              args.writing.letter_height_mm)
            : args.trajectory.empty() ? std::string("built-in loops")
                                      : args.trajectory)
        << "distance_mm" << options.distance_mm << "elevation_deg" << options.elevation_deg
@@ -219,6 +250,9 @@ SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64
        << options.max_speed_m_s << "min_distance_mm" << options.min_distance_mm << "max_distance_mm"
        << options.max_distance_mm << "rest_s" << options.rest_s << "gap_s" << options.gap_s
        << "drag_coefficient" << options.drag_coefficient << "ball_mass_kg" << options.ball_mass_kg
+       << "max_spin_rad_s" << options.max_spin_rad_s << "magnus" << static_cast<int>(options.magnus)
+       << "shot_spins" << ShotSpins(*scene) << "shot_spins_columns"
+       << "axis x, y, z (goal frame, unit), rad/s"
        << "second_ball" << static_cast<int>(options.second_ball) << "walker"
        << static_cast<int>(options.walker) << "frame"
        << "truth in the goal frame of goal.yaml; found = in flight and wholly in both images";

@@ -10,12 +10,14 @@
 #include <vector>
 
 #include "stereotrack/core/stereo_rig.h"
+#include "stereotrack/io/hershey_font.h"
 #include "stereotrack/sim/ball_scene.h"
 #include "stereotrack/sim/calibration_scene.h"
 #include "stereotrack/sim/markerpen_scene.h"
 #include "stereotrack/sim/pen_scene.h"
 #include "stereotrack/sim/planes_scene.h"
 #include "stereotrack/sim/scene.h"
+#include "stereotrack/sim/text_handwriting.h"
 
 namespace stereotrack::apps {
 
@@ -49,6 +51,10 @@ struct PenSceneArgs {
   bool ruler = false;
   /// A pivot about the tip (for tip calibration) instead of a recording.
   bool pivot = false;
+  /// Text written in a single-stroke font (a Hershey .jhf file) instead of a recording.
+  std::string text;
+  std::string font = kDefaultHersheyFont;
+  sim::TextHandwritingOptions writing;
 };
 
 struct BallSceneArgs {

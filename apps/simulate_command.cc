@@ -47,6 +47,21 @@ void AddSimulateCommand(CLI::App& app) {
   command->add_option("--trajectory",
                       args->pen.trajectory,
                       "Tablet recording (SVC) the pen writes (default: built-in loops)");
+  command->add_option("--text",
+                      args->pen.text,
+                      "Text the pen writes in a single-stroke font; \\n starts a line (pen)");
+  command->add_option("--font", args->pen.font, "Hershey font (.jhf) for --text (pen)")
+      ->capture_default_str();
+  command
+      ->add_option("--letter-height-mm",
+                   args->pen.writing.letter_height_mm,
+                   "Capital letter height for --text (pen)")
+      ->capture_default_str();
+  command
+      ->add_option("--writing-speed",
+                   args->pen.writing.writing_speed_mm_s,
+                   "Tip speed writing --text, mm/s (pen)")
+      ->capture_default_str();
   command->add_option("--distance-mm", p.distance_mm, "Camera to writing distance (pen)")
       ->capture_default_str();
   command->add_option("--elevation-deg", p.elevation_deg, "Rig's view below horizontal (pen)")
@@ -77,6 +92,12 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--gap-s", b.gap_s, "Time from a crossing to the next shot (ball)")
       ->capture_default_str();
+  command
+      ->add_option("--max-spin", b.max_spin_rad_s, "Fastest spin, rad/s, each shot 0..this (ball)")
+      ->check(CLI::Range(0.0, 200.0))
+      ->capture_default_str();
+  command->add_flag(
+      "--magnus", b.magnus, "The spin bends the flight (Magnus lift); off: it only turns (ball)");
   command->add_flag("--second-ball", b.second_ball, "A still ball on the grass (ball)");
   command->add_flag("--walker", b.walker, "A person walking across the background (ball)");
   // marker pen scene

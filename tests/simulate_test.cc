@@ -168,6 +168,34 @@ TEST(Simulate, PenSceneFromTheRealTabletRecording) {
   fs::remove_all(out);
 }
 
+TEST(Simulate, PenSceneWritesTextInAHersheyFont) {
+  const std::string out =
+      (fs::temp_directory_path() / ("stereotrack_text_" + std::to_string(::getpid()))).string();
+  RunResult r =
+      RunStereotrack("simulate pen --frames 3 --supersampling 1 --text 'Hi\\nyou' --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  cv::FileStorage scene(out + "/scene.yaml", cv::FileStorage::READ);
+  const std::string trajectory = static_cast<std::string>(scene["trajectory"]);
+  EXPECT_NE(trajectory.find("text \"Hi\\nyou\" in /usr/share/hershey-fonts/scripts.jhf"),
+            std::string::npos)
+      << trajectory;
+  const CsvTable truth = CsvTable::Read(out + "/truth.csv");
+  ASSERT_EQ(truth.NumRows(), 3);
+  EXPECT_EQ(truth.Number(0, "pen_down"), 1.0);  // the first stroke starts the recording
+  EXPECT_EQ(truth.Number(0, "found"), 1.0);
+  fs::remove_all(out);
+  // A character the font lacks, and two trajectories at once: clear messages, exit 1.
+  r = RunStereotrack("simulate pen --frames 1 --text 'caf\xc3\xa9' --out " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no glyph for"), std::string::npos) << r.err;
+  r = RunStereotrack("simulate pen --frames 1 --text hi --ruler --out " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("at most one of --ruler, --pivot, --trajectory and --text"),
+            std::string::npos)
+      << r.err;
+  fs::remove_all(out);
+}
+
 TEST(Simulate, BallSceneWritesTheGoalAndTheFlightInTheGoalFrame) {
   const std::string out =
       (fs::temp_directory_path() / ("stereotrack_ball_" + std::to_string(::getpid()))).string();
