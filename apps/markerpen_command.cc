@@ -1,4 +1,4 @@
-// stereotrack markerpen: the 6-DoF pose of a pen carrying ArUco markers, from one camera.
+// stereotrack markerpen: the 6-DoF pose of a pen carrying ArUco markers, from one camera or two.
 
 #include <fmt/format.h>
 
@@ -320,14 +320,18 @@ void AddMarkerPenCommand(CLI::App& app) {
   auto job = std::make_shared<MarkerPenJob>();
   auto json_output = std::make_shared<bool>(false);
   CLI::App* track = command->add_subcommand("track", "The pen's pose and tip in every frame");
-  track
-      ->add_option("--input",
-                   job->input,
-                   "Folder with camera.yaml, markerpen.yaml, cam/; or frames (folder, 'glob', "
-                   "video, v4l2:, gst:) with --camera and --model")
-      ->required();
+  track->add_option("--input",
+                    job->input,
+                    "Folder with camera.yaml, markerpen.yaml, cam/ (or rig.yaml, left/, right/); "
+                    "or frames (folder, 'glob', video, v4l2:, gst:) with --camera and --model");
   track->add_option("--camera", job->camera, "Camera file (default: INPUT/camera.yaml)");
   track->add_option("--model", job->model, "markerpen.yaml (default: INPUT/markerpen.yaml)");
+  track->add_option("--rig",
+                    job->rig,
+                    "Two cameras: rig.yaml, with --left and --right (default: INPUT/rig.yaml "
+                    "where INPUT has one)");
+  track->add_option("--left", job->left, "Left frames with --rig (default: INPUT/left)");
+  track->add_option("--right", job->right, "Right frames with --rig (default: INPUT/right)");
   track->add_option("--method", job->method, "default or baseline (the reference algorithm)")
       ->check(CLI::IsMember({"default", "baseline"}))
       ->capture_default_str();

@@ -5,6 +5,8 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <opencv2/imgproc.hpp>
 
 #include "overlay_sink.h"
@@ -13,7 +15,9 @@
 #include "stereotrack/io/frame_source.h"
 #include "stereotrack/io/markerpen_file.h"
 #include "stereotrack/io/rig_file.h"
+#include "stereotrack/io/stereo_source.h"
 #include "stereotrack/pipeline/marker_pose.h"
+#include "stereotrack/pipeline/markerpen_rig_tracker.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/timing.h"
 #include "stereotrack/viz/markerpen_overlay.h"
@@ -106,27 +110,97 @@ std::string ResolveInput(MarkerPenJob* job, const std::string& command) {
   return frames;
 }
 
+namespace {
+
+// The frames of one or two cameras, one call per instant, and the tracker for them.
+struct TrackInput {
+  std::vector<Camera> cameras;
+  std::function<bool(std::vector<Frame>*)> read;
+  std::function<MarkerPenResult(const std::vector<Frame>&)> process;
+  std::function<void()> reset;
+};
+
+TrackInput OpenTrackInput(MarkerPenJob* job, MarkerPenModel* model) {
+  const bool rig_folder = job->rig.empty() && !job->input.empty() &&
+                          fs::exists(fs::path(job->input) / "rig.yaml") &&
+                          fs::exists(fs::path(job->input) / "markerpen.yaml");
+  FrameSourceOptions source_options;
+  source_options.fps = job->fps;
+  TrackInput input;
+  if (!job->rig.empty() || rig_folder) {
+    if (rig_folder) {
+      job->rig = (fs::path(job->input) / "rig.yaml").string();
+      if (job->left.empty()) job->left = (fs::path(job->input) / "left").string();
+      if (job->right.empty()) job->right = (fs::path(job->input) / "right").string();
+      if (job->model.empty()) job->model = (fs::path(job->input) / "markerpen.yaml").string();
+    }
+    if (job->left.empty() || job->right.empty() || job->model.empty()) {
+      throw UsageError("markerpen track --rig: give --left, --right and --model too");
+    }
+    if (job->method != "default") {
+      throw UsageError(
+          fmt::format("markerpen track --rig: only the default method uses two cameras, not '{}'",
+                      job->method));
+    }
+    if (job->out.empty()) throw UsageError("markerpen track: give --out FILE");
+    const StereoRig rig = ReadRig(job->rig);
+    input.cameras = {rig.left(), rig.right()};
+    *model = ReadMarkerPenFile(job->model);
+    auto tracker = std::make_shared<MarkerPenRigTracker>(
+        input.cameras,
+        std::vector<Rigid3d>{Rigid3d(), rig.right_from_left()},
+        *model,
+        job->options);
+    std::shared_ptr<StereoSource> source = OpenStereoSource(job->left, job->right, source_options);
+    input.read = [source](std::vector<Frame>* frames) {
+      StereoFrame pair;
+      if (!source->Read(&pair)) return false;
+      *frames = {Frame{pair.index, pair.time_s, pair.left, pair.left_name},
+                 Frame{pair.index, pair.time_s, pair.right, pair.right_name}};
+      return true;
+    };
+    input.process = [tracker](const std::vector<Frame>& frames) {
+      return tracker->Process(frames);
+    };
+    input.reset = [tracker] { tracker->Reset(); };
+    return input;
+  }
+  const std::string frames = ResolveInput(job, "track");
+  input.cameras = {ReadCamera(job->camera)};
+  *model = ReadMarkerPenFile(job->model);
+  std::shared_ptr<MarkerPenPipeline> pipeline =
+      CreateMarkerPenPipeline(job->method, input.cameras[0], *model, job->options);
+  std::shared_ptr<FrameSource> source = OpenFrameSource(frames, source_options);
+  input.read = [source](std::vector<Frame>* frames) {
+    frames->resize(1);
+    return source->Read(&frames->front());
+  };
+  input.process = [pipeline](const std::vector<Frame>& frames) {
+    return pipeline->Process(frames[0]);
+  };
+  input.reset = [pipeline] { pipeline->Reset(); };
+  return input;
+}
+
+}  // namespace
+
 nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
   MarkerPenJob job = given;
-  const std::string frames = ResolveInput(&job, "track");
-  const Camera camera = ReadCamera(job.camera);
-  const MarkerPenModel model = ReadMarkerPenFile(job.model);
-  std::unique_ptr<MarkerPenPipeline> pipeline =
-      CreateMarkerPenPipeline(job.method, camera, model, job.options);
-  FrameSourceOptions source_options;
-  source_options.fps = job.fps;
-  std::unique_ptr<FrameSource> source = OpenFrameSource(frames, source_options);
+  MarkerPenModel model;
+  TrackInput input = OpenTrackInput(&job, &model);
+  const Camera& camera = input.cameras[0];
   LineOutputs outputs(job.outputs);
   CsvWriter table(job.out, MarkerPenColumns());
   OverlaySink pictures("stereotrack markerpen", job.view, job.overlay, job.fps);
   RateMeter meter;
   int processed = 0, found = 0, acquisitions = 0;
   double track_seconds = 0;
-  Frame frame;
+  std::vector<Frame> frames;
   try {
-    while (!(job.stop && job.stop->load()) && source->Read(&frame)) {
+    while (!(job.stop && job.stop->load()) && input.read(&frames)) {
+      const Frame& frame = frames[0];
       const auto start = std::chrono::steady_clock::now();
-      const MarkerPenResult result = pipeline->Process(frame);
+      const MarkerPenResult result = input.process(frames);
       track_seconds += SecondsSince(start);
       table.Row(Cells(result));
       outputs.Send(PoseLine(result));
@@ -141,7 +215,7 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
                                      meter.Text(1000 * SecondsSince(start)));
         if (pictures.Show(DrawMarkerPenOverlay(frame.image, camera, picture), job.stop) ==
             ViewerAction::kResetTrack) {
-          pipeline->Reset();
+          input.reset();
         }
       }
       ++processed;
@@ -164,6 +238,7 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
                  job.model);
   }
   nlohmann::json summary = {{"method", job.method},
+                            {"cameras", input.cameras.size()},
                             {"frames", processed},
                             {"found", found},
                             {"acquisitions", acquisitions},

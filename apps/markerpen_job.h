@@ -1,7 +1,8 @@
 #pragma once
 
-// stereotrack markerpen track: the marker pen's pose per frame from one camera, written as a
-// CSV row by row (so an interrupted run leaves a valid file) and optionally sent as JSON lines.
+// stereotrack markerpen track: the marker pen's pose per frame from one camera or a calibrated
+// pair, written as a CSV row by row (so an interrupted run leaves a valid file) and optionally sent
+// as JSON lines.
 
 #include <atomic>
 #include <nlohmann/json.hpp>
@@ -19,6 +20,12 @@ struct MarkerPenJob {
   std::string input;
   std::string camera;
   std::string model;
+  /// Two calibrated cameras instead of one (track only): rig.yaml with the left and right
+  /// sources (--input DIR with rig.yaml finds them as DIR/rig.yaml, left/, right/). The pose
+  /// is in the left camera's frame.
+  std::string rig;
+  std::string left;
+  std::string right;
   std::string method = "default";
   double fps = 30;
   std::string out;

@@ -268,10 +268,17 @@ SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double f
   const Camera camera = sim::MarkerPenCamera();
   auto scene = std::make_shared<sim::MarkerPenScene>(camera, options);
   SceneRecipe recipe;
-  // One camera; the rig's right camera is a placeholder that is never rendered.
-  recipe.rig = StereoRig(
-      camera, camera, Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(100, 0, 0)));
-  recipe.mono = true;
+  THROW_CHECK(args.stereo_baseline_mm >= 0,
+              "simulate markerpen: the stereo baseline must be >= 0 mm, got {}",
+              args.stereo_baseline_mm);
+  // One camera (the rig's right camera a placeholder, never rendered), or a second one to the
+  // right looking at the pen's centre. The truth stays in the first camera's frame.
+  const double baseline = args.stereo_baseline_mm > 0 ? args.stereo_baseline_mm : 100;
+  const Eigen::Quaterniond turned_in(Eigen::AngleAxisd(
+      args.stereo_baseline_mm > 0 ? -std::atan(baseline / options.distance_mm) : 0,
+      Eigen::Vector3d::UnitY()));
+  recipe.rig = StereoRig(camera, camera, Rigid3d(turned_in, Eigen::Vector3d(baseline, 0, 0)));
+  recipe.mono = args.stereo_baseline_mm == 0;
   recipe.fps = fps > 0 ? fps : 30;
   recipe.frames = frames > 0 ? frames : static_cast<int>(4 * recipe.fps);
   recipe.truth_columns = {"frame",
@@ -309,14 +316,14 @@ SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double f
                    tip.z(),
                    double(markers)});
   };
-  recipe.write_files = [scene, options](const std::string& folder, cv::FileStorage& fs) {
+  recipe.write_files = [scene, options, args](const std::string& folder, cv::FileStorage& fs) {
     const std::filesystem::path out(folder);
     WriteMarkerPenYaml((out / "markerpen.yaml").string(), scene->glued(), options.edge_mm);
     WriteMarkerPenYaml(
         (out / "markerpen_nominal.yaml").string(), scene->nominal(), options.edge_mm);
     fs << "motion" << options.motion << "distance_mm" << options.distance_mm << "light"
        << options.light << "glue_offset_mm" << options.glue_offset_mm << "glue_angle_deg"
-       << options.glue_angle_deg << "layouts"
+       << options.glue_angle_deg << "stereo_baseline_mm" << args.stereo_baseline_mm << "layouts"
        << "markerpen.yaml: as glued (the truth); markerpen_nominal.yaml: as designed";
   };
   recipe.description = fmt::format("{} motion at {:.0f} mm, truth = camera_from_pen and tip",

@@ -63,6 +63,9 @@ struct BallSceneArgs {
 
 struct MarkerPenSceneArgs {
   sim::MarkerPenSceneOptions options;
+  /// A second camera this far to the right of the first (mm), turned in towards the pen; 0:
+  /// one camera.
+  double stereo_baseline_mm = 0;
 };
 
 struct PlanesSceneArgs {

@@ -109,6 +109,11 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--light", m.light, "Light level, 1 default, 0.4 dim (markerpen)")
       ->capture_default_str();
+  command
+      ->add_option("--stereo-baseline-mm",
+                   args->markerpen.stereo_baseline_mm,
+                   "A second camera this far right, turned in to the pen (markerpen; 0: one)")
+      ->capture_default_str();
   command->add_flag("--video", args->video, "Also write left.avi/right.avi (MJPEG)");
   auto* clutter = command->add_option("--clutter",
                                       args->clutter,

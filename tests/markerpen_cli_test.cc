@@ -63,6 +63,41 @@ TEST(MarkerPenCli, TracksAFreelyMovingPenAndEvalScoresIt) {
   EXPECT_NEAR(waypoints.Number(0, "x_mm"), poses.Number(0, "tip_x_mm"), 1.0);
 }
 
+TEST(MarkerPenCli, TracksWithTwoCamerasFromARigFolder) {
+  TestFolder folder;
+  const std::string scene = folder / "rig";
+  const RunResult simulated = RunStereotrack(
+      "simulate markerpen --motion free --frames 4 --stereo-baseline-mm 250 --out " + scene);
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
+  ASSERT_TRUE(std::filesystem::exists(scene + "/rig.yaml"));
+  ASSERT_TRUE(std::filesystem::exists(scene + "/right/000003.png"));
+  const std::string out = folder / "pose.csv";
+  const RunResult tracked =
+      RunStereotrack("markerpen track --input " + scene + " --out " + out + " --json");
+  ASSERT_EQ(tracked.exit_code, 0) << tracked.err;
+  const nlohmann::json summary = nlohmann::json::parse(tracked.out);
+  EXPECT_EQ(summary["cameras"].get<int>(), 2);
+  EXPECT_EQ(summary["found"].get<int>(), 4);
+  const RunResult scored =
+      RunStereotrack("eval --truth " + scene + "/truth.csv --estimate " + out + " --json");
+  ASSERT_EQ(scored.exit_code, 0) << scored.err;
+  const nlohmann::json e = nlohmann::json::parse(scored.out);
+  EXPECT_EQ(e["detected"].get<int>(), 4);
+  EXPECT_LE(e["tip_mm"]["rms"].get<double>(), 0.5);
+  EXPECT_LE(e["rotation_deg"]["rms"].get<double>(), 0.1);
+  // The same frames with explicit flags; the baseline is the one-camera reference only.
+  const RunResult flags = RunStereotrack("markerpen track --rig " + scene + "/rig.yaml --left " +
+                                         scene + "/left --right " + scene + "/right --model " +
+                                         scene + "/markerpen.yaml --out " + folder / "flags.csv");
+  ASSERT_EQ(flags.exit_code, 0) << flags.err;
+  EXPECT_EQ(CsvTable::Read(folder / "flags.csv").NumRows(), 4);
+  const RunResult baseline = RunStereotrack("markerpen track --input " + scene +
+                                            " --method baseline --out " + folder / "b.csv");
+  EXPECT_EQ(baseline.exit_code, 2);
+  EXPECT_NE(baseline.err.find("only the default method uses two cameras"), std::string::npos)
+      << baseline.err;
+}
+
 // The tip by pivoting: 24 frames over 6 s of the pen turning about its tip.
 TEST(MarkerPenCli, CalibratesTheTipByPivoting) {
   TestFolder folder;

@@ -31,4 +31,18 @@ Eigen::Matrix3d EssentialMatrix(const Rigid3d& right_from_left) {
   return skew * right_from_left.rotation.toRotationMatrix();
 }
 
+std::array<double, 6> ToAngleAxisTranslation(const Rigid3d& pose) {
+  const Eigen::AngleAxisd a(pose.rotation);
+  const Eigen::Vector3d v = a.angle() * a.axis();
+  return {v.x(), v.y(), v.z(), pose.translation.x(), pose.translation.y(), pose.translation.z()};
+}
+
+Rigid3d FromAngleAxisTranslation(const std::array<double, 6>& p) {
+  const Eigen::Vector3d v(p[0], p[1], p[2]);
+  const double angle = v.norm();
+  const Eigen::Quaterniond q = angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle))
+                                         : Eigen::Quaterniond::Identity();
+  return Rigid3d(q, Eigen::Vector3d(p[3], p[4], p[5]));
+}
+
 }  // namespace stereotrack

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 
 namespace stereotrack {
 
@@ -27,6 +28,11 @@ struct Rigid3d {
     return rotation * x_in_b + translation;
   }
 };
+
+// The six numbers of a pose as optimisers take them: the rotation vector (axis times angle,
+// radians) then the translation; and back.
+std::array<double, 6> ToAngleAxisTranslation(const Rigid3d& pose);
+Rigid3d FromAngleAxisTranslation(const std::array<double, 6>& parameters);
 
 // a_from_c = a_from_b * b_from_c.
 Rigid3d operator*(const Rigid3d& a_from_b, const Rigid3d& b_from_c);

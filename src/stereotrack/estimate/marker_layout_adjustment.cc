@@ -68,20 +68,6 @@ struct CornerResidual {
   Eigen::Vector2d observed_;
 };
 
-std::array<double, 6> ToAngleAxis(const Rigid3d& pose) {
-  const Eigen::AngleAxisd a(pose.rotation);
-  const Eigen::Vector3d v = a.angle() * a.axis();
-  return {v.x(), v.y(), v.z(), pose.translation.x(), pose.translation.y(), pose.translation.z()};
-}
-
-Rigid3d FromAngleAxis(const std::array<double, 6>& p) {
-  const Eigen::Vector3d v(p[0], p[1], p[2]);
-  const double angle = v.norm();
-  const Eigen::Quaterniond q = angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle))
-                                         : Eigen::Quaterniond::Identity();
-  return Rigid3d(q, Eigen::Vector3d(p[3], p[4], p[5]));
-}
-
 double RmsPx(const Camera& camera,
              const MarkerPenModel& model,
              const std::vector<Rigid3d>& poses,
@@ -122,7 +108,7 @@ LayoutAdjustmentResult AdjustMarkerLayout(const Camera& camera,
   }
   result.rms_px_before = RmsPx(camera, nominal, initial_poses, observations);
   std::vector<std::array<double, 6>> poses;
-  for (const Rigid3d& p : initial_poses) poses.push_back(ToAngleAxis(p));
+  for (const Rigid3d& p : initial_poses) poses.push_back(ToAngleAxisTranslation(p));
   std::vector<std::array<double, 3>> corrections(markers, std::array<double, 3>{});
   std::vector<FacePlane> faces;
   for (const auto& c : nominal.corners) faces.emplace_back(c);
@@ -172,7 +158,8 @@ LayoutAdjustmentResult AdjustMarkerLayout(const Camera& camera,
     for (Eigen::Vector3d& x : marker) x = nominal_from_adjusted * x;
   }
   std::vector<Rigid3d> solved;
-  for (const auto& p : poses) solved.push_back(FromAngleAxis(p) * nominal_from_adjusted.Inverse());
+  for (const auto& p : poses)
+    solved.push_back(FromAngleAxisTranslation(p) * nominal_from_adjusted.Inverse());
   result.model = adjusted;
   result.rms_px_after = RmsPx(camera, adjusted, solved, observations);
   result.success = true;

@@ -1,6 +1,6 @@
 // The marker pen pipeline on rendered frames (`stereotrack simulate markerpen`, one 1920x1200
 // camera, the true marker layout given): the issue's static and free-motion figures for the
-// default method, the baseline beside it, and bad input.
+// default method, the baseline beside it, two cameras against one, and bad input.
 
 #include "stereotrack/pipeline/markerpen_pipeline.h"
 
@@ -8,6 +8,7 @@
 
 #include <iostream>
 
+#include "stereotrack/pipeline/markerpen_rig_tracker.h"
 #include "stereotrack/sim/default_rig.h"
 #include "stereotrack/sim/markerpen_scene.h"
 #include "stereotrack/sim/renderer.h"
@@ -26,27 +27,18 @@ struct PenRun {
   double rotation_rms_deg = 0;
 };
 
-PenRun RunMarkerPen(const std::string& method,
-                    const sim::MarkerPenSceneOptions& options,
-                    int frames) {
-  const Camera camera = sim::MarkerPenCamera();
-  const sim::MarkerPenScene scene(camera, options);
-  std::unique_ptr<MarkerPenPipeline> pipeline =
-      CreateMarkerPenPipeline(method, camera, scene.glued().Model());
-  const sim::Renderer renderer(camera, sim::RenderOptions());
+// The figures of `results` against the scene's truth, printed under `label`.
+PenRun Score(const std::string& label,
+             const sim::MarkerPenScene& scene,
+             const sim::MarkerPenSceneOptions& options,
+             const std::vector<MarkerPenResult>& results) {
   std::vector<Eigen::Vector3d> errors;
   double rotation = 0;
   PenRun run;
-  for (int f = 0; f < frames; ++f) {
-    Frame frame;
-    frame.index = f;
-    frame.time_s = f / 30.0;
-    frame.image = renderer.Render(
-        [&](double t) { return scene.SceneAt(t); }, frame.time_s, {}, Random::Mix(options.seed, f));
-    const MarkerPenResult r = pipeline->Process(frame);
+  for (const MarkerPenResult& r : results) {
     if (!r.found) continue;
     ++run.found;
-    const Rigid3d truth = scene.CamFromPen(frame.time_s);
+    const Rigid3d truth = scene.CamFromPen(r.time_s);
     errors.push_back(r.tip_mm - truth * scene.glued().tip_mm);
     rotation += std::pow(r.cam_from_pen.rotation.angularDistance(truth.rotation) * 180 / M_PI, 2);
   }
@@ -59,11 +51,68 @@ PenRun RunMarkerPen(const std::string& method,
   run.tip_std = run.tip_std.cwiseSqrt();
   run.tip_rms = std::sqrt(run.tip_rms);
   run.rotation_rms_deg = std::sqrt(rotation / errors.size());
-  std::cout << method << " " << options.motion << " at " << options.distance_mm << " mm, light "
-            << options.light << ": found " << run.found << " of " << frames << ", tip bias "
+  std::cout << label << " " << options.motion << " at " << options.distance_mm << " mm, light "
+            << options.light << ": found " << run.found << " of " << results.size() << ", tip bias "
             << run.tip_bias.transpose() << " mm, std " << run.tip_std.transpose() << " mm, RMS "
             << run.tip_rms << " mm, rotation RMS " << run.rotation_rms_deg << " deg\n";
   return run;
+}
+
+// Frame f of a camera of the scene, `cam_from_reference` away from the scene's camera.
+Frame RenderFrame(const sim::MarkerPenScene& scene,
+                  const sim::Renderer& renderer,
+                  const Rigid3d& reference_from_cam,
+                  uint64_t seed,
+                  int f) {
+  Frame frame;
+  frame.index = f;
+  frame.time_s = f / 30.0;
+  frame.image = renderer.Render([&](double t) { return scene.SceneAt(t); },
+                                frame.time_s,
+                                reference_from_cam,
+                                Random::Mix(seed, f));
+  return frame;
+}
+
+PenRun RunMarkerPen(const std::string& method,
+                    const sim::MarkerPenSceneOptions& options,
+                    int frames) {
+  const Camera camera = sim::MarkerPenCamera();
+  const sim::MarkerPenScene scene(camera, options);
+  std::unique_ptr<MarkerPenPipeline> pipeline =
+      CreateMarkerPenPipeline(method, camera, scene.glued().Model());
+  const sim::Renderer renderer(camera, sim::RenderOptions());
+  std::vector<MarkerPenResult> results;
+  for (int f = 0; f < frames; ++f) {
+    results.push_back(pipeline->Process(RenderFrame(scene, renderer, {}, options.seed, f)));
+  }
+  return Score(method, scene, options, results);
+}
+
+// The rig tracker with the scene's camera and a second one `baseline_mm` to its right turned
+// in towards the pen (as `simulate markerpen --stereo-baseline-mm` places it); beside it, the
+// same tracker on the first camera's frames alone. Returns {one camera, two}.
+std::pair<PenRun, PenRun> RunRig(const sim::MarkerPenSceneOptions& options,
+                                 double baseline_mm,
+                                 int frames) {
+  const Camera camera = sim::MarkerPenCamera();
+  const sim::MarkerPenScene scene(camera, options);
+  const Rigid3d left_from_right(
+      Eigen::Quaterniond(Eigen::AngleAxisd(-std::atan(baseline_mm / options.distance_mm),
+                                           Eigen::Vector3d::UnitY())),
+      Eigen::Vector3d(baseline_mm, 0, 0));
+  MarkerPenRigTracker mono({camera}, {Rigid3d()}, scene.glued().Model(), {});
+  MarkerPenRigTracker stereo(
+      {camera, camera}, {Rigid3d(), left_from_right.Inverse()}, scene.glued().Model(), {});
+  const sim::Renderer renderer(camera, sim::RenderOptions());
+  std::vector<MarkerPenResult> one, two;
+  for (int f = 0; f < frames; ++f) {
+    const Frame left = RenderFrame(scene, renderer, {}, options.seed, f);
+    const Frame right = RenderFrame(scene, renderer, left_from_right, options.seed + 1, f);
+    one.push_back(mono.Process({left}));
+    two.push_back(stereo.Process({left, right}));
+  }
+  return {Score("one camera", scene, options, one), Score("two cameras", scene, options, two)};
 }
 
 TEST(MarkerPenPipeline, StaticPenAtSixtyCentimetres) {
@@ -99,6 +148,21 @@ TEST(MarkerPenPipeline, FreeMotion) {
   // Issue targets: tip RMS <= 0.5 mm, rotation RMS <= 0.1 degrees.
   EXPECT_LE(d.tip_rms, 0.5);
   EXPECT_LE(d.rotation_rms_deg, 0.1);
+}
+
+TEST(MarkerPenPipeline, TwoCamerasAtOneMetre) {
+  // One camera misses the rotation target at 1 m (about 0.11 degrees RMS): the pen's turn
+  // about axes across the view is the weakly seen one; a second camera 250 mm to the side sees
+  // it as a shift.
+  sim::MarkerPenSceneOptions options;
+  options.motion = "free";
+  options.distance_mm = 1000;
+  const auto [one, two] = RunRig(options, 250, 12);
+  ASSERT_EQ(two.found, 12);
+  EXPECT_LE(two.rotation_rms_deg, 0.1);
+  EXPECT_LT(two.rotation_rms_deg, one.rotation_rms_deg);
+  EXPECT_LE(two.tip_rms, 0.5);
+  EXPECT_LT(two.tip_rms, one.tip_rms);
 }
 
 TEST(MarkerPenPipeline, BadInput) {
