@@ -1,5 +1,6 @@
 // stereotrack bench markerpen: the marker pen's methods on the same rendered frames (free
-// motion at 0.6 m, 1920x1200), in one process: the baseline, the default method tracking
+// motion at 0.6 m, 1920x1200), in one process: the baseline (with and without its dense
+// refinement), the default method tracking
 // frame to frame, the default method acquiring every frame (the whole image searched), and the
 // default method without the border-line corners; each with its tip error against the truth.
 
@@ -91,6 +92,7 @@ nlohmann::json BenchMarkerPen(const BenchArgs& args) {
   MarkerPenOptions no_edges;
   no_edges.edge_refinement = false;
   const std::vector<Variant> variants = {{"baseline", "baseline", {}, false},
+                                         {"baseline_ape", "baseline-ape", {}, false},
                                          {"default", "default", {}, false},
                                          {"acquisition", "default", {}, true},
                                          {"default_without_edges", "default", no_edges, false}};
@@ -99,7 +101,7 @@ nlohmann::json BenchMarkerPen(const BenchArgs& args) {
   for (int r = 0; r < args.repeats; ++r) {
     for (const Variant& v : variants) {
       const Timed t = TimeVariant(
-          v, camera, model, frames, truth, v.method == "baseline" ? 0 : args.min_seconds);
+          v, camera, model, frames, truth, v.method == "default" ? args.min_seconds : 0);
       fps[v.name].push_back(t.fps);
       last[v.name] = t;
     }
@@ -130,7 +132,8 @@ std::string MarkerPenBenchText(const nlohmann::json& r) {
                                  r["height"].get<int>(),
                                  r["threads"].get<int>(),
                                  r["repeats"].get<int>());
-  for (const char* name : {"baseline", "default", "acquisition", "default_without_edges"}) {
+  for (const char* name :
+       {"baseline", "baseline_ape", "default", "acquisition", "default_without_edges"}) {
     const std::string n = name;
     text += fmt::format("  {:<22} {:8.1f} frames/s  tip RMS {:.3f} mm, rotation RMS {:.3f} deg\n",
                         n,

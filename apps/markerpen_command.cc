@@ -332,8 +332,12 @@ void AddMarkerPenCommand(CLI::App& app) {
                     "where INPUT has one)");
   track->add_option("--left", job->left, "Left frames with --rig (default: INPUT/left)");
   track->add_option("--right", job->right, "Right frames with --rig (default: INPUT/right)");
-  track->add_option("--method", job->method, "default or baseline (the reference algorithm)")
-      ->check(CLI::IsMember({"default", "baseline"}))
+  track
+      ->add_option("--method",
+                   job->method,
+                   "default, baseline (the reference algorithm) or baseline-ape (without its "
+                   "dense refinement)")
+      ->check(CLI::IsMember({"default", "baseline", "baseline-ape"}))
       ->capture_default_str();
   track->add_option("--fps", job->fps, "Frame rate of image sequences (they carry no times)")
       ->check(CLI::PositiveNumber)

@@ -8,8 +8,12 @@
 
 namespace stereotrack {
 
-MarkerPenBaseline::MarkerPenBaseline(const Camera& camera, const MarkerPenModel& model)
-    : camera_(camera), model_(model), detector_(model.dictionary, false) {
+MarkerPenBaseline::MarkerPenBaseline(const Camera& camera, const MarkerPenModel& model, bool dense)
+    : camera_(camera),
+      model_(model),
+      detector_(model.dictionary, false),
+      dense_(dense),
+      refiner_(detector_, model_) {
   model_.Check("marker pen model");
 }
 
@@ -72,7 +76,8 @@ MarkerPenResult MarkerPenBaseline::Process(const Frame& frame) {
   const Eigen::Vector4d q = solver.eigenvectors().col(3);
   const Rigid3d average(Eigen::Quaterniond(q(3), q(0), q(1), q(2)).normalized(), mean);
   // Least squares over all corners from the average.
-  const Rigid3d pose = RefinePose(c, camera_, average);
+  Rigid3d pose = RefinePose(c, camera_, average);
+  if (dense_) pose = refiner_.Refine(filtered, camera_, c.markers, pose);
   result.found = true;
   result.cam_from_pen = pose;
   result.tip_mm = pose * model_.tip_mm;

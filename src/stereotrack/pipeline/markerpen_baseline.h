@@ -8,13 +8,16 @@
 // intensity refinement is not part of it (README says so).
 
 #include "stereotrack/detect/aruco.h"
+#include "stereotrack/pipeline/dense_pose_refinement.h"
 #include "stereotrack/pipeline/markerpen_pipeline.h"
 
 namespace stereotrack {
 
 class MarkerPenBaseline final : public MarkerPenPipeline {
  public:
-  MarkerPenBaseline(const Camera& camera, const MarkerPenModel& model);
+  // With `dense`, the reference's dense pose refinement after the corners' least squares
+  // (dense_pose_refinement.h); without, its approximate pose estimation alone.
+  MarkerPenBaseline(const Camera& camera, const MarkerPenModel& model, bool dense = true);
 
   MarkerPenResult Process(const Frame& frame) override;
   void Reset() override {}
@@ -23,6 +26,8 @@ class MarkerPenBaseline final : public MarkerPenPipeline {
   Camera camera_;
   MarkerPenModel model_;
   ArucoDetector detector_;
+  bool dense_;
+  DensePoseRefiner refiner_;
 };
 
 }  // namespace stereotrack

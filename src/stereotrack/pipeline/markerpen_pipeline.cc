@@ -47,8 +47,10 @@ std::unique_ptr<MarkerPenPipeline> CreateMarkerPenPipeline(const std::string& me
                                                            const MarkerPenModel& model,
                                                            const MarkerPenOptions& options) {
   if (method == "default") return std::make_unique<MarkerPenTracker>(camera, model, options);
-  if (method == "baseline") return std::make_unique<MarkerPenBaseline>(camera, model);
-  throw Error(fmt::format("markerpen: unknown method '{}' (expected default or baseline)", method));
+  if (method == "baseline") return std::make_unique<MarkerPenBaseline>(camera, model, true);
+  if (method == "baseline-ape") return std::make_unique<MarkerPenBaseline>(camera, model, false);
+  throw Error(fmt::format(
+      "markerpen: unknown method '{}' (expected default, baseline or baseline-ape)", method));
 }
 
 }  // namespace stereotrack

@@ -68,7 +68,9 @@ class MarkerPenPipeline {
 // Throws Error naming the frame unless it has the camera's size.
 void CheckFrameSize(const Frame& frame, const Camera& camera);
 
-// `method`: "default" or "baseline" (MarkerPenBaseline). Throws Error for another name.
+// `method`: "default", "baseline" (MarkerPenBaseline: the reference as written) or
+// "baseline-ape" (its approximate pose estimation, without the dense refinement). Throws Error
+// for another name.
 std::unique_ptr<MarkerPenPipeline> CreateMarkerPenPipeline(const std::string& method,
                                                            const Camera& camera,
                                                            const MarkerPenModel& model,
