@@ -120,11 +120,16 @@ TEST(MarkerPenPipeline, StaticPenAtSixtyCentimetres) {
   options.motion = "static";
   options.distance_mm = 600;
   const PenRun d = RunMarkerPen("default", options, 12);
-  RunMarkerPen("baseline", options, 12);
+  const PenRun baseline = RunMarkerPen("baseline", options, 12);
+  const PenRun approximate = RunMarkerPen("baseline-ape", options, 12);
   ASSERT_EQ(d.found, 12);
   // Issue targets: std <= 0.05 mm per axis, bias <= 0.2 mm.
   EXPECT_LE(d.tip_std.maxCoeff(), 0.05);
   EXPECT_LE(d.tip_bias.norm(), 0.2);
+  // The reference's dense refinement earns its place in the baseline (1.7 mm -> 0.4 mm).
+  ASSERT_EQ(baseline.found, 12);
+  EXPECT_LT(baseline.tip_rms, 0.5 * approximate.tip_rms);
+  EXPECT_LT(baseline.rotation_rms_deg, approximate.rotation_rms_deg);
 }
 
 TEST(MarkerPenPipeline, StaticPenAtOneMetreInDimLight) {
