@@ -296,11 +296,16 @@ SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double f
                           "tip_z_mm",
                           "markers"};
   recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
-  recipe.truth_rows = [scene](int frame, double time_s) {
+  const Rigid3d right_from_left = recipe.rig.right_from_left();
+  const bool stereo = !recipe.mono;
+  recipe.truth_rows = [scene, right_from_left, stereo](int frame, double time_s) {
     const Rigid3d cam_from_pen = scene->CamFromPen(time_s);
     const Eigen::Vector3d tip = cam_from_pen * scene->glued().tip_mm;
     const int markers = scene->VisibleMarkers(cam_from_pen);
-    const bool found = markers > 0 && scene->InView(cam_from_pen);
+    // Found: in view of every camera (the second has the first's lens, so the scene's test
+    // serves it under its pose).
+    const bool found = markers > 0 && scene->InView(cam_from_pen) &&
+                       (!stereo || scene->InView(right_from_left * cam_from_pen));
     return OneRow({double(frame),
                    time_s,
                    found ? 1.0 : 0.0,
