@@ -81,13 +81,16 @@ struct PlanesTimes {
   double planes = 0;
 };
 
-PlanesTimes TimePlanes(const std::string& method, const PlanesFrames& loaded, double min_seconds) {
+PlanesTimes TimePlanes(const std::string& method,
+                       const PlanesOptions& options,
+                       const PlanesFrames& loaded,
+                       double min_seconds) {
   PlanesTimes times;
   double total = 0;
   int processed = 0;
   long matches = 0, planes = 0;
   for (int pass = 0; pass == 0 || total < min_seconds; ++pass) {
-    std::unique_ptr<PlanesPipeline> pipeline = CreatePlanesPipeline(method, loaded.rig);
+    std::unique_ptr<PlanesPipeline> pipeline = CreatePlanesPipeline(method, loaded.rig, options);
     for (const StereoFrame& frame : loaded.frames) {
       const auto start = Clock::now();
       const PlanesResult result = pipeline->Process(frame);
@@ -103,17 +106,23 @@ PlanesTimes TimePlanes(const std::string& method, const PlanesFrames& loaded, do
   return times;
 }
 
-// Baseline and default alternating, `repeats` times; medians.
+// Baseline, default, and default with the epipolar search alternating, `repeats` times;
+// medians.
 nlohmann::json Compare(const PlanesFrames& loaded, const BenchArgs& args) {
-  std::vector<double> baseline_fps, default_fps, floor_fps;
-  PlanesTimes b, d;
-  TimePlanes("default", loaded, 0.2);  // warm-up, untimed
+  std::vector<double> baseline_fps, default_fps, searched_fps, floor_fps;
+  PlanesTimes b, d, u;
+  const PlanesOptions options;
+  PlanesOptions searched;
+  searched.epipolar_search = true;
+  TimePlanes("default", options, loaded, 0.2);  // warm-up, untimed
   for (int r = 0; r < args.repeats; ++r) {
     floor_fps.push_back(MemoryFloorFps(loaded.frames));
-    b = TimePlanes("baseline", loaded, 0);
-    d = TimePlanes("default", loaded, args.min_seconds);
+    b = TimePlanes("baseline", options, loaded, 0);
+    d = TimePlanes("default", options, loaded, args.min_seconds);
+    u = TimePlanes("default", searched, loaded, args.min_seconds);
     baseline_fps.push_back(b.fps);
     default_fps.push_back(d.fps);
+    searched_fps.push_back(u.fps);
   }
   const cv::Size size = loaded.rig.image_size();
   return {{"width", size.width},
@@ -121,6 +130,8 @@ nlohmann::json Compare(const PlanesFrames& loaded, const BenchArgs& args) {
           {"baseline_fps", Median(baseline_fps)},
           {"default_fps", Median(default_fps)},
           {"ratio", Median(default_fps) / Median(baseline_fps)},
+          {"default_with_search_fps", Median(searched_fps)},
+          {"matches_default_with_search", u.matches},
           {"memory_floor_fps", Median(floor_fps)},
           {"matches_default", d.matches},
           {"matches_baseline", b.matches},
@@ -149,6 +160,8 @@ std::string PlanesBenchText(const nlohmann::json& r) {
         "    baseline      {:10.1f} pairs/s  ({:.0f} matches, {:.1f} planes per pair)\n"
         "    default       {:10.1f} pairs/s  ({:.0f} matches, {:.1f} planes; {:.1f}x the "
         "baseline)\n"
+        "    with search   {:10.1f} pairs/s  ({:.0f} matches: the default with "
+        "--epipolar-search)\n"
         "    memory floor  {:10.1f} pairs/s  (reading both frames once)\n",
         b["width"].get<int>(),
         b["height"].get<int>(),
@@ -159,6 +172,8 @@ std::string PlanesBenchText(const nlohmann::json& r) {
         b["matches_default"].get<double>(),
         b["planes_default"].get<double>(),
         b["ratio"].get<double>(),
+        b["default_with_search_fps"].get<double>(),
+        b["matches_default_with_search"].get<double>(),
         b["memory_floor_fps"].get<double>());
   };
   std::string text =

@@ -61,11 +61,19 @@ void AddPlanesCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->add_flag("--no-subpixel", *subpixel_off, "Keep matches on whole pixels");
+  command
+      ->add_option("--epipolar-search",
+                   job->options.epipolar_search,
+                   "Search unmatched corners along their epipolar lines by correlation "
+                   "(true/false)")
+      ->capture_default_str();
   command->add_option("--up", *up, "Up in the rig frame, X,Y,Z (default 0,-1,0: a level rig)")
       ->expected(3)
       ->delimiter(',');
   command->add_option("--out", job->out, "Planes CSV, one row per plane and frame (required)");
-  command->add_option("--matches", job->matches, "Matches CSV: frame,xl,yl,xr,yr,hamming");
+  command->add_option("--matches",
+                      job->matches,
+                      "Matches CSV: frame,xl,yl,xr,yr,hamming (-1: found by correlation)");
   command->add_option("--points", job->points, "Triangulated points CSV with their plane");
   command->add_option(
       "--ply", job->ply, "Points as PLY (one file per frame, numbered, when there are several)");

@@ -1,7 +1,9 @@
 #include "stereotrack/detect/subpixel_match.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "stereotrack/util/error.h"
 
@@ -107,6 +109,84 @@ std::optional<Eigen::Vector2d> RefineMatch(const cv::Mat& left,
   const std::optional<Eigen::Vector2d> offset = QuadraticMinimum(s);
   if (!offset) return std::nullopt;
   return Eigen::Vector2d(rx, ry) + *offset;
+}
+
+void EpipolarSearchOptions::Check() const {
+  THROW_CHECK(half_size >= 1 && half_size <= 10,
+              "epipolar search: half_size must be 1..10, got {}",
+              half_size);
+  THROW_CHECK(min_ncc > 0 && min_ncc <= 1 && min_margin >= 0 && exclusion_px >= 1,
+              "epipolar search: expected 0 < min_ncc <= 1, min_margin >= 0, exclusion_px >= 1");
+}
+
+std::optional<Eigen::Vector2d> SearchEpipolarLine(const cv::Mat& left,
+                                                  const cv::Mat& right,
+                                                  const StereoRig& rig,
+                                                  const Eigen::Vector2d& left_px,
+                                                  double min_depth_mm,
+                                                  double max_depth_mm,
+                                                  const EpipolarSearchOptions& options) {
+  const int h = options.half_size;
+  const int lx = static_cast<int>(std::lround(left_px.x()));
+  const int ly = static_cast<int>(std::lround(left_px.y()));
+  if (!Inside(left, lx, ly, h)) return std::nullopt;
+  const Eigen::Vector3d ray = rig.left().Unproject(left_px);
+  if (ray.z() <= 0) return std::nullopt;
+  const Rigid3d right_from_left = rig.right_from_left();
+  auto project = [&](double inverse_depth) {
+    const Eigen::Vector3d in_right = right_from_left * (ray / (ray.z() * inverse_depth));
+    return in_right.z() > 0 ? rig.right().Project(in_right)
+                            : Eigen::Vector2d(-1e9, -1e9);  // behind the right camera
+  };
+  // One sample per pixel of the curve's length, even in inverse depth (as disparity is).
+  const double near = 1 / min_depth_mm, far = 1 / max_depth_mm;
+  const int samples =
+      std::clamp(static_cast<int>(std::ceil((project(near) - project(far)).norm())) + 1, 2, 4000);
+  // The left patch's sums once; per sample only the right patch's and the products, in
+  // integers (the search runs for every unmatched corner).
+  const int side = 2 * h + 1;
+  const int64_t n = side * side;
+  int64_t sa = 0, saa = 0;
+  for (int dy = -h; dy <= h; ++dy) {
+    const uint8_t* a = left.ptr<uint8_t>(ly + dy) + lx - h;
+    for (int k = 0; k < side; ++k) sa += a[k], saa += a[k] * a[k];
+  }
+  const int64_t va = n * saa - sa * sa;
+  if (va <= 0) return std::nullopt;
+  auto ncc_at = [&](int rx, int ry) {
+    int64_t sb = 0, sbb = 0, sab = 0;
+    for (int dy = -h; dy <= h; ++dy) {
+      const uint8_t* a = left.ptr<uint8_t>(ly + dy) + lx - h;
+      const uint8_t* b = right.ptr<uint8_t>(ry + dy) + rx - h;
+      for (int k = 0; k < side; ++k) sb += b[k], sbb += b[k] * b[k], sab += a[k] * b[k];
+    }
+    const int64_t vb = n * sbb - sb * sb;
+    if (vb <= 0) return 0.0;
+    return static_cast<double>(n * sab - sa * sb) /
+           std::sqrt(static_cast<double>(va) * static_cast<double>(vb));
+  };
+  double best = -1, runner_up = -1;
+  cv::Point best_px(-1, -1);
+  std::vector<std::pair<cv::Point, double>> scored;
+  cv::Point last(-1, -1);
+  for (int i = 0; i < samples; ++i) {
+    const Eigen::Vector2d p = project(far + (near - far) * i / (samples - 1));
+    const cv::Point px(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+    if (px == last || !Inside(right, px.x, px.y, h)) continue;
+    last = px;
+    const double ncc = ncc_at(px.x, px.y);
+    scored.emplace_back(px, ncc);
+    if (ncc > best) best = ncc, best_px = px;
+  }
+  if (best < options.min_ncc) return std::nullopt;
+  for (const auto& [px, ncc] : scored) {
+    const cv::Point d = px - best_px;
+    if (d.x * d.x + d.y * d.y > options.exclusion_px * options.exclusion_px) {
+      runner_up = std::max(runner_up, ncc);
+    }
+  }
+  if (best - runner_up < options.min_margin) return std::nullopt;
+  return Eigen::Vector2d(best_px.x, best_px.y);
 }
 
 }  // namespace stereotrack

@@ -11,6 +11,8 @@
 #include <opencv2/core.hpp>
 #include <optional>
 
+#include "stereotrack/core/stereo_rig.h"
+
 namespace stereotrack {
 
 struct SubpixelMatchOptions {
@@ -33,5 +35,29 @@ std::optional<Eigen::Vector2d> RefineMatch(const cv::Mat& left,
                                            const Eigen::Vector2d& left_px,
                                            const Eigen::Vector2d& right_px,
                                            const SubpixelMatchOptions& options = {});
+
+struct EpipolarSearchOptions {
+  /// The patch is (2 half_size + 1)^2 pixels.
+  int half_size = 3;
+  /// The best correlation along the line must reach this, and beat the best one more than
+  /// exclusion_px from it by min_margin (a repeated texture gives two peaks: nothing).
+  double min_ncc = 0.9;
+  double min_margin = 0.05;
+  int exclusion_px = 3;
+
+  void Check() const;
+};
+
+// Where the left corner `left_px` lies in the right image, for a corner the descriptors did
+// not match: the whole pixel of best normalised cross-correlation among the projections of its
+// ray between min_depth_mm and max_depth_mm (one sample per pixel along the epipolar curve,
+// distortion included; no rectification). Nothing where no sample is clearly best.
+std::optional<Eigen::Vector2d> SearchEpipolarLine(const cv::Mat& left,
+                                                  const cv::Mat& right,
+                                                  const StereoRig& rig,
+                                                  const Eigen::Vector2d& left_px,
+                                                  double min_depth_mm,
+                                                  double max_depth_mm,
+                                                  const EpipolarSearchOptions& options = {});
 
 }  // namespace stereotrack

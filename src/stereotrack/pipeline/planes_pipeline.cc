@@ -20,6 +20,54 @@ cv::Mat Grey(const cv::Mat& image) {
   return grey;
 }
 
+// The depths of the points matched so far, per cell of a grid over the left image: where the
+// matches around a corner say its depth lies.
+class DepthSupport {
+ public:
+  DepthSupport(const std::vector<Eigen::Vector2d>& pixels,
+               const std::vector<UncertainPoint>& points,
+               const cv::Size& image,
+               int cell_px)
+      : cell_px_(cell_px),
+        cols_((image.width + cell_px - 1) / cell_px),
+        rows_((image.height + cell_px - 1) / cell_px),
+        low_(cols_ * rows_, INFINITY),
+        high_(cols_ * rows_, -INFINITY) {
+    for (size_t i = 0; i < pixels.size(); ++i) {
+      const int k = Cell(pixels[i]);
+      low_[k] = std::min(low_[k], points[i].x.z());
+      high_[k] = std::max(high_[k], points[i].x.z());
+    }
+  }
+
+  // The depth range (mm) of the matches in the cells around `pixel`, widened by `factor`;
+  // nothing where none is near.
+  std::optional<std::pair<double, double>> Around(const Eigen::Vector2d& pixel,
+                                                  double factor) const {
+    const int cx = std::clamp(static_cast<int>(pixel.x()) / cell_px_, 0, cols_ - 1);
+    const int cy = std::clamp(static_cast<int>(pixel.y()) / cell_px_, 0, rows_ - 1);
+    double low = INFINITY, high = -INFINITY;
+    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, rows_ - 1); ++y) {
+      for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, cols_ - 1); ++x) {
+        low = std::min(low, low_[y * cols_ + x]);
+        high = std::max(high, high_[y * cols_ + x]);
+      }
+    }
+    if (!(low <= high)) return std::nullopt;
+    return std::make_pair(low / factor, high * factor);
+  }
+
+ private:
+  int Cell(const Eigen::Vector2d& pixel) const {
+    const int x = std::clamp(static_cast<int>(pixel.x()) / cell_px_, 0, cols_ - 1);
+    const int y = std::clamp(static_cast<int>(pixel.y()) / cell_px_, 0, rows_ - 1);
+    return y * cols_ + x;
+  }
+
+  int cell_px_, cols_, rows_;
+  std::vector<double> low_, high_;
+};
+
 class PlanesTracker final : public PlanesPipeline {
  public:
   PlanesTracker(const StereoRig& rig, const PlanesOptions& options)
@@ -63,23 +111,16 @@ class PlanesTracker final : public PlanesPipeline {
     std::vector<UncertainPoint> points;
     std::vector<Eigen::Vector2d> pixels;
     std::vector<int> match_of_point;
-    for (const HammingMatch& m : matches) {
-      StereoMatch match;
-      match.left_px = {lp[m.query].x, lp[m.query].y};
-      match.right_px = {rp[m.train].x, rp[m.train].y};
-      match.hamming = m.distance;
-      Eigen::Vector2d l =
-          options_.rectified ? rig_.left().UndistortPoint(match.left_px) : ln[m.query];
-      Eigen::Vector2d r = options_.rectified ? Eigen::Vector2d() : rn[m.train];
+    // Refines a pair to a fraction of a pixel, triangulates it and keeps it.
+    auto add = [&](StereoMatch match) {
+      const Eigen::Vector2d l = rig_.left().UndistortPoint(match.left_px);
       if (options_.subpixel) {
         const std::optional<Eigen::Vector2d> refined =
             RefineMatch(left, right, match.left_px, match.right_px, options_.subpixel_options);
-        if (!refined) continue;  // off by whole pixels or on a flat patch: not a reliable match
+        if (!refined) return;  // off by whole pixels or on a flat patch: not a reliable match
         match.right_px = *refined;
-        r = rig_.right().UndistortPoint(match.right_px);
-      } else if (options_.rectified) {
-        r = rig_.right().UndistortPoint(match.right_px);
       }
+      const Eigen::Vector2d r = rig_.right().UndistortPoint(match.right_px);
       const std::optional<Eigen::Vector3d> x =
           Triangulate(options_.triangulation, l, r, right_from_left_);
       if (x && x->z() >= options_.min_depth_mm && x->z() <= options_.max_depth_mm) {
@@ -95,6 +136,32 @@ class PlanesTracker final : public PlanesPipeline {
         match_of_point.push_back(static_cast<int>(result.matches.size()));
       }
       result.matches.push_back(match);
+    };
+    std::vector<bool> matched(lp.size(), false);
+    for (const HammingMatch& m : matches) {
+      matched[m.query] = true;
+      add({{lp[m.query].x, lp[m.query].y}, {rp[m.train].x, rp[m.train].y}, m.distance});
+    }
+    // The other left corners, searched by correlation along their epipolar lines within the
+    // depths of the matches around them.
+    if (options_.subpixel && options_.epipolar_search) {
+      const DepthSupport support(pixels, points, left.size(), options_.support_cell_px);
+      for (size_t q = 0; q < lp.size(); ++q) {
+        if (matched[q]) continue;
+        const Eigen::Vector2d l(lp[q].x, lp[q].y);
+        const std::optional<std::pair<double, double>> depths = support.Around(l, 1.15);
+        if (!depths) continue;
+        if (const auto r = SearchEpipolarLine(left,
+                                              right,
+                                              rig_,
+                                              l,
+                                              std::max(depths->first, options_.min_depth_mm),
+                                              std::min(depths->second, options_.max_depth_mm),
+                                              options_.epipolar_search_options)) {
+          add({l, *r, -1});
+          ++result.searched_matches;
+        }
+      }
     }
     result.matching_sigma_px =
         options_.subpixel ? options_.subpixel_sigma_px : options_.whole_pixel_sigma_px;

@@ -37,6 +37,17 @@ struct PlanesOptions {
   /// Refine the right point of each match to a fraction of a pixel.
   bool subpixel = true;
   SubpixelMatchOptions subpixel_options;
+  /// With the subpixel step: left corners the descriptors did not match are searched along
+  /// their epipolar line by correlation (SearchEpipolarLine) for weakly textured surfaces
+  /// whose corners' descriptors do not agree. Off by default: on the rendered room it adds
+  /// 60 % more points (normal error max 0.80 -> 0.56 degrees) at 40 % of the speed (1280x720:
+  /// 113 -> 69 pairs/s, under the 5x target), and on Middlebury it moves the planes found by
+  /// as much either way as small setting changes do (README).
+  bool epipolar_search = false;
+  EpipolarSearchOptions epipolar_search_options;
+  /// The search stays within the depths of the matched points in the 3x3 cells of this size
+  /// (px) around the corner, widened by 15 %; a corner with none around is not searched.
+  int support_cell_px = 48;
   TriangulationMethod triangulation = TriangulationMethod::kOptimal;
   /// Matching error (px) that a point's sigma is made of: sigma = depth^2 / (f b) * this,
   /// plus the same error across the ray; with and without the subpixel step. Measured on the

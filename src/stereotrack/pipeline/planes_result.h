@@ -15,6 +15,7 @@ struct StereoMatch {
   /// Raw pixels (distortion not removed) in the left and right image.
   Eigen::Vector2d left_px = Eigen::Vector2d::Zero();
   Eigen::Vector2d right_px = Eigen::Vector2d::Zero();
+  /// Descriptor distance; -1 for a match found by correlation along the epipolar line.
   int hamming = 0;
   /// Triangulated in front of both cameras and within the depth range.
   bool triangulated = false;
@@ -49,6 +50,8 @@ struct PlanesResult {
   std::string message;
   int keypoints_left = 0;
   int keypoints_right = 0;
+  /// Matches found by correlation along epipolar lines (beside the descriptor matches).
+  int searched_matches = 0;
   std::vector<StereoMatch> matches;
   /// The matching error the points' sigmas were made with (px; measured per pair by default).
   double matching_sigma_px = 0;
