@@ -40,8 +40,8 @@ struct PlanesOptions {
   /// With the subpixel step: left corners the descriptors did not match are searched along
   /// their epipolar line by correlation (SearchEpipolarLine) for weakly textured surfaces
   /// whose corners' descriptors do not agree. Off by default: on the rendered room it adds
-  /// 60 % more points (normal error max 0.80 -> 0.56 degrees) at 40 % of the speed (1280x720:
-  /// 113 -> 69 pairs/s, under the 5x target), and on Middlebury it moves the planes found by
+  /// 64 % more points (normal error max 0.80 -> 0.56 degrees) at 64 % of the speed (1280x720:
+  /// 104 -> 67 pairs/s, under the 5x target), and on Middlebury it moves the planes found by
   /// as much either way as small setting changes do (README).
   bool epipolar_search = false;
   EpipolarSearchOptions epipolar_search_options;

@@ -99,6 +99,53 @@ TEST(PlanesPipeline, FindsTheRoomsPlanesOnRenderedFrames) {
   }
 }
 
+TEST(PlanesPipeline, TheEpipolarSearchAddsCorrectMatches) {
+  const StereoRig rig = sim::DefaultStereoRig();
+  const sim::PlanesScene scene(rig, sim::PlanesSceneOptions());
+  const StereoFrame frame = sim::RenderStereoSequence(
+      rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 0, 1, 1)[0];
+  PlanesOptions options;
+  const PlanesResult plain = CreatePlanesPipeline("default", rig, options)->Process(frame);
+  options.epipolar_search = true;
+  const PlanesResult searched = CreatePlanesPipeline("default", rig, options)->Process(frame);
+  EXPECT_EQ(plain.searched_matches, 0);
+  EXPECT_GT(searched.searched_matches, 200);
+  EXPECT_GT(searched.matches.size(), plain.matches.size() + 200);
+  // The searched matches (hamming -1) lie on the surfaces they see nearly as often as the
+  // descriptor matches do: the share within 1 % of the depth of the true plane at their pixel.
+  auto on_their_planes = [&](bool found_by_search) {
+    std::vector<Eigen::Vector2d> pixels;
+    std::vector<Eigen::Vector3d> points;
+    for (const StereoMatch& m : searched.matches) {
+      if ((m.hamming < 0) != found_by_search || !m.triangulated) continue;
+      pixels.push_back(m.left_px);
+      points.push_back(m.point_mm);
+    }
+    const std::vector<int> seen = scene.PlanesSeenAt(frame.time_s, pixels);
+    int on = 0, known = 0;
+    for (size_t i = 0; i < points.size(); ++i) {
+      if (seen[i] < 0) continue;
+      ++known;
+      Eigen::Vector3d n;
+      double d = 0;
+      scene.PlaneInRig(scene.planes()[seen[i]], frame.time_s, &n, &d);
+      on += std::abs(n.dot(points[i]) + d) < 0.01 * points[i].z();
+    }
+    EXPECT_GT(known, 100);
+    return known > 0 ? static_cast<double>(on) / known : 0.0;
+  };
+  const double by_search = on_their_planes(true), by_descriptor = on_their_planes(false);
+  std::cout << "on their planes: searched " << by_search << ", descriptor " << by_descriptor
+            << "\n";
+  EXPECT_GE(by_search, 0.9);
+  EXPECT_GE(by_search, by_descriptor - 0.05);
+  for (const PlaneScore& s : Score(scene, searched)) {
+    if (s.distance_mm > 3000) continue;
+    EXPECT_TRUE(s.found) << s.name;
+    EXPECT_LE(s.normal_deg, 1.0) << s.name;
+  }
+}
+
 TEST(PlanesPipeline, IdsStayAndClassesFollowTheFloor) {
   const StereoRig rig = sim::DefaultStereoRig();
   const sim::PlanesScene scene(rig, sim::PlanesSceneOptions());
