@@ -29,6 +29,13 @@ void AddBallCommand(CLI::App& app) {
   command->add_option("--method", job->method, "default or baseline (the reference algorithm)")
       ->check(CLI::IsMember({"default", "baseline"}))
       ->capture_default_str();
+  command
+      ->add_option("--lift",
+                   job->options.filter.lift_prior_mm_s2,
+                   "Also estimate a constant lift (curling shots): its prior std, mm/s^2 (0 "
+                   "off; 3000 suits footballs)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   command->add_option("--out", job->out, "CSV, one row per frame (required)");
   AddOutputFlags(command, &job->outputs, "arm commands");
   command->add_flag("--view", job->view, "Show the overlay in a window (keys: space n r b q)");

@@ -140,7 +140,7 @@ nlohmann::json RunBall(const BallJob& given) {
   const BallJob job = ResolveInput(given);
   const StereoRig rig = ReadRig(job.rig);
   const GoalDescription goal = ReadGoalFile(job.goal);
-  std::unique_ptr<BallPipeline> pipeline = CreateBallPipeline(job.method, rig, goal);
+  std::unique_ptr<BallPipeline> pipeline = CreateBallPipeline(job.method, rig, goal, job.options);
   FrameSourceOptions source_options;
   source_options.fps = job.fps;
   std::unique_ptr<StereoSource> source =

@@ -11,6 +11,7 @@
 
 #include "stereotrack/io/line_outputs.h"
 #include "stereotrack/pipeline/ball_result.h"
+#include "stereotrack/pipeline/ball_tracker_options.h"
 #include "stereotrack/pipeline/runner.h"
 
 namespace stereotrack::apps {
@@ -23,6 +24,8 @@ struct BallJob {
   std::string left;
   std::string right;
   std::string method = "default";
+  /// The default method's settings (--lift sets options.filter.lift_prior_mm_s2).
+  BallTrackerOptions options;
   double fps = 60;
   std::string out;
   /// A window with the overlay (--view), and/or the overlay as a video (.mp4 or .avi).

@@ -11,8 +11,9 @@ namespace stereotrack {
 
 std::unique_ptr<BallPipeline> CreateBallPipeline(const std::string& method,
                                                  const StereoRig& rig,
-                                                 const GoalDescription& goal) {
-  if (method == "default") return std::make_unique<BallTracker>(rig, goal);
+                                                 const GoalDescription& goal,
+                                                 const BallTrackerOptions& options) {
+  if (method == "default") return std::make_unique<BallTracker>(rig, goal, options);
   if (method == "baseline") return std::make_unique<BallBaseline>(rig, goal);
   throw UsageError(fmt::format("ball: --method must be default or baseline, got '{}'", method));
 }

@@ -10,6 +10,7 @@
 #include "stereotrack/core/goal_description.h"
 #include "stereotrack/core/stereo_rig.h"
 #include "stereotrack/pipeline/ball_result.h"
+#include "stereotrack/pipeline/ball_tracker_options.h"
 #include "stereotrack/track/arm.h"
 #include "stereotrack/track/ballistic_model.h"
 
@@ -27,11 +28,12 @@ class BallPipeline {
   virtual void ResetTrack() = 0;
 };
 
-// `method`: "default" (BallTracker) or "baseline" (BallBaseline). Throws Error for another
-// name, and for a goal that the rig does not see.
+// `method`: "default" (BallTracker, with `options`) or "baseline" (BallBaseline). Throws
+// Error for another name, and for a goal that the rig does not see.
 std::unique_ptr<BallPipeline> CreateBallPipeline(const std::string& method,
                                                  const StereoRig& rig,
-                                                 const GoalDescription& goal);
+                                                 const GoalDescription& goal,
+                                                 const BallTrackerOptions& options = {});
 
 // Fills the crossing, the goal check and the arm command of `result` from a filter state (goal
 // frame) at result->time_s; `trusted` gates the command.

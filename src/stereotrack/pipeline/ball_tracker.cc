@@ -309,7 +309,7 @@ BallResult BallTracker::Process(const StereoFrame& frame) {
   result.updates = updates_;
   result.missed = missed_;
   const BallState& state = filter_->state();
-  PredictForGoal(goal_, model_, state, filter_->covariance(), false, &result);
+  PredictForGoal(goal_, filter_->model(), state, filter_->covariance(), false, &result);
   result.arm.valid =
       Confirmed() && result.crossing &&
       std::max(result.cross_sigma.x(), result.cross_sigma.y()) < options_.trust_sigma_mm;

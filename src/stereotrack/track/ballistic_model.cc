@@ -21,7 +21,8 @@ BallisticModel BallisticModel::FromGoal(const GoalDescription& goal) {
 }
 
 Eigen::Vector3d BallisticModel::Acceleration(const Eigen::Vector3d& velocity) const {
-  return Eigen::Vector3d(0, 0, -gravity_mm_s2) - drag_per_mm * velocity.norm() * velocity;
+  return Eigen::Vector3d(0, 0, -gravity_mm_s2) - drag_per_mm * velocity.norm() * velocity +
+         lift_mm_s2;
 }
 
 BallState BallisticModel::Step(const BallState& state, double h) const {

@@ -1,6 +1,7 @@
 #pragma once
 
-// The flight of a ball: gravity, quadratic air drag (a = g - k |v| v) and bounces on the ground
+// The flight of a ball: gravity, quadratic air drag and a constant lift (a = g - k |v| v + l)
+// and bounces on the ground
 // plane z = 0 of the goal frame, integrated with fixed RK4 steps. The state is position (mm)
 // and velocity (mm/s) in the goal frame.
 
@@ -23,6 +24,9 @@ struct BallisticModel {
   double bounce_friction = 0.8;
   /// Longest integration step (s).
   double max_step_s = 0.002;
+  /// A constant extra acceleration (mm/s^2): the Magnus lift of a spinning ball, as the filter
+  /// estimates it (zero: none).
+  Eigen::Vector3d lift_mm_s2 = Eigen::Vector3d::Zero();
 
   static BallisticModel FromGoal(const GoalDescription& goal);
 
