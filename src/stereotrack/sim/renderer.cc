@@ -12,71 +12,6 @@
 
 namespace stereotrack::sim {
 
-void RenderOptions::Check() const {
-  THROW_CHECK(supersampling >= 1 && supersampling <= 8,
-              "render: supersampling must be 1..8, got {}",
-              supersampling);
-  THROW_CHECK(exposure_s >= 0, "render: exposure must be >= 0 s, got {}", exposure_s);
-  THROW_CHECK(motion_samples >= 1 && motion_samples <= 32,
-              "render: motion samples must be 1..32, got {}",
-              motion_samples);
-  THROW_CHECK(gain_dn > 0, "render: gain must be positive, got {}", gain_dn);
-  THROW_CHECK(read_noise_dn >= 0 && read_noise_dn <= 10,
-              "render: read noise must be 0..10 DN, got {}",
-              read_noise_dn);
-  THROW_CHECK(
-      shot_noise >= 0 && shot_noise <= 1, "render: shot noise must be 0..1, got {}", shot_noise);
-  THROW_CHECK(
-      vignetting >= 0 && vignetting < 1, "render: vignetting must be 0..1, got {}", vignetting);
-  THROW_CHECK(defocus_sigma_px >= 0 && defocus_sigma_px <= 20,
-              "render: defocus sigma must be 0..20 px, got {}",
-              defocus_sigma_px);
-  THROW_CHECK(jpeg_quality >= 0 && jpeg_quality <= 100,
-              "render: JPEG quality must be 0..100, got {}",
-              jpeg_quality);
-}
-
-Renderer::Renderer(const Camera& camera, const RenderOptions& options)
-    : camera_(camera), options_(options) {
-  options_.Check();
-  const int s = options_.supersampling;
-  const int width = camera_.width();
-  const int height = camera_.height();
-  rays_.resize(static_cast<size_t>(width) * height * s * s * 3);
-  centre_rays_.resize(static_cast<size_t>(width) * height * 3);
-  cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
-    for (int y = rows.start; y < rows.end; ++y) {
-      for (int x = 0; x < width; ++x) {
-        for (int k = 0; k < s * s; ++k) {
-          const Eigen::Vector3d ray = camera_.Unproject(SamplePosition(x, y, k));
-          float* out = &rays_[((static_cast<size_t>(y) * width + x) * s * s + k) * 3];
-          out[0] = static_cast<float>(ray.x());
-          out[1] = static_cast<float>(ray.y());
-          out[2] = static_cast<float>(ray.z());
-        }
-        const Eigen::Vector3d centre = camera_.Unproject(Eigen::Vector2d(x, y));
-        float* out = &centre_rays_[(static_cast<size_t>(y) * width + x) * 3];
-        out[0] = static_cast<float>(centre.x());
-        out[1] = static_cast<float>(centre.y());
-        out[2] = static_cast<float>(centre.z());
-      }
-    }
-  });
-  // Vignetting: 1 at the principal point, 1 - v at the farthest image corner.
-  vignetting_.create(height, width, CV_32FC1);
-  const double corner = std::max({std::hypot(camera_.cx(), camera_.cy()),
-                                  std::hypot(width - 1 - camera_.cx(), camera_.cy()),
-                                  std::hypot(camera_.cx(), height - 1 - camera_.cy()),
-                                  std::hypot(width - 1 - camera_.cx(), height - 1 - camera_.cy())});
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const double r = std::hypot(x - camera_.cx(), y - camera_.cy()) / corner;
-      vignetting_.at<float>(y, x) = static_cast<float>(1.0 - options_.vignetting * r * r);
-    }
-  }
-  cv::merge(std::vector<cv::Mat>{vignetting_, vignetting_, vignetting_}, vignetting_);
-}
-
 namespace {
 
 // The edge mask of one row: 255 where the 3x3 neighbourhood of a pixel (rows `above`, `here`,
@@ -187,6 +122,71 @@ void ExposeRow(const float* in,
 }
 
 }  // namespace
+
+void RenderOptions::Check() const {
+  THROW_CHECK(supersampling >= 1 && supersampling <= 8,
+              "render: supersampling must be 1..8, got {}",
+              supersampling);
+  THROW_CHECK(exposure_s >= 0, "render: exposure must be >= 0 s, got {}", exposure_s);
+  THROW_CHECK(motion_samples >= 1 && motion_samples <= 32,
+              "render: motion samples must be 1..32, got {}",
+              motion_samples);
+  THROW_CHECK(gain_dn > 0, "render: gain must be positive, got {}", gain_dn);
+  THROW_CHECK(read_noise_dn >= 0 && read_noise_dn <= 10,
+              "render: read noise must be 0..10 DN, got {}",
+              read_noise_dn);
+  THROW_CHECK(
+      shot_noise >= 0 && shot_noise <= 1, "render: shot noise must be 0..1, got {}", shot_noise);
+  THROW_CHECK(
+      vignetting >= 0 && vignetting < 1, "render: vignetting must be 0..1, got {}", vignetting);
+  THROW_CHECK(defocus_sigma_px >= 0 && defocus_sigma_px <= 20,
+              "render: defocus sigma must be 0..20 px, got {}",
+              defocus_sigma_px);
+  THROW_CHECK(jpeg_quality >= 0 && jpeg_quality <= 100,
+              "render: JPEG quality must be 0..100, got {}",
+              jpeg_quality);
+}
+
+Renderer::Renderer(const Camera& camera, const RenderOptions& options)
+    : camera_(camera), options_(options) {
+  options_.Check();
+  const int s = options_.supersampling;
+  const int width = camera_.width();
+  const int height = camera_.height();
+  rays_.resize(static_cast<size_t>(width) * height * s * s * 3);
+  centre_rays_.resize(static_cast<size_t>(width) * height * 3);
+  cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
+    for (int y = rows.start; y < rows.end; ++y) {
+      for (int x = 0; x < width; ++x) {
+        for (int k = 0; k < s * s; ++k) {
+          const Eigen::Vector3d ray = camera_.Unproject(SamplePosition(x, y, k));
+          float* out = &rays_[((static_cast<size_t>(y) * width + x) * s * s + k) * 3];
+          out[0] = static_cast<float>(ray.x());
+          out[1] = static_cast<float>(ray.y());
+          out[2] = static_cast<float>(ray.z());
+        }
+        const Eigen::Vector3d centre = camera_.Unproject(Eigen::Vector2d(x, y));
+        float* out = &centre_rays_[(static_cast<size_t>(y) * width + x) * 3];
+        out[0] = static_cast<float>(centre.x());
+        out[1] = static_cast<float>(centre.y());
+        out[2] = static_cast<float>(centre.z());
+      }
+    }
+  });
+  // Vignetting: 1 at the principal point, 1 - v at the farthest image corner.
+  vignetting_.create(height, width, CV_32FC1);
+  const double corner = std::max({std::hypot(camera_.cx(), camera_.cy()),
+                                  std::hypot(width - 1 - camera_.cx(), camera_.cy()),
+                                  std::hypot(camera_.cx(), height - 1 - camera_.cy()),
+                                  std::hypot(width - 1 - camera_.cx(), height - 1 - camera_.cy())});
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const double r = std::hypot(x - camera_.cx(), y - camera_.cy()) / corner;
+      vignetting_.at<float>(y, x) = static_cast<float>(1.0 - options_.vignetting * r * r);
+    }
+  }
+  cv::merge(std::vector<cv::Mat>{vignetting_, vignetting_, vignetting_}, vignetting_);
+}
 
 Eigen::Vector2d Renderer::SamplePosition(int x, int y, int sample) const {
   const int s = options_.supersampling;

@@ -69,9 +69,10 @@ std::vector<HandwritingSample> TextHandwriting(const StrokeFont& font,
   THROW_CHECK(!strokes.empty(), "text handwriting: \"{}\" has nothing to write", text);
   // The tip's path: down along every stroke, up from each stroke's end to the next start.
   std::vector<Waypoint> path{{0.0, strokes.front().front(), false}};
-  for (const auto& stroke : strokes) {
+  for (size_t k = 0; k < strokes.size(); ++k) {
+    const std::vector<Eigen::Vector2d>& stroke = strokes[k];
     const double lift = (stroke.front() - path.back().tip_mm).norm();
-    if (path.size() > 1) {
+    if (k > 0) {
       path.push_back(
           {path.back().time_s + std::max(options.min_lift_s, lift / options.travel_speed_mm_s),
            stroke.front(),

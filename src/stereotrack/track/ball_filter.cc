@@ -17,6 +17,7 @@ void BallFilterOptions::Check() const {
 BallFilter::BallFilter(const BallisticModel& model, const BallFilterOptions& options)
     : model_(model), options_(options) {
   options_.Check();
+  full_covariance_ = Eigen::MatrixXd::Identity(Size(), Size());
 }
 
 void BallFilter::Init(double time_s,
