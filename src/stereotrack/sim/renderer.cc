@@ -74,6 +74,53 @@ class EdgeRow {
   std::vector<int> spread_;
 };
 
+// The noise of one row: per value the sum of four 16-bit uniforms from splitmix64 of the
+// row's stream (state + (i + 1) x the golden increment), which ApplySensor turns into a
+// standard normal (Irwin–Hall, scaled to unit variance; tails end at 3.5 sigma): a tenth of
+// the cost of Box–Muller. Integer arithmetic only, so the AVX2 version (four values at once,
+// chosen at run time where the CPU has it) gives the same numbers.
+constexpr uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
+
+// One value (uint64_t) or four (a vector of them), in place (a vector passed by value would
+// make the function's ABI depend on AVX).
+template <typename T>
+inline void IrwinHallSum(T* value) {
+  T z = *value;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  *value = (z & 0xffff) + ((z >> 16) & 0xffff) + ((z >> 32) & 0xffff) + (z >> 48);
+}
+
+void RowUniformsScalar(uint64_t state, int from, int values, int32_t* out) {
+  for (int i = from; i < values; ++i) {
+    uint64_t z = state + (i + 1) * kGolden;
+    IrwinHallSum(&z);
+    out[i] = static_cast<int32_t>(z);
+  }
+}
+
+__attribute__((target("avx2"))) void RowUniformsAvx2(uint64_t state, int values, int32_t* out) {
+  using Lanes = uint64_t __attribute__((vector_size(32)));
+  Lanes z = {state + kGolden, state + 2 * kGolden, state + 3 * kGolden, state + 4 * kGolden};
+  int i = 0;
+  for (; i + 4 <= values; i += 4, z += 4 * kGolden) {
+    Lanes sum = z;
+    IrwinHallSum(&sum);
+    for (int k = 0; k < 4; ++k) out[i + k] = static_cast<int32_t>(sum[k]);
+  }
+  RowUniformsScalar(state, i, values, out);
+}
+
+void RowUniforms(uint64_t state, int values, int32_t* out) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) {
+    RowUniformsAvx2(state, values, out);
+  } else {
+    RowUniformsScalar(state, 0, values, out);
+  }
+}
+
 // One row of the sensor: signal = radiance x vignetting x gain (or the exposed radiance as it
 // is where `vignetting` is null), plus sqrt(read variance + shot x signal) x the standard
 // normal made of `uniforms` (see ApplySensor), rounded to 8 bits. Four values at a time where
@@ -309,21 +356,9 @@ cv::Mat Renderer::ApplySensor(const cv::Mat& radiance, uint64_t noise_seed) cons
   cv::Mat image(radiance.size(), CV_8UC3);
   cv::parallel_for_(cv::Range(0, radiance.rows), [&](const cv::Range& rows) {
     std::vector<int32_t> uniforms(values, 2 * 65535);  // the mean of four: no noise
-    cv::Mat exposure_row;
     for (int y = rows.start; y < rows.end; ++y) {
       if (noisy) {
-        // Standard normal approximated by the sum of four 16-bit uniforms (Irwin–Hall, scaled
-        // to unit variance below; tails end at 3.5 sigma): a tenth of the cost of Box–Muller.
-        uint64_t state = Random::Mix(noise_seed, static_cast<uint64_t>(y));
-        for (int32_t& sum : uniforms) {
-          state += 0x9e3779b97f4a7c15ULL;
-          uint64_t z = state;
-          z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-          z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-          z ^= z >> 31;
-          sum = static_cast<int32_t>((z & 0xffff) + ((z >> 16) & 0xffff) + ((z >> 32) & 0xffff) +
-                                     (z >> 48));
-        }
+        RowUniforms(Random::Mix(noise_seed, static_cast<uint64_t>(y)), values, uniforms.data());
       }
       const float* in = exposed ? blurred.ptr<float>(y) : radiance.ptr<float>(y);
       const float* vignetting = vignetting_.ptr<float>(y);
