@@ -17,3 +17,7 @@ target_compile_options(ball_bench PRIVATE ${STEREOTRACK_WARNINGS})
 add_executable(matcher_bench matcher_bench.cc)
 target_link_libraries(matcher_bench PRIVATE stereotrack::detect benchmark::benchmark)
 target_compile_options(matcher_bench PRIVATE ${STEREOTRACK_WARNINGS})
+
+add_executable(planes_bench planes_bench.cc)
+target_link_libraries(planes_bench PRIVATE stereotrack::pipeline stereotrack::sim benchmark::benchmark)
+target_compile_options(planes_bench PRIVATE ${STEREOTRACK_WARNINGS})

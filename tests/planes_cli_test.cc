@@ -63,11 +63,14 @@ TEST(PlanesCli, MiddleburyPlanesAgainstTheirGroundTruth) {
       const PlaneError e = Nearest(found, n.normalized(), d);
       std::cout << scene << " plane " << k << " (d " << d << " mm): normal " << e.angle_deg
                 << " deg, offset " << 100 * e.offset_fraction << " %\n";
-      // Met on Piano's floor (its largest plane); the others are reported (README: Playtable's
-      // carpet and Shelves' back wall carry few corners, the objects before them many).
-      if (scene == "Piano" && k == 0) {
-        EXPECT_LE(e.angle_deg, 2.0);
-        EXPECT_LE(e.offset_fraction, 0.02);
+      // The figures (2 degrees, 2 %) where they are met: every floor (each scene's
+      // largest plane but Shelves') and PlaytableP's table top. The others are reported
+      // (README: Playtable's white table top carries only the toys' corners, a few cm above
+      // it; Shelves' bare red wall only the corners of its rails).
+      const bool met = (k == 0 && scene != "Shelves") || (scene == "PlaytableP" && k == 1);
+      if (met) {
+        EXPECT_LE(e.angle_deg, 2.0) << scene << " plane " << k;
+        EXPECT_LE(e.offset_fraction, 0.02) << scene << " plane " << k;
       }
     }
   }

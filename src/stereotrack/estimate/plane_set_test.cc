@@ -58,6 +58,66 @@ TEST(PlaneSet, FindsAFloorAndAWallNearAndFarAmongOutliers) {
   EXPECT_LE(wrong, 15);
 }
 
+// Points on the plane y = `height` (the camera's y points down) in a band of depths, each with
+// its pixel in a 640x480 pinhole camera (f = 600) and its surface's label.
+void AddBand(double height,
+             double near_mm,
+             double far_mm,
+             int count,
+             int label,
+             Random* random,
+             std::vector<UncertainPoint>* points,
+             std::vector<Eigen::Vector2d>* pixels,
+             std::vector<int>* labels) {
+  for (int i = 0; i < count; ++i) {
+    const double z = random->Uniform(near_mm, far_mm);
+    const Eigen::Vector3d x(random->Uniform(-0.4, 0.4) * z, height, z);
+    const double sigma = 2e-6 * z * z;
+    points->push_back({x + sigma * random->Gaussian() * x.normalized(), sigma});
+    pixels->push_back({600 * x.x() / z + 320, 600 * x.y() / z + 240});
+    labels->push_back(label);
+  }
+}
+
+TEST(PlaneSet, ALinkTestKeepsCoplanarPiecesOfTwoSurfacesApart) {
+  // A floor (y = 500: near band and far points) and chair seats 300 mm above it, far away. A
+  // plane tilted through the floor's near band and the seats holds more points than the floor
+  // does, so plain RANSAC takes it first; the images would say that it crosses the floor
+  // between them. The link test here knows the surfaces: links join points of one surface.
+  Random random(11);
+  std::vector<UncertainPoint> points;
+  std::vector<Eigen::Vector2d> pixels;
+  std::vector<int> labels;
+  AddBand(500, 1700, 1800, 55, 0, &random, &points, &pixels, &labels);
+  AddBand(500, 2000, 3000, 45, 0, &random, &points, &pixels, &labels);
+  AddBand(200, 2700, 2800, 70, 1, &random, &points, &pixels, &labels);
+  const Plane floor{Eigen::Vector3d(0, -1, 0), 500}, seats{Eigen::Vector3d(0, -1, 0), 200};
+  PlaneSetOptions options;
+  options.min_inlier_fraction = 0;
+  const std::vector<ExtractedPlane> plain = ExtractPlanes(points, options);
+  ASSERT_FALSE(plain.empty());
+  EXPECT_GT(PlaneAngleDeg(plain[0].plane, floor), 5) << "the scene sets no trap";
+  const PlaneLinkTest same_surface =
+      [&](const Plane&, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+        const auto label = [&](const Eigen::Vector2d& p) {
+          for (size_t i = 0; i < pixels.size(); ++i) {
+            if (pixels[i] == p) return labels[i];
+          }
+          return -1;
+        };
+        return label(a) == label(b);
+      };
+  const std::vector<ExtractedPlane> planes = ExtractPlanes(points, options, &pixels, same_surface);
+  ASSERT_GE(planes.size(), 2u);
+  EXPECT_LT(PlaneAngleDeg(planes[0].plane, floor), 0.5);
+  EXPECT_NEAR(planes[0].plane.d, 500, 5);
+  EXPECT_GE(planes[0].inliers.size(), 95u);
+  // The seats' band is narrow in depth, so their tilt is loose about it: checked where they are.
+  EXPECT_LT(PlaneAngleDeg(planes[1].plane, seats), 1.0);
+  EXPECT_LT(std::abs(planes[1].plane.SignedDistance({0, 200, 2750})), 5);
+  for (int i : planes[0].inliers) EXPECT_EQ(labels[i], 0);
+}
+
 TEST(PlaneSet, TooFewPointsAreNoPlane) {
   Random random(6);
   std::vector<UncertainPoint> points;

@@ -166,9 +166,14 @@ class PlanesTracker final : public PlanesPipeline {
     result.matching_sigma_px =
         options_.subpixel ? options_.subpixel_sigma_px : options_.whole_pixel_sigma_px;
     if (options_.subpixel && options_.estimate_sigma) {
-      ScaleToMeasuredSigma(pixels, &points, &result);
+      ScaleToMeasuredSigma(&points, &result);
     }
-    labeller_.Label(ExtractPlanes(points, options_.planes, &pixels), match_of_point, &result);
+    PlaneLinkTest link_test;
+    if (options_.photometric_links) {
+      link_test = PhotometricLinkTest(left, right, rig_, options_.photometric);
+    }
+    labeller_.Label(
+        ExtractPlanes(points, options_.planes, &pixels, link_test), match_of_point, &result);
     if (!result.found) {
       result.message = fmt::format("no plane among {} points ({} and {} corners, {} matches)",
                                    points.size(),
@@ -194,13 +199,12 @@ class PlanesTracker final : public PlanesPipeline {
   // The matching error of this pair, measured on its dominant plane: the points' sigmas are
   // rescaled so that their spread about that plane is the one they claim (the prior sigma is
   // generous, so the plane is found; the scale is the median absolute residual in sigmas over
-  // 0.6745, as for a normal distribution), within [0.25, 1] times the prior.
-  void ScaleToMeasuredSigma(const std::vector<Eigen::Vector2d>& pixels,
-                            std::vector<UncertainPoint>* points,
-                            PlanesResult* result) const {
+  // 0.6745, as for a normal distribution), within [0.25, 1] times the prior. The dominant
+  // plane here is plain RANSAC's: cheap, and only its residuals' spread is used.
+  void ScaleToMeasuredSigma(std::vector<UncertainPoint>* points, PlanesResult* result) const {
     PlaneSetOptions first = options_.planes;
     first.max_planes = 1;
-    const std::vector<ExtractedPlane> dominant = ExtractPlanes(*points, first, &pixels);
+    const std::vector<ExtractedPlane> dominant = ExtractPlanes(*points, first);
     if (dominant.empty() || dominant[0].inliers.size() < 20) return;
     std::vector<double> residuals;
     for (int i : dominant[0].inliers) {
@@ -256,6 +260,7 @@ void PlanesOptions::Check() const {
               "positive matching sigmas");
   subpixel_options.Check();
   planes.Check();
+  photometric.Check();
   labels.Check();
 }
 

@@ -6,8 +6,9 @@
 // Default method: ORB corners at full resolution on both images (one thread each), our Hamming
 // matcher over the epipolar band the rig gives (rows for a rectified pair), the right point
 // refined to a fraction of a pixel, distortion removed from the matched points only,
-// triangulation by the chosen method, each point with its depth-dependent sigma, planes by
-// RANSAC in sigmas (ExtractPlanes), then extents, classes and stable ids (PlaneLabeller).
+// triangulation by the chosen method, each point with its depth-dependent sigma, planes in
+// sigmas whose points the images link into one piece of surface (ExtractPlanes with a
+// PhotometricLinkTest), then extents, classes and stable ids (PlaneLabeller).
 
 #include <memory>
 #include <string>
@@ -19,6 +20,7 @@
 #include "stereotrack/detect/subpixel_match.h"
 #include "stereotrack/estimate/plane_set.h"
 #include "stereotrack/estimate/two_view_triangulation.h"
+#include "stereotrack/pipeline/photometric_links.h"
 #include "stereotrack/pipeline/plane_labeller.h"
 #include "stereotrack/pipeline/planes_result.h"
 
@@ -60,6 +62,10 @@ struct PlanesOptions {
   /// measure about 0.1 px, Middlebury's real pairs 0.15-0.3 px.
   bool estimate_sigma = true;
   PlaneSetOptions planes;
+  /// A plane's points link up only where the images agree between them under the plane
+  /// (PhotometricLinkTest); off: by their distance in the image alone.
+  bool photometric_links = true;
+  PhotometricLinkOptions photometric;
   PlaneLabellerOptions labels;
   /// With fewer band matches than this (and enough corners), the pipeline checks whether the
   /// images fit the rig's epipolar geometry at all and says so when not.

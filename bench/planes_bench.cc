@@ -1,0 +1,85 @@
+// The plane search of `stereotrack planes` on one rendered 1280x720 room pair, on one core
+// (CPU time; with --benchmark_repetitions the `min` statistic is the figure least disturbed
+// by a shared machine's other load): plain sequential RANSAC (the reference's step, what the
+// baseline runs), the coherent search with links by distance alone, and the default, the
+// coherent search with photometric links. The points are the default pipeline's matches on
+// that pair. Run: build/bench/planes_bench --benchmark_repetitions=5; compare within one run.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "stereotrack/estimate/plane_set.h"
+#include "stereotrack/pipeline/photometric_links.h"
+#include "stereotrack/pipeline/planes_pipeline.h"
+#include "stereotrack/sim/default_rig.h"
+#include "stereotrack/sim/planes_scene.h"
+#include "stereotrack/sim/stereo_sequence.h"
+
+namespace stereotrack {
+namespace {
+
+struct RoomPair {
+  StereoRig rig = sim::DefaultStereoRig();
+  cv::Mat left, right;
+  std::vector<UncertainPoint> points;
+  std::vector<Eigen::Vector2d> pixels;
+};
+
+const RoomPair& Room() {
+  static const RoomPair room = [] {
+    RoomPair pair;
+    const sim::PlanesScene scene(pair.rig, sim::PlanesSceneOptions());
+    const StereoFrame frame = sim::RenderStereoSequence(
+        pair.rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 0, 1, 1)[0];
+    cv::cvtColor(frame.left, pair.left, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(frame.right, pair.right, cv::COLOR_BGR2GRAY);
+    for (const StereoMatch& m : CreatePlanesPipeline("default", pair.rig)->Process(frame).matches) {
+      if (!m.triangulated) continue;
+      pair.points.push_back({m.point_mm, m.sigma_mm});
+      pair.pixels.push_back(m.left_px);
+    }
+    return pair;
+  }();
+  return room;
+}
+
+void BM_SequentialRansac(benchmark::State& state) {
+  const RoomPair& room = Room();
+  for (auto _ : state) benchmark::DoNotOptimize(ExtractPlanes(room.points).size());
+  state.counters["points"] = static_cast<double>(room.points.size());
+}
+
+void BM_CoherentDistanceLinks(benchmark::State& state) {
+  const RoomPair& room = Room();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ExtractPlanes(room.points, {}, &room.pixels).size());
+  }
+}
+
+void BM_CoherentPhotometricLinks(benchmark::State& state) {
+  const RoomPair& room = Room();
+  const PhotometricLinkTest test(room.left, room.right, room.rig);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ExtractPlanes(room.points, {}, &room.pixels, test).size());
+  }
+}
+
+double Minimum(const std::vector<double>& values) {
+  return *std::min_element(values.begin(), values.end());
+}
+
+BENCHMARK(BM_SequentialRansac)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_CoherentDistanceLinks)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_CoherentPhotometricLinks)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Minimum);
+
+}  // namespace
+}  // namespace stereotrack
+
+BENCHMARK_MAIN();
