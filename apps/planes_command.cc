@@ -67,6 +67,12 @@ void AddPlanesCommand(CLI::App& app) {
                    "Search unmatched corners along their epipolar lines by correlation "
                    "(true/false)")
       ->capture_default_str();
+  command
+      ->add_option("--photometric-links",
+                   job->options.photometric_links,
+                   "Link a plane's points only where the images agree between them under it "
+                   "(true/false; false: by image distance alone)")
+      ->capture_default_str();
   command->add_option("--up", *up, "Up in the rig frame, X,Y,Z (default 0,-1,0: a level rig)")
       ->expected(3)
       ->delimiter(',');

@@ -3,11 +3,14 @@
 // by a shared machine's other load): plain sequential RANSAC (the reference's step, what the
 // baseline runs), the coherent search with links by distance alone, and the default, the
 // coherent search with photometric links. The points are the default pipeline's matches on
-// that pair. Run: build/bench/planes_bench --benchmark_repetitions=5; compare within one run.
+// that pair. Then the whole baseline and default pipelines on that pair, on two cores.
+// Run: build/bench/planes_bench --benchmark_repetitions=5; compare within one run.
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <memory>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -23,9 +26,9 @@ namespace {
 
 struct RoomPair {
   StereoRig rig = sim::DefaultStereoRig();
-  cv::Mat left, right;
+  cv::Mat colour_left, colour_right, left, right;
   std::vector<UncertainPoint> points;
-  std::vector<Eigen::Vector2d> pixels;
+  std::vector<Eigen::Vector2d> pixels, undistorted;
 };
 
 const RoomPair& Room() {
@@ -34,12 +37,15 @@ const RoomPair& Room() {
     const sim::PlanesScene scene(pair.rig, sim::PlanesSceneOptions());
     const StereoFrame frame = sim::RenderStereoSequence(
         pair.rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 0, 1, 1)[0];
+    pair.colour_left = frame.left;
+    pair.colour_right = frame.right;
     cv::cvtColor(frame.left, pair.left, cv::COLOR_BGR2GRAY);
     cv::cvtColor(frame.right, pair.right, cv::COLOR_BGR2GRAY);
     for (const StereoMatch& m : CreatePlanesPipeline("default", pair.rig)->Process(frame).matches) {
       if (!m.triangulated) continue;
       pair.points.push_back({m.point_mm, m.sigma_mm});
       pair.pixels.push_back(m.left_px);
+      pair.undistorted.push_back(pair.rig.left().UndistortPoint(m.left_px));
     }
     return pair;
   }();
@@ -48,12 +54,14 @@ const RoomPair& Room() {
 
 void BM_SequentialRansac(benchmark::State& state) {
   const RoomPair& room = Room();
+  cv::setNumThreads(1);
   for (auto _ : state) benchmark::DoNotOptimize(ExtractPlanes(room.points).size());
   state.counters["points"] = static_cast<double>(room.points.size());
 }
 
 void BM_CoherentDistanceLinks(benchmark::State& state) {
   const RoomPair& room = Room();
+  cv::setNumThreads(1);
   for (auto _ : state) {
     benchmark::DoNotOptimize(ExtractPlanes(room.points, {}, &room.pixels).size());
   }
@@ -61,11 +69,26 @@ void BM_CoherentDistanceLinks(benchmark::State& state) {
 
 void BM_CoherentPhotometricLinks(benchmark::State& state) {
   const RoomPair& room = Room();
-  const PhotometricLinkTest test(room.left, room.right, room.rig);
+  cv::setNumThreads(1);
+  const PhotometricLinkTest test(room.left, room.right, room.rig, room.pixels, room.undistorted);
   for (auto _ : state) {
     benchmark::DoNotOptimize(ExtractPlanes(room.points, {}, &room.pixels, test).size());
   }
 }
+
+// The whole pipeline on the same pair on two cores (wall time: the default finds each image's
+// corners on a thread of its own and spreads parts of the plane search over OpenCV's threads).
+void BM_Pipeline(benchmark::State& state, const char* method) {
+  const RoomPair& room = Room();
+  cv::setNumThreads(2);
+  StereoFrame frame;
+  frame.left = room.colour_left;
+  frame.right = room.colour_right;
+  const std::unique_ptr<PlanesPipeline> pipeline = CreatePlanesPipeline(method, room.rig);
+  for (auto _ : state) benchmark::DoNotOptimize(pipeline->Process(frame).planes.size());
+}
+void BM_PipelineDefault(benchmark::State& state) { BM_Pipeline(state, "default"); }
+void BM_PipelineBaseline(benchmark::State& state) { BM_Pipeline(state, "baseline"); }
 
 double Minimum(const std::vector<double>& values) {
   return *std::min_element(values.begin(), values.end());
@@ -77,6 +100,14 @@ BENCHMARK(BM_CoherentDistanceLinks)
     ->ComputeStatistics("min", Minimum);
 BENCHMARK(BM_CoherentPhotometricLinks)
     ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_PipelineBaseline)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_PipelineDefault)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->ComputeStatistics("min", Minimum);
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core/hal/intrin.hpp>
+#include <opencv2/core/utility.hpp>
 #include <optional>
 
 #include "stereotrack/estimate/image_links.h"
@@ -194,18 +195,22 @@ class CoherentPlaneSearch {
     // Each candidate refined on its group linked by distance alone; the tested links make a
     // subset of those, so a candidate whose group is no larger than the best tested one so far
     // cannot win (the most promising are tested first).
-    std::vector<std::pair<int, Plane>> refined;
-    for (Plane plane : Candidates(remaining, in_pool, seed)) {
-      std::vector<int> group;
-      for (int round = 0;; ++round) {
-        group = Group(plane, remaining, false);
-        if (round == options_.refinements || group.size() < 3) break;
-        const std::optional<Plane> refitted = FitTo(points_, group);
-        if (!refitted) break;
-        plane = FacingOrigin(*refitted);
+    const std::vector<Plane> candidates = Candidates(remaining, in_pool, seed);
+    std::vector<std::pair<int, Plane>> refined(candidates.size());
+    cv::parallel_for_(cv::Range(0, static_cast<int>(candidates.size())), [&](const cv::Range& r) {
+      for (int k = r.start; k < r.end; ++k) {
+        Plane plane = candidates[k];
+        std::vector<int> group;
+        for (int round = 0;; ++round) {
+          group = Group(plane, remaining, false);
+          if (round == options_.refinements || group.size() < 3) break;
+          const std::optional<Plane> refitted = FitTo(points_, group);
+          if (!refitted) break;
+          plane = FacingOrigin(*refitted);
+        }
+        refined[k] = {static_cast<int>(group.size()), plane};
       }
-      refined.push_back({static_cast<int>(group.size()), plane});
-    }
+    });
     std::stable_sort(refined.begin(), refined.end(), [](const auto& a, const auto& b) {
       return a.first > b.first;
     });
@@ -234,7 +239,7 @@ class CoherentPlaneSearch {
     if (graph_.empty() || inliers.empty()) return inliers;
     LinkTest accept;
     if (link_test_ && tested) {
-      accept = [&](int i, int j) { return link_test_(plane, pixels_[i], pixels_[j]); };
+      accept = [&](int i, int j) { return link_test_(plane, i, j); };
     }
     return LargestLinkedGroup(inliers, graph_, links_, accept);
   }
@@ -245,11 +250,13 @@ class CoherentPlaneSearch {
                                 uint64_t seed) const {
     const int n = static_cast<int>(remaining.size());
     const MsacPool pool(points_, remaining, options_.max_sigmas);
-    auto score = [&](const Plane& plane) { return pool.Score(plane); };
     Random random(seed);
-    std::vector<std::pair<float, Plane>> best;  // highest score first
+    std::vector<Plane> hypotheses;
+    // A small pool needs fewer: four draws per point at most.
+    const int draws = std::min(options_.hypotheses, 4 * n);
+    hypotheses.reserve(draws);
     std::vector<int> near;
-    for (int h = 0; h < options_.hypotheses; ++h) {
+    for (int h = 0; h < draws; ++h) {
       int chosen[3];
       chosen[0] = remaining[random.UniformInt(0, n - 1)];
       near.clear();
@@ -273,9 +280,15 @@ class CoherentPlaneSearch {
       }
       const std::optional<Plane> plane =
           PlaneThrough(points_[chosen[0]].x, points_[chosen[1]].x, points_[chosen[2]].x);
-      if (!plane) continue;
-      Keep(score(*plane), FacingOrigin(*plane), &best);
+      if (plane) hypotheses.push_back(FacingOrigin(*plane));
     }
+    // Scored on all threads, kept in the order drawn (the same result on any number).
+    std::vector<float> scores(hypotheses.size());
+    cv::parallel_for_(cv::Range(0, static_cast<int>(hypotheses.size())), [&](const cv::Range& r) {
+      for (int h = r.start; h < r.end; ++h) scores[h] = pool.Score(hypotheses[h]);
+    });
+    std::vector<std::pair<float, Plane>> best;  // highest score first
+    for (size_t h = 0; h < hypotheses.size(); ++h) Keep(scores[h], hypotheses[h], &best);
     std::vector<Plane> planes;
     for (const auto& [s, plane] : best) planes.push_back(plane);
     return planes;

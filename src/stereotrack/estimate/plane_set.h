@@ -47,10 +47,10 @@ struct PlaneSetOptions {
   /// Each inlier links to its link_neighbours nearest inliers within reach (among its three
   /// times as many nearest points).
   int link_neighbours = 8;
-  /// With image positions: hypotheses drawn per plane (local_fraction of them from a point
-  /// and two of its local_neighbours nearest in the image), the best `candidates` of them by
-  /// MSAC score refined `refinements` times on their groups linked by distance; the largest
-  /// group through the link test wins.
+  /// With image positions: hypotheses drawn per plane (at most four per point left; the
+  /// share local_fraction of them from a point and two of its local_neighbours nearest in the
+  /// image), the best `candidates` of them by MSAC score refined `refinements` times on their
+  /// groups linked by distance; the largest group through the link test wins.
   int hypotheses = 500;
   double local_fraction = 0.5;
   int local_neighbours = 10;
@@ -73,9 +73,8 @@ struct ExtractedPlane {
   double rms_mm = 0;
 };
 
-// Whether the points seen at pixels `a` and `b` can lie on one piece of `plane`.
-using PlaneLinkTest =
-    std::function<bool(const Plane& plane, const Eigen::Vector2d& a, const Eigen::Vector2d& b)>;
+// Whether points i and j can lie on one piece of `plane` (their pixels are the ones given).
+using PlaneLinkTest = std::function<bool(const Plane& plane, int i, int j)>;
 
 // Planes by inlier count, largest first. Fewer points than a plane needs: none.
 // `pixels`: where each point was seen (the left image), for the linking above; nullptr: none.

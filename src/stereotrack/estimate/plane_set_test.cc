@@ -97,16 +97,9 @@ TEST(PlaneSet, ALinkTestKeepsCoplanarPiecesOfTwoSurfacesApart) {
   const std::vector<ExtractedPlane> plain = ExtractPlanes(points, options);
   ASSERT_FALSE(plain.empty());
   EXPECT_GT(PlaneAngleDeg(plain[0].plane, floor), 5) << "the scene sets no trap";
-  const PlaneLinkTest same_surface =
-      [&](const Plane&, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-        const auto label = [&](const Eigen::Vector2d& p) {
-          for (size_t i = 0; i < pixels.size(); ++i) {
-            if (pixels[i] == p) return labels[i];
-          }
-          return -1;
-        };
-        return label(a) == label(b);
-      };
+  const PlaneLinkTest same_surface = [&](const Plane&, int i, int j) {
+    return labels[i] == labels[j];
+  };
   const std::vector<ExtractedPlane> planes = ExtractPlanes(points, options, &pixels, same_surface);
   ASSERT_GE(planes.size(), 2u);
   EXPECT_LT(PlaneAngleDeg(planes[0].plane, floor), 0.5);

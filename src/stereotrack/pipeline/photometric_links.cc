@@ -23,25 +23,29 @@ void PhotometricLinkOptions::Check() const {
 PhotometricLinkTest::PhotometricLinkTest(const cv::Mat& left,
                                          const cv::Mat& right,
                                          const StereoRig& rig,
+                                         const std::vector<Eigen::Vector2d>& pixels,
+                                         const std::vector<Eigen::Vector2d>& undistorted,
                                          const PhotometricLinkOptions& options)
     : left_(left),
       right_(right),
       rig_(rig),
+      pixels_(pixels),
+      undistorted_(undistorted),
       right_from_left_(rig.right_from_left()),
       options_(options) {
   options_.Check();
   CHECK(left.type() == CV_8UC1 && right.type() == CV_8UC1,
         "photometric links need 8-bit grey images");
+  CHECK(pixels.size() == undistorted.size(), "photometric links: as many pixels as points");
 }
 
-bool PhotometricLinkTest::operator()(const Plane& plane,
-                                     const Eigen::Vector2d& a,
-                                     const Eigen::Vector2d& b) const {
+bool PhotometricLinkTest::operator()(const Plane& plane, int i, int j) const {
+  const Eigen::Vector2d &a = pixels_[i], &b = pixels_[j];
   const int pieces = static_cast<int>((b - a).norm() / options_.step_px);
   if (pieces < 2) return true;
-  // The samples lie evenly between the ends' undistorted coordinates (two undistortions per
-  // link; the path bends with the lens as a straight line in the scene does).
-  const Eigen::Vector2d from = rig_.left().UndistortPoint(a), to = rig_.left().UndistortPoint(b);
+  // The samples lie evenly between the ends' undistorted coordinates (the path bends with the
+  // lens as a straight line in the scene does).
+  const Eigen::Vector2d &from = undistorted_[i], &to = undistorted_[j];
   const Eigen::Vector2d focal(rig_.left().fx(), rig_.left().fy());
   int textured = 0, agreeing = 0;
   for (int k = 1; k < pieces; ++k) {

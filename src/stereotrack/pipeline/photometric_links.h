@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "stereotrack/core/stereo_rig.h"
 #include "stereotrack/estimate/plane.h"
@@ -32,13 +33,17 @@ struct PhotometricLinkOptions {
 
 class PhotometricLinkTest {
  public:
-  // 8-bit grey images of the rig's cameras (kept by reference: they must outlive the test).
+  // 8-bit grey images of the rig's cameras; the points' raw left pixels and their undistorted
+  // coordinates (all kept by reference: they must outlive the test).
   PhotometricLinkTest(const cv::Mat& left,
                       const cv::Mat& right,
                       const StereoRig& rig,
+                      const std::vector<Eigen::Vector2d>& pixels,
+                      const std::vector<Eigen::Vector2d>& undistorted,
                       const PhotometricLinkOptions& options = {});
 
-  bool operator()(const Plane& plane, const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Points i and j (a PlaneLinkTest).
+  bool operator()(const Plane& plane, int i, int j) const;
 
  private:
   // +1: the sample at left pixel (x, y), whose undistorted coordinates are given, agrees
@@ -49,6 +54,8 @@ class PhotometricLinkTest {
   const cv::Mat& left_;
   const cv::Mat& right_;
   const StereoRig& rig_;
+  const std::vector<Eigen::Vector2d>& pixels_;
+  const std::vector<Eigen::Vector2d>& undistorted_;
   Rigid3d right_from_left_;
   PhotometricLinkOptions options_;
 };

@@ -109,7 +109,7 @@ class PlanesTracker final : public PlanesPipeline {
     const std::vector<HammingMatch> matches = MatchHamming(
         left_features.descriptors, right_found.descriptors, &candidates, options_.matching);
     std::vector<UncertainPoint> points;
-    std::vector<Eigen::Vector2d> pixels;
+    std::vector<Eigen::Vector2d> pixels, undistorted;
     std::vector<int> match_of_point;
     // Refines a pair to a fraction of a pixel, triangulates it and keeps it.
     auto add = [&](StereoMatch match) {
@@ -133,6 +133,7 @@ class PlanesTracker final : public PlanesPipeline {
             options_.subpixel ? options_.subpixel_sigma_px : options_.whole_pixel_sigma_px);
         points.push_back({match.point_mm, match.sigma_mm});
         pixels.push_back(match.left_px);
+        undistorted.push_back(l);
         match_of_point.push_back(static_cast<int>(result.matches.size()));
       }
       result.matches.push_back(match);
@@ -170,7 +171,7 @@ class PlanesTracker final : public PlanesPipeline {
     }
     PlaneLinkTest link_test;
     if (options_.photometric_links) {
-      link_test = PhotometricLinkTest(left, right, rig_, options_.photometric);
+      link_test = PhotometricLinkTest(left, right, rig_, pixels, undistorted, options_.photometric);
     }
     labeller_.Label(
         ExtractPlanes(points, options_.planes, &pixels, link_test), match_of_point, &result);
