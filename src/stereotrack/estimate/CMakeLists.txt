@@ -1,5 +1,5 @@
 stereotrack_add_library(estimate
-  SRCS hand_eye.cc image_links.cc line_geometry.cc marker_layout_adjustment.cc multi_view_pose.cc pivot.cc plane.cc pose_pivot.cc rigid_alignment.cc plane_set.cc triangulation.cc two_view_triangulation.cc
+  SRCS coherent_plane_search.cc hand_eye.cc image_links.cc line_geometry.cc marker_layout_adjustment.cc multi_view_pose.cc pivot.cc plane.cc pose_pivot.cc rigid_alignment.cc plane_set.cc triangulation.cc two_view_triangulation.cc
   DEPS stereotrack::core Ceres::ceres)
 
 stereotrack_add_test(estimate_test

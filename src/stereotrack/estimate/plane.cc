@@ -60,6 +60,25 @@ std::optional<Plane> FitPlane(const std::vector<UncertainPoint>& points) {
       [&](size_t i) { return 1.0 / (points[i].sigma_mm * points[i].sigma_mm); });
 }
 
+std::optional<Plane> FitPlane(const std::vector<UncertainPoint>& points,
+                              const std::vector<int>& indices) {
+  return FitWeighted(
+      indices.size(),
+      [&](size_t k) { return points[indices[k]].x; },
+      [&](size_t k) {
+        const double sigma = points[indices[k]].sigma_mm;
+        return 1.0 / (sigma * sigma);
+      });
+}
+
+Plane FacingOrigin(Plane plane) {
+  if (plane.d < 0) {
+    plane.normal = -plane.normal;
+    plane.d = -plane.d;
+  }
+  return plane;
+}
+
 std::vector<Plane> PlaneEstimator::Estimate(const std::vector<Sample>& minimal) const {
   const std::optional<Plane> plane = PlaneThrough(minimal[0], minimal[1], minimal[2]);
   if (!plane) return {};

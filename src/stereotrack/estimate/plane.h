@@ -51,6 +51,12 @@ struct UncertainPoint {
 
 // Weighted total least squares (weights 1 / sigma^2); nullopt as FitPlane.
 std::optional<Plane> FitPlane(const std::vector<UncertainPoint>& points);
+// The same over points[indices].
+std::optional<Plane> FitPlane(const std::vector<UncertainPoint>& points,
+                              const std::vector<int>& indices);
+
+// The same plane with its normal towards the origin (d >= 0).
+Plane FacingOrigin(Plane plane);
 
 // For Ransac(): residual = distance to the plane in units of the point's sigma, so one
 // threshold (in sigmas) fits near and far points alike.

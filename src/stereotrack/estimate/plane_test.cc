@@ -49,5 +49,22 @@ TEST(Plane, DegenerateInputIsNoPlane) {
   EXPECT_FALSE(Ransac(PlaneEstimator(), {{0, 0, 0}, {1, 0, 0}}, RansacOptions()).success);
 }
 
+TEST(Plane, FitOverChosenPointsAndFacingTheOrigin) {
+  // z = 1000 for the chosen points; the others far off it.
+  std::vector<UncertainPoint> points = {{{0, 0, 1000}, 1},
+                                        {{500, 0, 900}, 1},
+                                        {{100, 0, 1000}, 2},
+                                        {{0, 100, 1000}, 1},
+                                        {{0, 0, 3000}, 1},
+                                        {{100, 100, 1000}, 4}};
+  const std::optional<Plane> plane = FitPlane(points, {0, 2, 3, 5});
+  ASSERT_TRUE(plane);
+  const Plane facing = FacingOrigin(*plane);
+  EXPECT_NEAR(facing.normal.z(), -1, 1e-12);
+  EXPECT_NEAR(facing.d, 1000, 1e-9);
+  EXPECT_EQ(FacingOrigin(facing).d, facing.d);
+  EXPECT_FALSE(FitPlane(points, {0, 2}));
+}
+
 }  // namespace
 }  // namespace stereotrack

@@ -7,5 +7,5 @@ stereotrack_add_library(pipeline
        stereotrack::io opencv_video opencv_calib3d)
 
 stereotrack_add_test(pipeline_test
-  SRCS ball_tracker_test.cc markerpen_pipeline_test.cc pen_tracker_test.cc planes_pipeline_test.cc runner_test.cc
+  SRCS ball_tracker_test.cc markerpen_pipeline_test.cc pen_tracker_test.cc photometric_links_test.cc planes_pipeline_test.cc runner_test.cc
   DEPS stereotrack::pipeline stereotrack::sim stereotrack::eval)
