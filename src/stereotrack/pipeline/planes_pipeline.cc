@@ -111,15 +111,16 @@ class PlanesTracker final : public PlanesPipeline {
     std::vector<UncertainPoint> points;
     std::vector<Eigen::Vector2d> pixels, undistorted;
     std::vector<int> match_of_point;
-    // Refines a pair to a fraction of a pixel, triangulates it and keeps it.
-    auto add = [&](StereoMatch match) {
-      const Eigen::Vector2d l = rig_.left().UndistortPoint(match.left_px);
+    // Refines a pair (the left one keypoint `query`) to a fraction of a pixel, triangulates it
+    // and keeps it.
+    auto add = [&](StereoMatch match, int query) {
       if (options_.subpixel) {
         const std::optional<Eigen::Vector2d> refined =
             RefineMatch(left, right, match.left_px, match.right_px, options_.subpixel_options);
         if (!refined) return;  // off by whole pixels or on a flat patch: not a reliable match
         match.right_px = *refined;
       }
+      const Eigen::Vector2d l = ln.empty() ? rig_.left().UndistortPoint(match.left_px) : ln[query];
       const Eigen::Vector2d r = rig_.right().UndistortPoint(match.right_px);
       const std::optional<Eigen::Vector3d> x =
           Triangulate(options_.triangulation, l, r, right_from_left_);
@@ -141,7 +142,7 @@ class PlanesTracker final : public PlanesPipeline {
     std::vector<bool> matched(lp.size(), false);
     for (const HammingMatch& m : matches) {
       matched[m.query] = true;
-      add({{lp[m.query].x, lp[m.query].y}, {rp[m.train].x, rp[m.train].y}, m.distance});
+      add({{lp[m.query].x, lp[m.query].y}, {rp[m.train].x, rp[m.train].y}, m.distance}, m.query);
     }
     // The other left corners, searched by correlation along their epipolar lines within the
     // depths of the matches around them.
@@ -159,7 +160,7 @@ class PlanesTracker final : public PlanesPipeline {
                                               std::max(depths->first, options_.min_depth_mm),
                                               std::min(depths->second, options_.max_depth_mm),
                                               options_.epipolar_search_options)) {
-          add({l, *r, -1});
+          add({l, *r, -1}, static_cast<int>(q));
           ++result.searched_matches;
         }
       }
