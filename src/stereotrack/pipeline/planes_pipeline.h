@@ -42,9 +42,9 @@ struct PlanesOptions {
   /// With the subpixel step: left corners the descriptors did not match are searched along
   /// their epipolar line by correlation (SearchEpipolarLine) for weakly textured surfaces
   /// whose corners' descriptors do not agree. Off by default: on the rendered room it adds
-  /// 64 % more points (normal error max 0.80 -> 0.56 degrees) at 64 % of the speed (1280x720:
-  /// 104 -> 67 pairs/s, under the 5x target), and on Middlebury it moves the planes found by
-  /// as much either way as small setting changes do (README).
+  /// 64 % more points (normal error max 0.82 -> 0.59 degrees) at about 60 % of the speed
+  /// (under the 5x target), and on Middlebury it loses Playtable's floor and PlaytableP's
+  /// table top (README).
   bool epipolar_search = false;
   EpipolarSearchOptions epipolar_search_options;
   /// The search stays within the depths of the matched points in the 3x3 cells of this size
