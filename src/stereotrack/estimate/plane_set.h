@@ -44,8 +44,8 @@ struct PlaneSetOptions {
   double link_spacings = 2.5;
   /// With a link test as well, the links reach this many spacings, and each must pass it.
   double tested_link_spacings = 6;
-  /// Each inlier links to its link_neighbours nearest inliers within reach (among its three
-  /// times as many nearest points).
+  /// Each inlier links to its link_neighbours nearest inliers within reach (among its twice
+  /// as many nearest points).
   int link_neighbours = 8;
   /// With image positions: hypotheses drawn per plane (at most four per point left; the
   /// share local_fraction of them from a point and two of its local_neighbours nearest in the

@@ -93,8 +93,11 @@ int PhotometricLinkTest::Sample(const Plane& plane,
   const Eigen::Vector3d in_right = right_from_left_ * (ray * depth);
   if (in_right.z() <= 0) return -1;
   const Eigen::Vector2d q = rig_.right().Project(in_right);
+  // Checked before the conversion: a plane nearly along the ray puts q anywhere.
+  if (!(q.x() >= h && q.y() >= h && q.x() < right_.cols - h - 1 && q.y() < right_.rows - h - 1)) {
+    return 0;
+  }
   const int x0 = static_cast<int>(std::floor(q.x())), y0 = static_cast<int>(std::floor(q.y()));
-  if (x0 < h || y0 < h || x0 + h + 1 >= right_.cols || y0 + h + 1 >= right_.rows) return 0;
   const float fx = static_cast<float>(q.x() - x0), fy = static_cast<float>(q.y() - y0);
   sum = sum2 = 0;
   double cross = 0;
