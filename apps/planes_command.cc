@@ -68,6 +68,11 @@ void AddPlanesCommand(CLI::App& app) {
                    "(true/false)")
       ->capture_default_str();
   command
+      ->add_option("--seed",
+                   job->options.planes.seed,
+                   "Seed of the plane search's random samples (the same seed, the same planes)")
+      ->capture_default_str();
+  command
       ->add_option("--photometric-links",
                    job->options.photometric_links,
                    "Link a plane's points only where the images agree between them under it "

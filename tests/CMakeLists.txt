@@ -38,6 +38,12 @@ stereotrack_add_test(ball_long_test
   LABELS long)
 add_dependencies(ball_long_test stereotrack)
 
+stereotrack_add_test(planes_long_test
+  SRCS planes_long_test.cc
+  DEPS stereotrack::io nlohmann_json::nlohmann_json
+  LABELS long)
+add_dependencies(planes_long_test stereotrack)
+
 stereotrack_add_test(stream_cli_test
   SRCS stream_cli_test.cc
   DEPS stereotrack::io nlohmann_json::nlohmann_json)

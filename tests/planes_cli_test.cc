@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "middlebury_planes.h"
 #include "run_binary.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/test_folder.h"
@@ -20,54 +21,28 @@
 namespace stereotrack {
 namespace {
 
-const std::string kMiddlebury = std::string(STEREOTRACK_DATA_DIR) + "/middlebury2014_trainingQ/";
-
-struct PlaneError {
-  double angle_deg = 180;
-  double offset_fraction = 1;
-};
-
-// The plane of `csv` nearest to n·x + d = 0 (angle in degrees plus offset error in percent).
-PlaneError Nearest(const CsvTable& csv, const Eigen::Vector3d& n, double d) {
-  PlaneError best;
-  for (int r = 0; r < csv.NumRows(); ++r) {
-    const Eigen::Vector3d m(csv.Number(r, "nx"), csv.Number(r, "ny"), csv.Number(r, "nz"));
-    const double angle = std::acos(std::min(1.0, std::abs(m.dot(n)))) * 180 / M_PI;
-    const double offset = std::abs(csv.Number(r, "d_mm") - d) / d;
-    if (angle + 100 * offset < best.angle_deg + 100 * best.offset_fraction) {
-      best = {angle, offset};
-    }
-  }
-  return best;
-}
-
 // Each scene's two largest planes in its ground truth (reference/gt_planes_and_orb_baseline.json,
 // n·x + d = 0 in the left camera frame, mm) against the nearest plane found.
 TEST(PlanesCli, MiddleburyPlanesAgainstTheirGroundTruth) {
   if (!std::filesystem::exists(kMiddlebury)) GTEST_SKIP() << "no data at " << kMiddlebury;
   TestFolder folder;
-  std::ifstream reference_file(kMiddlebury + "reference/gt_planes_and_orb_baseline.json");
-  const nlohmann::json reference = nlohmann::json::parse(reference_file);
   for (const std::string scene : {"Piano", "Playtable", "PlaytableP", "Shelves", "Motorcycle"}) {
     const std::string csv = folder / (scene + ".csv");
     const RunResult run =
         RunStereotrack("planes --middlebury " + kMiddlebury + scene + " --out " + csv);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const CsvTable found = CsvTable::Read(csv);
-    const nlohmann::json& planes = reference[scene]["top3_planes_camera_frame_mm"];
     for (int k = 0; k < 2; ++k) {
-      const Eigen::Vector3d n(planes[k]["normal"][0].get<double>(),
-                              planes[k]["normal"][1].get<double>(),
-                              planes[k]["normal"][2].get<double>());
-      const double d = planes[k]["d_mm"].get<double>();
-      const PlaneError e = Nearest(found, n.normalized(), d);
+      const ReferencePlane truth = MiddleburyPlane(scene, k);
+      const PlaneError e = Nearest(found, truth);
+      const double d = truth.d_mm;
       std::cout << scene << " plane " << k << " (d " << d << " mm): normal " << e.angle_deg
                 << " deg, offset " << 100 * e.offset_fraction << " %\n";
       // The figures (2 degrees, 2 %) where they are met whatever the plane search's
-      // seed (1-4 tried): every floor, each scene's largest plane but Shelves'. The others are
-      // reported (README: PlaytableP's table top and Motorcycle's wall meet them with some
-      // seeds; Playtable's white table top carries only the toys' corners, a few cm above it;
-      // Shelves' bare red wall only the corners of its rails).
+      // seed (planes_long_test tries 8): every floor, each scene's largest plane but Shelves'.
+      // The others are reported (README: PlaytableP's table top and Motorcycle's wall meet
+      // them with some seeds; Playtable's white table top carries only the toys' corners, a
+      // few cm above it; Shelves' bare red wall only the corners of its rails).
       const bool met = k == 0 && scene != "Shelves";
       if (met) {
         EXPECT_LE(e.angle_deg, 2.0) << scene << " plane " << k;
@@ -100,7 +75,7 @@ TEST(PlanesCli, SimulatedRoomWithEveryOutput) {
   for (int r = 0; r < truth.NumRows(); ++r) {
     if (truth.Number(r, "frame") != 0 || truth.Number(r, "found") != 1) continue;
     const Eigen::Vector3d n(truth.Number(r, "nx"), truth.Number(r, "ny"), truth.Number(r, "nz"));
-    const PlaneError e = Nearest(planes, n, truth.Number(r, "d_mm"));
+    const PlaneError e = Nearest(planes, {n, truth.Number(r, "d_mm")});
     EXPECT_LE(e.angle_deg, 1.0) << truth.Text(r, "class");
     EXPECT_LE(e.offset_fraction, 0.01) << truth.Text(r, "class");
   }
