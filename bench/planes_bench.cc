@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "stereotrack/estimate/image_links.h"
 #include "stereotrack/estimate/plane_set.h"
 #include "stereotrack/pipeline/photometric_links.h"
 #include "stereotrack/pipeline/planes_pipeline.h"
@@ -76,6 +77,15 @@ void BM_CoherentPhotometricLinks(benchmark::State& state) {
   }
 }
 
+// The image graph that the coherent search links points along (its default: the 16 nearest
+// within 6 mean spacings).
+void BM_NeighbourGraph(benchmark::State& state) {
+  const RoomPair& room = Room();
+  cv::setNumThreads(1);
+  const double radius = 6 * MeanSpacing(room.pixels);
+  for (auto _ : state) benchmark::DoNotOptimize(NeighbourGraph(room.pixels, radius, 16).size());
+}
+
 // The whole pipeline on the same pair on two cores (wall time: the default finds each image's
 // corners on a thread of its own and spreads parts of the plane search over OpenCV's threads).
 void BM_Pipeline(benchmark::State& state, const char* method) {
@@ -95,6 +105,7 @@ double Minimum(const std::vector<double>& values) {
 }
 
 BENCHMARK(BM_SequentialRansac)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_NeighbourGraph)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", Minimum);
 BENCHMARK(BM_CoherentDistanceLinks)
     ->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", Minimum);

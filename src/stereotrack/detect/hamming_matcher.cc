@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <opencv2/core/utility.hpp>
 
 #include "stereotrack/util/error.h"
 
@@ -144,7 +145,7 @@ std::vector<std::vector<int>> EpipolarBandCandidates(const std::vector<Eigen::Ve
   for (size_t k = 0; k < by_y.size(); ++k) ys[k] = r[by_y[k]].y();
 
   std::vector<std::vector<int>> candidates(left.size());
-  for (size_t i = 0; i < left.size(); ++i) {
+  auto band_of = [&](int i) {
     const Eigen::Vector3d ray = left[i].homogeneous();
     // The segment of the epipolar line between the two depths, in the right normalised plane;
     // its near end no closer than 1 mm in front of the right camera.
@@ -152,15 +153,15 @@ std::vector<std::vector<int>> EpipolarBandCandidates(const std::vector<Eigen::Ve
     const double tz = right_from_left.translation.z();
     double near_depth = min_depth_mm;
     if (rotated.z() * near_depth + tz < 1) {
-      if (rotated.z() <= 0) continue;  // never in front of the right camera
+      if (rotated.z() <= 0) return;  // never in front of the right camera
       near_depth = (1 - tz) / rotated.z();
-      if (near_depth >= max_depth_mm) continue;
+      if (near_depth >= max_depth_mm) return;
     }
     const Eigen::Vector2d a = (right_from_left * (near_depth * ray)).hnormalized();
     const Eigen::Vector2d b = (right_from_left * (max_depth_mm * ray)).hnormalized();
     const Eigen::Vector2d direction = b - a;
     const double length = direction.norm();
-    if (length < 1e-12) continue;
+    if (length < 1e-12) return;
     const Eigen::Vector2d unit = direction / length;
     const double y_low = std::min(a.y(), b.y()) - band, y_high = std::max(a.y(), b.y()) + band;
     for (auto k = std::lower_bound(ys.begin(), ys.end(), y_low); k != ys.end() && *k <= y_high;
@@ -172,7 +173,11 @@ std::vector<std::vector<int>> EpipolarBandCandidates(const std::vector<Eigen::Ve
       if (across <= band && along >= -band && along <= length + band) candidates[i].push_back(j);
     }
     std::sort(candidates[i].begin(), candidates[i].end());
-  }
+  };
+  // Each left point's band on all threads (each writes its own list).
+  cv::parallel_for_(cv::Range(0, static_cast<int>(left.size())), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i) band_of(i);
+  });
   return candidates;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core/utility.hpp>
 
 namespace stereotrack {
 namespace {
@@ -59,9 +60,10 @@ std::vector<int> ImageNeighbours::Near(int k, int count) const {
   const Eigen::Vector2d& p = pixels_[members_[k]];
   const auto [cx, cy] = Cell(p);
   const double limit = radius_ * radius_;
-  // With a count: a max-heap of the nearest so far (the farthest of them on top).
+  // The squared distances and positions found within the radius; with a count, the nearest so
+  // far in order (ties: the lower position first), kept by insertion (count is small).
   std::vector<std::pair<double, int>> found;
-  const auto farther = [](const auto& a, const auto& b) { return a.first < b.first; };
+  if (count > 0) found.reserve(count + 1);
   // Rings of cells outwards: ring r holds the cells at Chebyshev distance r, whose points lie
   // at least (r - 1) cells away; once `count` are found nearer than that, no ring beyond can
   // hold a nearer one.
@@ -69,7 +71,7 @@ std::vector<int> ImageNeighbours::Near(int k, int count) const {
   for (int r = 0; r <= rings; ++r) {
     const double reach = (r - 1) * cell_px_;
     if (count > 0 && static_cast<int>(found.size()) == count && r > 1 &&
-        found.front().first <= reach * reach) {
+        found.back().first <= reach * reach) {
       break;
     }
     for (int y = cy - r; y <= cy + r; ++y) {
@@ -81,23 +83,20 @@ std::vector<int> ImageNeighbours::Near(int k, int count) const {
         for (int i = cell_start_[cell]; i < cell_start_[cell + 1]; ++i) {
           const int j = by_cell_[i];
           if (j == k) continue;
-          const double distance = (cell_pixels_[i] - p).squaredNorm();
-          if (distance > limit) continue;
+          const std::pair<double, int> entry((cell_pixels_[i] - p).squaredNorm(), j);
+          if (entry.first > limit) continue;
           if (count <= 0) {
-            found.push_back({distance, j});
-          } else if (static_cast<int>(found.size()) < count) {
-            found.push_back({distance, j});
-            std::push_heap(found.begin(), found.end(), farther);
-          } else if (distance < found.front().first) {
-            std::pop_heap(found.begin(), found.end(), farther);
-            found.back() = {distance, j};
-            std::push_heap(found.begin(), found.end(), farther);
+            found.push_back(entry);
+            continue;
           }
+          const bool full = static_cast<int>(found.size()) == count;
+          if (full && !(entry < found.back())) continue;
+          if (full) found.pop_back();
+          found.insert(std::upper_bound(found.begin(), found.end(), entry), entry);
         }
       }
     }
   }
-  if (count > 0) std::sort_heap(found.begin(), found.end(), farther);
   std::vector<int> near;
   near.reserve(found.size());
   for (const auto& [distance, j] : found) near.push_back(j);
@@ -112,7 +111,9 @@ std::vector<std::vector<int>> NeighbourGraph(const std::vector<Eigen::Vector2d>&
   // Cells of about six points each when only the nearest few are wanted.
   const ImageNeighbours near(pixels, all, radius, count > 0 ? 2.5 * MeanSpacing(pixels) : 0);
   std::vector<std::vector<int>> graph(pixels.size());
-  for (size_t i = 0; i < all.size(); ++i) graph[i] = near.Near(static_cast<int>(i), count);
+  cv::parallel_for_(cv::Range(0, static_cast<int>(all.size())), [&](const cv::Range& r) {
+    for (int i = r.start; i < r.end; ++i) graph[i] = near.Near(i, count);
+  });
   return graph;
 }
 

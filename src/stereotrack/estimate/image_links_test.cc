@@ -20,8 +20,9 @@ std::vector<Eigen::Vector2d> RandomPixels(int count, uint64_t seed) {
   return pixels;
 }
 
-TEST(ImageLinks, TheGraphHoldsTheNearestWithinTheRadiusNearestFirst) {
-  const std::vector<Eigen::Vector2d> pixels = RandomPixels(600, 3);
+// The graph against all pairs compared: on random pixels, and on whole pixels of a grid with
+// gaps (corners at full resolution), where many lie at equal distances (the lower index first).
+void ExpectTheGraphOfAllPairs(const std::vector<Eigen::Vector2d>& pixels) {
   for (const auto& [radius, count] : {std::pair{40.0, 0}, {60.0, 8}, {150.0, 24}, {500.0, 3}}) {
     const std::vector<std::vector<int>> graph = NeighbourGraph(pixels, radius, count);
     ASSERT_EQ(graph.size(), pixels.size());
@@ -43,6 +44,17 @@ TEST(ImageLinks, TheGraphHoldsTheNearestWithinTheRadiusNearestFirst) {
       ASSERT_EQ(found, expected) << "point " << i << ", radius " << radius << ", count " << count;
     }
   }
+}
+
+TEST(ImageLinks, TheGraphHoldsTheNearestWithinTheRadiusNearestFirst) {
+  ExpectTheGraphOfAllPairs(RandomPixels(600, 3));
+  std::vector<Eigen::Vector2d> grid;
+  for (int y = 0; y < 480; y += 16) {
+    for (int x = 0; x < 640; x += 12) {
+      if ((x * 7 + y * 3) % 5 != 0) grid.push_back({x, y});
+    }
+  }
+  ExpectTheGraphOfAllPairs(grid);
 }
 
 TEST(ImageLinks, GroupsFollowTheLinksTheTestAccepts) {

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <future>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "stereotrack/pipeline/planes_baseline.h"
 #include "stereotrack/util/error.h"
@@ -19,6 +21,34 @@ cv::Mat Grey(const cv::Mat& image) {
   cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
   return grey;
 }
+
+// One image's corners: the grey image, its ORB corners and descriptors, their pixels and
+// (unless the pair is rectified) their undistorted normalised coordinates.
+struct Corners {
+  cv::Mat grey;
+  BinaryFeatures features;
+  std::vector<cv::Point2f> pixels;
+  std::vector<Eigen::Vector2d> undistorted;
+};
+
+Corners FindCorners(const cv::Mat& image,
+                    const Camera& camera,
+                    bool undistort,
+                    const BinaryFeatureOptions& options) {
+  Corners corners;
+  corners.grey = Grey(image);
+  corners.features = DetectOrb(corners.grey, options);
+  corners.pixels = corners.features.Points();
+  if (undistort) corners.undistorted = UndistortAll(camera, corners.pixels);
+  return corners;
+}
+
+// A pair measured: refined, triangulated where it can be, and the left pixel's undistorted
+// normalised coordinates.
+struct MeasuredMatch {
+  StereoMatch match;
+  Eigen::Vector2d left_undistorted;
+};
 
 // The depths of the points matched so far, per cell of a grid over the left image: where the
 // matches around a corner say its depth lies.
@@ -83,87 +113,95 @@ class PlanesTracker final : public PlanesPipeline {
     PlanesResult result;
     result.frame = frame.index;
     result.time_s = frame.time_s;
-    const cv::Mat left = Grey(frame.left), right = Grey(frame.right);
-    // One image's corners on another thread while this one finds the other's.
-    std::future<BinaryFeatures> right_features =
-        std::async(std::launch::async, [&] { return DetectOrb(right, options_.features); });
-    const BinaryFeatures left_features = DetectOrb(left, options_.features);
-    const BinaryFeatures right_found = right_features.get();
-    result.keypoints_left = static_cast<int>(left_features.keypoints.size());
-    result.keypoints_right = static_cast<int>(right_found.keypoints.size());
-    const std::vector<cv::Point2f> lp = left_features.Points(), rp = right_found.Points();
-    std::vector<std::vector<int>> candidates;
-    std::vector<Eigen::Vector2d> ln, rn;
-    if (options_.rectified) {
-      candidates = RowBandCandidates(lp,
-                                     rp,
-                                     options_.band_px,
-                                     Disparity(options_.max_depth_mm),
-                                     Disparity(options_.min_depth_mm));
-    } else {
-      ln = UndistortAll(rig_.left(), lp);
-      rn = UndistortAll(rig_.right(), rp);
-      candidates = EpipolarBandCandidates(
-          ln, rn, rig_, options_.band_px, options_.min_depth_mm, options_.max_depth_mm);
-    }
+    // Each image's corners on a thread of its own (this one takes the left).
+    std::future<Corners> right_corners = std::async(std::launch::async, [&] {
+      return FindCorners(frame.right, rig_.right(), !options_.rectified, options_.features);
+    });
+    const Corners l = FindCorners(frame.left, rig_.left(), !options_.rectified, options_.features);
+    const Corners r = right_corners.get();
+    const cv::Mat &left = l.grey, &right = r.grey;
+    const std::vector<cv::Point2f>&lp = l.pixels, &rp = r.pixels;
+    result.keypoints_left = static_cast<int>(lp.size());
+    result.keypoints_right = static_cast<int>(rp.size());
+    const std::vector<std::vector<int>> candidates =
+        options_.rectified ? RowBandCandidates(lp,
+                                               rp,
+                                               options_.band_px,
+                                               Disparity(options_.max_depth_mm),
+                                               Disparity(options_.min_depth_mm))
+                           : EpipolarBandCandidates(l.undistorted,
+                                                    r.undistorted,
+                                                    rig_,
+                                                    options_.band_px,
+                                                    options_.min_depth_mm,
+                                                    options_.max_depth_mm);
     const std::vector<HammingMatch> matches = MatchHamming(
-        left_features.descriptors, right_found.descriptors, &candidates, options_.matching);
+        l.features.descriptors, r.features.descriptors, &candidates, options_.matching);
     std::vector<UncertainPoint> points;
     std::vector<Eigen::Vector2d> pixels, undistorted;
     std::vector<int> match_of_point;
-    // Refines a pair (the left one keypoint `query`) to a fraction of a pixel, triangulates it
-    // and keeps it.
-    auto add = [&](StereoMatch match, int query) {
-      if (options_.subpixel) {
-        const std::optional<Eigen::Vector2d> refined =
-            RefineMatch(left, right, match.left_px, match.right_px, options_.subpixel_options);
-        if (!refined) return;  // off by whole pixels or on a flat patch: not a reliable match
-        match.right_px = *refined;
+    // Keeps the pairs measured (on all threads, kept in order: the same on any number).
+    auto keep = [&](const std::vector<std::optional<MeasuredMatch>>& measured) {
+      for (const std::optional<MeasuredMatch>& m : measured) {
+        if (!m) continue;
+        if (m->match.triangulated) {
+          points.push_back({m->match.point_mm, m->match.sigma_mm});
+          pixels.push_back(m->match.left_px);
+          undistorted.push_back(m->left_undistorted);
+          match_of_point.push_back(static_cast<int>(result.matches.size()));
+        }
+        result.matches.push_back(m->match);
       }
-      const Eigen::Vector2d l = ln.empty() ? rig_.left().UndistortPoint(match.left_px) : ln[query];
-      const Eigen::Vector2d r = rig_.right().UndistortPoint(match.right_px);
-      const std::optional<Eigen::Vector3d> x =
-          Triangulate(options_.triangulation, l, r, right_from_left_);
-      if (x && x->z() >= options_.min_depth_mm && x->z() <= options_.max_depth_mm) {
-        match.triangulated = true;
-        match.point_mm = *x;
-        match.sigma_mm = StereoPointSigmaMm(
-            x->z(),
-            focal_px_,
-            baseline_mm_,
-            options_.subpixel ? options_.subpixel_sigma_px : options_.whole_pixel_sigma_px);
-        points.push_back({match.point_mm, match.sigma_mm});
-        pixels.push_back(match.left_px);
-        undistorted.push_back(l);
-        match_of_point.push_back(static_cast<int>(result.matches.size()));
-      }
-      result.matches.push_back(match);
     };
-    std::vector<bool> matched(lp.size(), false);
-    for (const HammingMatch& m : matches) {
-      matched[m.query] = true;
-      add({{lp[m.query].x, lp[m.query].y}, {rp[m.train].x, rp[m.train].y}, m.distance}, m.query);
-    }
+    std::vector<std::optional<MeasuredMatch>> measured(matches.size());
+    cv::parallel_for_(cv::Range(0, static_cast<int>(matches.size())), [&](const cv::Range& range) {
+      for (int k = range.start; k < range.end; ++k) {
+        const HammingMatch& m = matches[k];
+        measured[k] =
+            Measure({{lp[m.query].x, lp[m.query].y}, {rp[m.train].x, rp[m.train].y}, m.distance},
+                    l.undistorted.empty() ? nullptr : &l.undistorted[m.query],
+                    left,
+                    right);
+      }
+    });
+    keep(measured);
     // The other left corners, searched by correlation along their epipolar lines within the
     // depths of the matches around them.
     if (options_.subpixel && options_.epipolar_search) {
-      const DepthSupport support(pixels, points, left.size(), options_.support_cell_px);
+      std::vector<bool> matched(lp.size(), false);
+      for (const HammingMatch& m : matches) matched[m.query] = true;
+      std::vector<int> unmatched;
       for (size_t q = 0; q < lp.size(); ++q) {
-        if (matched[q]) continue;
-        const Eigen::Vector2d l(lp[q].x, lp[q].y);
-        const std::optional<std::pair<double, double>> depths = support.Around(l, 1.15);
-        if (!depths) continue;
-        if (const auto r = SearchEpipolarLine(left,
-                                              right,
-                                              rig_,
-                                              l,
-                                              std::max(depths->first, options_.min_depth_mm),
-                                              std::min(depths->second, options_.max_depth_mm),
-                                              options_.epipolar_search_options)) {
-          add({l, *r, -1}, static_cast<int>(q));
-          ++result.searched_matches;
-        }
+        if (!matched[q]) unmatched.push_back(static_cast<int>(q));
       }
+      const DepthSupport support(pixels, points, left.size(), options_.support_cell_px);
+      measured.assign(unmatched.size(), std::nullopt);
+      cv::parallel_for_(
+          cv::Range(0, static_cast<int>(unmatched.size())), [&](const cv::Range& range) {
+            for (int k = range.start; k < range.end; ++k) {
+              const int q = unmatched[k];
+              const Eigen::Vector2d at(lp[q].x, lp[q].y);
+              const auto depths = support.Around(at, 1.15);
+              if (!depths) continue;
+              const std::optional<Eigen::Vector2d> found =
+                  SearchEpipolarLine(left,
+                                     right,
+                                     rig_,
+                                     at,
+                                     std::max(depths->first, options_.min_depth_mm),
+                                     std::min(depths->second, options_.max_depth_mm),
+                                     options_.epipolar_search_options);
+              if (found) {
+                measured[k] = Measure({at, *found, -1},
+                                      l.undistorted.empty() ? nullptr : &l.undistorted[q],
+                                      left,
+                                      right);
+              }
+            }
+          });
+      for (const std::optional<MeasuredMatch>& m : measured)
+        result.searched_matches += m.has_value();
+      keep(measured);
     }
     result.matching_sigma_px =
         options_.subpixel ? options_.subpixel_sigma_px : options_.whole_pixel_sigma_px;
@@ -183,7 +221,7 @@ class PlanesTracker final : public PlanesPipeline {
                                    rp.size(),
                                    matches.size());
       if (static_cast<int>(matches.size()) < options_.epipolar_check_below) {
-        const std::string misfit = EpipolarMisfit(left_features, right_found, lp, rp);
+        const std::string misfit = EpipolarMisfit(l.features, r.features, lp, rp);
         if (!misfit.empty()) result.message = misfit;
       }
     }
@@ -193,6 +231,36 @@ class PlanesTracker final : public PlanesPipeline {
   void Reset() override { labeller_.Reset(); }
 
  private:
+  // A pair (`left_undistorted`: its left pixel's undistorted coordinates where known) refined
+  // to a fraction of a pixel and triangulated; nothing where the refinement refuses it (off
+  // by whole pixels or on a flat patch: not a reliable match).
+  std::optional<MeasuredMatch> Measure(StereoMatch match,
+                                       const Eigen::Vector2d* left_undistorted,
+                                       const cv::Mat& left,
+                                       const cv::Mat& right) const {
+    if (options_.subpixel) {
+      const std::optional<Eigen::Vector2d> refined =
+          RefineMatch(left, right, match.left_px, match.right_px, options_.subpixel_options);
+      if (!refined) return std::nullopt;
+      match.right_px = *refined;
+    }
+    const Eigen::Vector2d l =
+        left_undistorted ? *left_undistorted : rig_.left().UndistortPoint(match.left_px);
+    const Eigen::Vector2d r = rig_.right().UndistortPoint(match.right_px);
+    const std::optional<Eigen::Vector3d> x =
+        Triangulate(options_.triangulation, l, r, right_from_left_);
+    if (x && x->z() >= options_.min_depth_mm && x->z() <= options_.max_depth_mm) {
+      match.triangulated = true;
+      match.point_mm = *x;
+      match.sigma_mm = StereoPointSigmaMm(
+          x->z(),
+          focal_px_,
+          baseline_mm_,
+          options_.subpixel ? options_.subpixel_sigma_px : options_.whole_pixel_sigma_px);
+    }
+    return MeasuredMatch{match, l};
+  }
+
   // xl - xr of a point at `depth_mm` on the left camera's axis, for a rectified rig.
   double Disparity(double depth_mm) const {
     return focal_px_ * baseline_mm_ / depth_mm + rig_.left().cx() - rig_.right().cx();
