@@ -81,19 +81,23 @@ struct PlanesTimes {
   double planes = 0;
 };
 
+// `look_ahead`: each pair's corners are prepared while the pair before it is processed (as
+// a stream runs); else one pair at a time.
 PlanesTimes TimePlanes(const std::string& method,
                        const PlanesOptions& options,
                        const PlanesFrames& loaded,
-                       double min_seconds) {
+                       double min_seconds,
+                       bool look_ahead = true) {
   PlanesTimes times;
   double total = 0;
   int processed = 0;
   long matches = 0, planes = 0;
   for (int pass = 0; pass == 0 || total < min_seconds; ++pass) {
     std::unique_ptr<PlanesPipeline> pipeline = CreatePlanesPipeline(method, loaded.rig, options);
-    for (const StereoFrame& frame : loaded.frames) {
+    for (size_t k = 0; k < loaded.frames.size(); ++k) {
       const auto start = Clock::now();
-      const PlanesResult result = pipeline->Process(frame);
+      if (look_ahead && k + 1 < loaded.frames.size()) pipeline->Prepare(loaded.frames[k + 1]);
+      const PlanesResult result = pipeline->Process(loaded.frames[k]);
       total += SecondsSince(start);
       ++processed;
       matches += static_cast<long>(result.matches.size());
@@ -109,7 +113,7 @@ PlanesTimes TimePlanes(const std::string& method,
 // Baseline, default, and default with the epipolar search alternating, `repeats` times;
 // medians.
 nlohmann::json Compare(const PlanesFrames& loaded, const BenchArgs& args) {
-  std::vector<double> baseline_fps, default_fps, searched_fps, floor_fps;
+  std::vector<double> baseline_fps, default_fps, single_fps, searched_fps, floor_fps;
   PlanesTimes b, d, u;
   const PlanesOptions options;
   PlanesOptions searched;
@@ -119,6 +123,7 @@ nlohmann::json Compare(const PlanesFrames& loaded, const BenchArgs& args) {
     floor_fps.push_back(MemoryFloorFps(loaded.frames));
     b = TimePlanes("baseline", options, loaded, 0);
     d = TimePlanes("default", options, loaded, args.min_seconds);
+    single_fps.push_back(TimePlanes("default", options, loaded, args.min_seconds, false).fps);
     u = TimePlanes("default", searched, loaded, args.min_seconds);
     baseline_fps.push_back(b.fps);
     default_fps.push_back(d.fps);
@@ -130,6 +135,8 @@ nlohmann::json Compare(const PlanesFrames& loaded, const BenchArgs& args) {
           {"baseline_fps", Median(baseline_fps)},
           {"default_fps", Median(default_fps)},
           {"ratio", Median(default_fps) / Median(baseline_fps)},
+          {"default_one_at_a_time_fps", Median(single_fps)},
+          {"ratio_one_at_a_time", Median(single_fps) / Median(baseline_fps)},
           {"default_with_search_fps", Median(searched_fps)},
           {"matches_default_with_search", u.matches},
           {"memory_floor_fps", Median(floor_fps)},
@@ -160,6 +167,7 @@ std::string PlanesBenchText(const nlohmann::json& r) {
         "    baseline      {:10.1f} pairs/s  ({:.0f} matches, {:.1f} planes per pair)\n"
         "    default       {:10.1f} pairs/s  ({:.0f} matches, {:.1f} planes; {:.1f}x the "
         "baseline)\n"
+        "    one at a time {:10.1f} pairs/s  (the default without look-ahead; {:.1f}x)\n"
         "    with search   {:10.1f} pairs/s  ({:.0f} matches: the default with "
         "--epipolar-search)\n"
         "    memory floor  {:10.1f} pairs/s  (reading both frames once)\n",
@@ -172,6 +180,8 @@ std::string PlanesBenchText(const nlohmann::json& r) {
         b["matches_default"].get<double>(),
         b["planes_default"].get<double>(),
         b["ratio"].get<double>(),
+        b["default_one_at_a_time_fps"].get<double>(),
+        b["ratio_one_at_a_time"].get<double>(),
         b["default_with_search_fps"].get<double>(),
         b["matches_default_with_search"].get<double>(),
         b["memory_floor_fps"].get<double>());

@@ -301,6 +301,10 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
       clock->Lap("view");
     }
   };
+  // The pair waiting behind the one in hand gets its corners found meanwhile.
+  auto look_ahead = [&](const StereoFrame& next) {
+    if (pipeline) pipeline->Prepare(next);
+  };
   RunnerStats stats;
   auto close_all = [&] {
     table.Close();
@@ -310,7 +314,7 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
     pictures.Close();
   };
   try {
-    stats = StreamRunner(source.get(), runner_options).Run(process);
+    stats = StreamRunner(source.get(), runner_options).Run(process, look_ahead);
   } catch (const Error&) {
     close_all();  // the rows so far stay
     throw;

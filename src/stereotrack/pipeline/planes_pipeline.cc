@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <deque>
 #include <future>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
@@ -108,16 +109,45 @@ class PlanesTracker final : public PlanesPipeline {
     right_from_left_ = rig_.right_from_left();
   }
 
+  void Prepare(const StereoFrame& next) override {
+    // At most two ahead: the one being processed and the one after it.
+    while (prepared_.size() >= 2) prepared_.pop_front();
+    Prepared ahead{
+        next,
+        std::async(std::launch::async,
+                   [this, image = next.left] {
+                     return FindCorners(image, rig_.left(), !options_.rectified, options_.features);
+                   }),
+        std::async(std::launch::async, [this, image = next.right] {
+          return FindCorners(image, rig_.right(), !options_.rectified, options_.features);
+        })};
+    prepared_.push_back(std::move(ahead));
+  }
+
   PlanesResult Process(const StereoFrame& frame) override {
     CheckPairSize(frame, rig_);
     PlanesResult result;
     result.frame = frame.index;
     result.time_s = frame.time_s;
-    // Each image's corners on a thread of its own (this one takes the left).
-    std::future<Corners> right_corners = std::async(std::launch::async, [&] {
-      return FindCorners(frame.right, rig_.right(), !options_.rectified, options_.features);
+    // Each image's corners on a thread of its own: prepared ones, or found now (this thread
+    // takes the left). Those prepared before this pair's are dropped.
+    const auto ahead = std::find_if(prepared_.begin(), prepared_.end(), [&](const Prepared& p) {
+      return SameImages(p.frame, frame);
     });
-    const Corners l = FindCorners(frame.left, rig_.left(), !options_.rectified, options_.features);
+    std::future<Corners> left_corners, right_corners;
+    if (ahead != prepared_.end()) {
+      left_corners = std::move(ahead->left);
+      right_corners = std::move(ahead->right);
+      prepared_.erase(prepared_.begin(), ahead + 1);
+    } else {
+      right_corners = std::async(std::launch::async, [&] {
+        return FindCorners(frame.right, rig_.right(), !options_.rectified, options_.features);
+      });
+    }
+    const Corners l =
+        left_corners.valid()
+            ? left_corners.get()
+            : FindCorners(frame.left, rig_.left(), !options_.rectified, options_.features);
     const Corners r = right_corners.get();
     const cv::Mat &left = l.grey, &right = r.grey;
     const std::vector<cv::Point2f>&lp = l.pixels, &rp = r.pixels;
@@ -228,9 +258,23 @@ class PlanesTracker final : public PlanesPipeline {
     return result;
   }
 
-  void Reset() override { labeller_.Reset(); }
+  void Reset() override {
+    labeller_.Reset();
+    prepared_.clear();
+  }
 
  private:
+  // A pair whose corners are being found ahead of its Process call.
+  struct Prepared {
+    StereoFrame frame;
+    std::future<Corners> left, right;
+  };
+
+  static bool SameImages(const StereoFrame& a, const StereoFrame& b) {
+    return a.left.data == b.left.data && a.right.data == b.right.data &&
+           a.left.size() == b.left.size() && a.right.size() == b.right.size();
+  }
+
   // A pair (`left_undistorted`: its left pixel's undistorted coordinates where known) refined
   // to a fraction of a pixel and triangulated; nothing where the refinement refuses it (off
   // by whole pixels or on a flat patch: not a reliable match).
@@ -319,6 +363,7 @@ class PlanesTracker final : public PlanesPipeline {
   double focal_px_ = 0;
   double baseline_mm_ = 0;
   Rigid3d right_from_left_;
+  std::deque<Prepared> prepared_;
 };
 
 }  // namespace

@@ -82,6 +82,12 @@ class PlanesPipeline {
   // One stereo pair (8-bit BGR or grey, the rig's size); a pair of another size throws Error,
   // one with no planes gives found = false and a message.
   virtual PlanesResult Process(const StereoFrame& frame) = 0;
+  // Look-ahead for a stream: `next` is the pair that a later Process call will get (the same
+  // images, not copies of them; the images must not be written to meanwhile). The default
+  // method starts finding its corners now, on threads of their own, so that they overlap the
+  // plane search of the pairs before it; the results do not change. A pair prepared but never
+  // processed costs only the work done on it. The baseline ignores it.
+  virtual void Prepare(const StereoFrame& next) { (void)next; }
   virtual void Reset() = 0;
 };
 

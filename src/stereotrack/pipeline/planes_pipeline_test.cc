@@ -166,6 +166,39 @@ TEST(PlanesPipeline, IdsStayAndClassesFollowTheFloor) {
   EXPECT_EQ(first.planes[0].id, second.planes[0].id);
 }
 
+// Corners prepared ahead (for the pair after the one in hand, and for one never processed)
+// give exactly the results of pairs processed one at a time.
+TEST(PlanesPipeline, LookAheadChangesNothing) {
+  const StereoRig rig = sim::DefaultStereoRig();
+  const sim::PlanesScene scene(rig, sim::PlanesSceneOptions());
+  const std::vector<StereoFrame> frames = sim::RenderStereoSequence(
+      rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 0, 2, 1);
+  std::unique_ptr<PlanesPipeline> alone = CreatePlanesPipeline("default", rig);
+  std::unique_ptr<PlanesPipeline> ahead = CreatePlanesPipeline("default", rig);
+  StereoFrame never = frames[0];
+  never.left = frames[0].left.clone();
+  never.right = frames[0].right.clone();
+  std::vector<PlanesResult> expected, found;
+  for (const StereoFrame& frame : frames) expected.push_back(alone->Process(frame));
+  ahead->Prepare(frames[1]);
+  found.push_back(ahead->Process(frames[0]));  // not prepared
+  ahead->Prepare(never);
+  found.push_back(ahead->Process(frames[1]));  // prepared two calls before
+  for (size_t k = 0; k < frames.size(); ++k) {
+    ASSERT_TRUE(expected[k].found);
+    ASSERT_EQ(found[k].matches.size(), expected[k].matches.size()) << "pair " << k;
+    for (size_t i = 0; i < found[k].matches.size(); ++i) {
+      EXPECT_EQ(found[k].matches[i].right_px, expected[k].matches[i].right_px);
+    }
+    ASSERT_EQ(found[k].planes.size(), expected[k].planes.size()) << "pair " << k;
+    for (size_t i = 0; i < found[k].planes.size(); ++i) {
+      EXPECT_EQ(found[k].planes[i].id, expected[k].planes[i].id);
+      EXPECT_EQ(found[k].planes[i].plane.normal, expected[k].planes[i].plane.normal);
+      EXPECT_EQ(found[k].planes[i].plane.d, expected[k].planes[i].plane.d);
+    }
+  }
+}
+
 TEST(PlanesPipeline, BadInput) {
   const StereoRig rig = sim::DefaultStereoRig();
   StereoFrame frame;

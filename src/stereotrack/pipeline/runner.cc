@@ -62,6 +62,14 @@ class FrameQueue {
     return true;
   }
 
+  // A copy of the oldest frame (its images shared), if one is waiting.
+  bool Peek(StereoFrame* frame) const {
+    std::lock_guard lock(mutex_);
+    if (items_.empty()) return false;
+    *frame = items_.front().frame;
+    return true;
+  }
+
   // No more frames will come.
   void Close() {
     std::lock_guard lock(mutex_);
@@ -262,7 +270,7 @@ StreamRunner::StreamRunner(StereoSource* source, RunnerOptions options)
   options_.Check();
 }
 
-RunnerStats StreamRunner::Run(const Process& process) {
+RunnerStats StreamRunner::Run(const Process& process, const LookAhead& look_ahead) {
   RunnerStats stats;
   FrameQueue queue(options_.queue_capacity, options_.drops());
   CaptureResult capture;
@@ -272,8 +280,10 @@ RunnerStats StreamRunner::Run(const Process& process) {
   std::optional<ProgressBar> progress;
   if (show_progress) progress.emplace(options_.progress_label, source_->NumFrames().value_or(0));
   QueuedFrame item;
+  StereoFrame next;
   try {
     while (queue.Pop(&item)) {
+      if (look_ahead && !options_.drops() && queue.Peek(&next)) look_ahead(next);
       const double begin_s = SteadySeconds();
       stats.stage_ms["read"].Add(item.read_ms);
       stats.stage_ms["wait"].Add(1000 * (begin_s - item.arrival_s));

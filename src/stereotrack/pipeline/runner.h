@@ -81,14 +81,19 @@ struct RunnerStats {
 class StreamRunner {
  public:
   using Process = std::function<void(const StereoFrame& frame, StageClock* clock)>;
+  // Sees the pair that `process` will get next, where it is already waiting, before `process`
+  // gets the one before it.
+  using LookAhead = std::function<void(const StereoFrame& next)>;
 
   StreamRunner(StereoSource* source, RunnerOptions options);
 
   // Runs until the source ends or the stop flag is set. `process` sees the frames in order, on
   // the calling thread; frames that were dropped never reach it. An Error from the source ends
   // the run after the frames already read are processed, and is then rethrown; one from
-  // `process` stops the capture and is rethrown at once.
-  RunnerStats Run(const Process& process);
+  // `process` stops the capture and is rethrown at once. `look_ahead` (optional) is shown each
+  // frame waiting behind the one in hand, in runs that wait for the processing (a run that
+  // drops frames might drop it).
+  RunnerStats Run(const Process& process, const LookAhead& look_ahead = {});
 
  private:
   StereoSource* source_;

@@ -78,6 +78,35 @@ std::vector<StereoFrame> BallFrames(int count, StereoRig* rig, GoalDescription* 
   return frames;
 }
 
+// With a processing slower than the source, each frame waits behind the one in hand: the
+// look-ahead sees frame k + 1 just before frame k is processed (the very first may be taken
+// before the second arrives). A live run, which may drop the frame waiting, shows none.
+TEST(StreamRunner, LookAheadShowsTheFrameWaitingBehindTheOneInHand) {
+  for (const bool live : {false, true}) {
+    MemoryStereoSource source(NumberedPairs(20, 30));
+    RunnerOptions options;
+    options.live = live;
+    std::vector<int> processed;
+    int seen = 0;
+    StreamRunner(&source, options)
+        .Run(
+            [&](const StereoFrame& f, StageClock*) {
+              processed.push_back(f.index);
+              SleepMs(5);
+            },
+            [&](const StereoFrame& next) {
+              ++seen;
+              EXPECT_EQ(next.index, static_cast<int>(processed.size()) + 1) << "out of turn";
+            });
+    if (live) {
+      EXPECT_EQ(seen, 0);
+    } else {
+      EXPECT_EQ(processed.size(), 20u);
+      EXPECT_GE(seen, 15) << "of 19 frames behind another";
+    }
+  }
+}
+
 TEST(StreamRunner, ReplayAtTwiceThePipelinesRateDropsFramesAndBoundsLatency) {
   StereoRig rig;
   GoalDescription goal;
