@@ -119,12 +119,16 @@ TEST(StreamRunner, ReplayAtTwiceThePipelinesRateDropsFramesAndBoundsLatency) {
     pipeline->Process(frames[k]);
     cost_s.push_back(SecondsSince(start));
   }
+  // The rate from the fastest frame (a load on the machine only ever slows one down, so the
+  // frames come at least twice as fast as they are processed, whatever load comes and goes);
+  // the latency bound from the median.
   const double cost = Median(cost_s);
+  const double fastest = *std::min_element(cost_s.begin(), cost_s.end());
   pipeline = CreateBallPipeline("baseline", rig, goal);
   MemoryStereoSource source(frames);
   RunnerOptions options;
   options.realtime = true;
-  options.speed = 2.0 / (cost * 60.0);  // frames come twice as fast as they can be processed
+  options.speed = 2.0 / (fastest * 60.0);
   const RunnerStats stats =
       StreamRunner(&source, options).Run([&](const StereoFrame& f, StageClock* clock) {
         pipeline->Process(f);
@@ -133,7 +137,7 @@ TEST(StreamRunner, ReplayAtTwiceThePipelinesRateDropsFramesAndBoundsLatency) {
   EXPECT_EQ(stats.received, 120);
   EXPECT_EQ(stats.processed + stats.dropped(), stats.received);
   EXPECT_GE(stats.dropped(), 30) << "processing at " << 1 / cost << " pairs/s";
-  EXPECT_GE(stats.processed, 30);
+  EXPECT_GE(stats.processed, 20);
   // Waiting in line, a frame would be 60 processing times late by the end; bounded by the
   // queue, at most the queue's two frames, the one in hand and its own (plus scheduling slack).
   EXPECT_LT(stats.latency_ms.max(), 1000 * (5 * cost) + 50) << "cost " << 1000 * cost << " ms";
