@@ -21,7 +21,8 @@ class ImageNeighbours {
                   double cell_px = 0);
 
   // Positions k (into `members`) of the other members within the radius of member `k`'s pixel,
-  // the `count` nearest, nearest first (count 0: all of them, in no order).
+  // the `count` nearest, nearest first, of equally near ones the lower position first (count 0:
+  // all of them, in no order).
   std::vector<int> Near(int k, int count) const;
 
  private:
@@ -41,7 +42,8 @@ class ImageNeighbours {
 };
 
 // Each point's neighbours in the image: the other points within `radius` of its pixel, the
-// `count` nearest of them, nearest first (count 0: all, in no order).
+// `count` nearest of them, nearest first, of equally near ones the lower index first (count 0:
+// all, in no order). On all threads.
 std::vector<std::vector<int>> NeighbourGraph(const std::vector<Eigen::Vector2d>& pixels,
                                              double radius,
                                              int count);
