@@ -129,8 +129,11 @@ std::optional<std::vector<int>> CoherentPlaneSearch::Next(const std::vector<int>
       Plane plane = candidates[k];
       std::vector<int> group;
       for (int round = 0;; ++round) {
-        group = Group(plane, remaining, false);
-        if (round == options_.refinements || group.size() < 3) break;
+        std::vector<int> next = Group(plane, remaining, false);
+        // The same group again would refit to the same plane: refined.
+        const bool settled = next == group;
+        group = std::move(next);
+        if (settled || round == options_.refinements || group.size() < 3) break;
         const std::optional<Plane> refitted = FitPlane(points_, group);
         if (!refitted) break;
         plane = FacingOrigin(*refitted);
