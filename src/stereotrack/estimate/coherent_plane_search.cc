@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/core/utility.hpp>
 
@@ -129,7 +130,8 @@ std::optional<std::vector<int>> CoherentPlaneSearch::Next(const std::vector<int>
       Plane plane = candidates[k];
       std::vector<int> group;
       for (int round = 0;; ++round) {
-        std::vector<int> next = Group(plane, remaining, false);
+        std::vector<std::vector<int>> groups = Groups(plane, remaining, false);
+        std::vector<int> next = groups.empty() ? std::vector<int>() : std::move(groups.front());
         // The same group again would refit to the same plane: refined.
         const bool settled = next == group;
         group = std::move(next);
@@ -144,10 +146,10 @@ std::optional<std::vector<int>> CoherentPlaneSearch::Next(const std::vector<int>
   std::stable_sort(refined.begin(), refined.end(), [](const auto& a, const auto& b) {
     return a.first > b.first;
   });
-  std::optional<std::vector<int>> best;
+  std::optional<std::vector<std::vector<int>>> best;  // the winner's groups
   std::vector<Plane> tested;
   for (const auto& [size, plane] : refined) {
-    if (best && size <= static_cast<int>(best->size())) break;
+    if (best && size <= static_cast<int>(best->front().size())) break;
     // Candidates that refined into the same plane are tested once.
     if (std::any_of(tested.begin(), tested.end(), [&](const Plane& other) {
           return SamePlane(plane, other);
@@ -155,24 +157,49 @@ std::optional<std::vector<int>> CoherentPlaneSearch::Next(const std::vector<int>
       continue;
     }
     tested.push_back(plane);
-    std::vector<int> group = Group(plane, remaining, true);
-    if (!best || group.size() > best->size()) best = std::move(group);
+    std::vector<std::vector<int>> groups = Groups(plane, remaining, true);
+    if (!groups.empty() && (!best || groups.front().size() > best->front().size())) {
+      best = std::move(groups);
+    }
   }
-  return best;
+  if (!best) return std::nullopt;
+  return Surface(*best);
 }
 
-// The largest group of `plane`'s inliers among `remaining` linked in the image (`tested`:
-// through the link test under `plane`, where there is one).
-std::vector<int> CoherentPlaneSearch::Group(const Plane& plane,
-                                            const std::vector<int>& remaining,
-                                            bool tested) const {
+// The winner's largest group, and its other groups of piece_points or more whose own plane
+// lies within piece_angle_deg of the largest one's: the same surface seen on both sides of
+// something in front of it (a table leg before the floor), which the images do not link.
+std::vector<int> CoherentPlaneSearch::Surface(const std::vector<std::vector<int>>& groups) const {
+  std::vector<int> surface = groups.front();
+  const std::optional<Plane> largest = FitPlane(points_, surface);
+  for (size_t k = 1; largest && k < groups.size(); ++k) {
+    const std::optional<Plane> own = FitPlane(points_, groups[k]);
+    if (own && PlaneAngleDeg(*own, *largest) <= options_.piece_angle_deg) {
+      surface.insert(surface.end(), groups[k].begin(), groups[k].end());
+    }
+  }
+  std::sort(surface.begin(), surface.end());
+  return surface;
+}
+
+// The groups of `plane`'s inliers among `remaining` linked in the image, the largest first;
+// `tested`: through the link test under `plane` (where there is one), then also the others of
+// piece_points or more. None without inliers.
+std::vector<std::vector<int>> CoherentPlaneSearch::Groups(const Plane& plane,
+                                                          const std::vector<int>& remaining,
+                                                          bool tested) const {
   std::vector<int> inliers = InliersOf(points_, remaining, plane, options_.max_sigmas);
-  if (graph_.empty() || inliers.empty()) return inliers;
+  if (inliers.empty()) return {};
+  if (graph_.empty()) return {inliers};
   LinkTest accept;
   if (link_test_ && tested) {
     accept = [&](int i, int j) { return link_test_(plane, i, j); };
   }
-  return LargestLinkedGroup(inliers, graph_, links_, accept);
+  return LinkedGroups(inliers,
+                      graph_,
+                      links_,
+                      accept,
+                      tested ? options_.piece_points : std::numeric_limits<int>::max());
 }
 
 // The best distinct hypotheses by MSAC score (truncated quadratic in sigmas) over the pool.

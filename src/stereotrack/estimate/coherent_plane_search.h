@@ -30,7 +30,10 @@ class CoherentPlaneSearch {
                                        uint64_t seed) const;
 
  private:
-  std::vector<int> Group(const Plane& plane, const std::vector<int>& remaining, bool tested) const;
+  std::vector<std::vector<int>> Groups(const Plane& plane,
+                                       const std::vector<int>& remaining,
+                                       bool tested) const;
+  std::vector<int> Surface(const std::vector<std::vector<int>>& groups) const;
   std::vector<Plane> Candidates(const std::vector<int>& remaining,
                                 const std::vector<char>& in_pool,
                                 uint64_t seed) const;

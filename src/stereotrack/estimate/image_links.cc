@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/core/utility.hpp>
 
 namespace stereotrack {
@@ -117,10 +118,11 @@ std::vector<std::vector<int>> NeighbourGraph(const std::vector<Eigen::Vector2d>&
   return graph;
 }
 
-std::vector<int> LargestLinkedGroup(const std::vector<int>& members,
-                                    const std::vector<std::vector<int>>& graph,
-                                    int links,
-                                    const LinkTest& accept) {
+std::vector<std::vector<int>> LinkedGroups(const std::vector<int>& members,
+                                           const std::vector<std::vector<int>>& graph,
+                                           int links,
+                                           const LinkTest& accept,
+                                           int min_others) {
   const int n = static_cast<int>(members.size());
   if (n == 0) return {};
   // Position of each point among the members (-1: not one).
@@ -140,18 +142,34 @@ std::vector<int> LargestLinkedGroup(const std::vector<int>& members,
       parent[b] = a;
     }
   }
-  std::vector<int> size(n, 0);
-  int best = 0;
+  // The roots in the order of their first members, then by size (stable); only the groups
+  // returned are gathered.
+  std::vector<int> size(n, 0), roots;
   for (int k = 0; k < n; ++k) {
     const int r = Root(&parent, k);
-    if (++size[r] > size[best]) best = r;
+    if (size[r]++ == 0) roots.push_back(r);
   }
-  std::vector<int> group;
-  group.reserve(size[best]);
+  std::stable_sort(roots.begin(), roots.end(), [&](int a, int b) { return size[a] > size[b]; });
+  std::vector<int> group_of_root(n, -1);
+  std::vector<std::vector<int>> groups;
+  for (size_t g = 0; g < roots.size() && (g == 0 || size[roots[g]] >= min_others); ++g) {
+    group_of_root[roots[g]] = static_cast<int>(g);
+    groups.emplace_back().reserve(size[roots[g]]);
+  }
   for (int k = 0; k < n; ++k) {
-    if (Root(&parent, k) == best) group.push_back(members[k]);
+    const int g = group_of_root[Root(&parent, k)];
+    if (g >= 0) groups[g].push_back(members[k]);
   }
-  return group;
+  return groups;
+}
+
+std::vector<int> LargestLinkedGroup(const std::vector<int>& members,
+                                    const std::vector<std::vector<int>>& graph,
+                                    int links,
+                                    const LinkTest& accept) {
+  std::vector<std::vector<int>> groups =
+      LinkedGroups(members, graph, links, accept, std::numeric_limits<int>::max());
+  return groups.empty() ? std::vector<int>() : std::move(groups[0]);
 }
 
 double MeanSpacing(const std::vector<Eigen::Vector2d>& pixels) {

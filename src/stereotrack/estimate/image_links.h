@@ -51,10 +51,18 @@ std::vector<std::vector<int>> NeighbourGraph(const std::vector<Eigen::Vector2d>&
 // Whether points i and j may be joined.
 using LinkTest = std::function<bool(int i, int j)>;
 
-// The largest subset of `members` (ascending indices) linked by steps along `graph`: each
-// member to its first `links` neighbours there that are members too (0: all of them), each
-// step accepted by `accept` (empty: all). Ascending; the first of equal ones. A step between
-// members already joined is not tested again.
+// The subsets of `members` (ascending indices) linked by steps along `graph`: each member to
+// its first `links` neighbours there that are members too (0: all of them), each step accepted
+// by `accept` (empty: all); a step between members already joined is not tested again. The
+// largest first, then the others of at least `min_others` members, larger first (of equal
+// ones, the one with the first member first); each ascending. None without members.
+std::vector<std::vector<int>> LinkedGroups(const std::vector<int>& members,
+                                           const std::vector<std::vector<int>>& graph,
+                                           int links = 0,
+                                           const LinkTest& accept = {},
+                                           int min_others = 1);
+
+// The first of LinkedGroups; empty without members.
 std::vector<int> LargestLinkedGroup(const std::vector<int>& members,
                                     const std::vector<std::vector<int>>& graph,
                                     int links = 0,

@@ -80,6 +80,21 @@ TEST(ImageLinks, GroupsFollowTheLinksTheTestAccepts) {
   // Without the test the same links join the row.
   EXPECT_EQ(LargestLinkedGroup(first_row, graph, 2), first_row);
   EXPECT_TRUE(LargestLinkedGroup({}, graph).empty());
+  // All the groups: the rows, larger first, then the loner; with min_others 2 it is left out;
+  // with a huge one only the largest. Equal halves: the one with the first member first.
+  const std::vector<std::vector<int>> all = LinkedGroups(members, graph, 6);
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[0], rows);
+  EXPECT_EQ(all[1], std::vector<int>(members.begin() + 20, members.begin() + 32));
+  EXPECT_EQ(all[2], std::vector<int>{32});
+  EXPECT_EQ(LinkedGroups(members, graph, 6, {}, 2).size(), 2u);
+  EXPECT_EQ(LinkedGroups(members, graph, 6, {}, 1000).size(), 1u);
+  const std::vector<std::vector<int>> halves = LinkedGroups(first_row, graph, 2, [&](int i, int j) {
+    return (pixels[i].x() < 95) == (pixels[j].x() < 95);
+  });
+  ASSERT_EQ(halves.size(), 2u);
+  EXPECT_EQ(halves[1], std::vector<int>(members.begin() + 10, members.begin() + 20));
+  EXPECT_TRUE(LinkedGroups({}, graph).empty());
 }
 
 TEST(ImageLinks, MeanSpacing) {

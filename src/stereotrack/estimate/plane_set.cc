@@ -68,11 +68,12 @@ void PlaneSetOptions::Check() const {
                   max_trials >= 1 && link_spacings >= 0 && tested_link_spacings > 0 &&
                   link_neighbours >= 1 && hypotheses >= 1 && local_fraction >= 0 &&
                   local_fraction <= 1 && local_neighbours >= 2 && candidates >= 1 &&
-                  refinements >= 0,
+                  refinements >= 0 && piece_points >= 3 && piece_angle_deg >= 0,
               "planes: expected max_sigmas > 0, min_inliers >= 3, 0 <= min_inlier_fraction < 1, "
               "max_planes >= 1, merge_angle_deg >= 0, max_trials >= 1, link spacings >= 0 (the "
               "tested ones > 0), link_neighbours >= 1, hypotheses >= 1, 0 <= local_fraction <= "
-              "1, local_neighbours >= 2, candidates >= 1, refinements >= 0");
+              "1, local_neighbours >= 2, candidates >= 1, refinements >= 0, piece_points >= 3, "
+              "piece_angle_deg >= 0");
 }
 
 double PlaneAngleDeg(const Plane& a, const Plane& b) {

@@ -56,6 +56,11 @@ struct PlaneSetOptions {
   int local_neighbours = 10;
   int candidates = 6;
   int refinements = 2;
+  /// The winner's other linked groups of at least piece_points points whose own plane lies
+  /// within piece_angle_deg of its largest group's join it: one surface seen on both sides of
+  /// something in front of it (a table leg before the floor).
+  int piece_points = 10;
+  double piece_angle_deg = 1;
   /// Plain RANSAC's trials per plane (no image positions) and the seed of the first plane
   /// (the next planes use the following seeds).
   int max_trials = 2000;

@@ -111,6 +111,51 @@ TEST(PlaneSet, ALinkTestKeepsCoplanarPiecesOfTwoSurfacesApart) {
   for (int i : planes[0].inliers) EXPECT_EQ(labels[i], 0);
 }
 
+TEST(PlaneSet, ASurfaceSeenOnBothSidesOfSomethingInFrontIsOnePlane) {
+  // A floor seen on both sides of a pole in front of it (pixels 380-420, where no floor point
+  // is seen): the images link no floor point across the pole, so the floor is two groups, the
+  // smaller one too small to be a plane of its own. Their own planes agree: the floor is both.
+  Random random(12);
+  std::vector<UncertainPoint> points;
+  std::vector<Eigen::Vector2d> pixels;
+  std::vector<int> labels;
+  AddBand(500, 1500, 3000, 180, 0, &random, &points, &pixels, &labels);
+  std::vector<UncertainPoint> seen;
+  std::vector<Eigen::Vector2d> seen_pixels;
+  std::vector<int> side;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (pixels[i].x() >= 380 && pixels[i].x() <= 420) continue;
+    seen.push_back(points[i]);
+    seen_pixels.push_back(pixels[i]);
+    side.push_back(pixels[i].x() > 400);
+  }
+  const int right = static_cast<int>(std::count(side.begin(), side.end(), 1));
+  ASSERT_GE(right, 20);
+  PlaneSetOptions options;
+  options.min_inlier_fraction = 0;
+  options.min_inliers = right + 10;
+  const PlaneLinkTest across_the_pole = [&](const Plane&, int i, int j) {
+    return side[i] == side[j];
+  };
+  const Plane floor{Eigen::Vector3d(0, -1, 0), 500};
+  for (const bool pieces : {true, false}) {
+    PlaneSetOptions o = options;
+    if (!pieces) o.piece_points = 1000;
+    const std::vector<ExtractedPlane> planes =
+        ExtractPlanes(seen, o, &seen_pixels, across_the_pole);
+    ASSERT_EQ(planes.size(), 1u) << "pieces " << pieces;
+    EXPECT_LT(PlaneAngleDeg(planes[0].plane, floor), 0.5);
+    int on_the_right = 0;
+    for (int i : planes[0].inliers) on_the_right += side[i];
+    if (pieces) {
+      EXPECT_GE(on_the_right, right - 2);
+      EXPECT_GE(planes[0].inliers.size(), seen.size() - 5);
+    } else {
+      EXPECT_EQ(on_the_right, 0);
+    }
+  }
+}
+
 TEST(PlaneSet, TooFewPointsAreNoPlane) {
   Random random(6);
   std::vector<UncertainPoint> points;
