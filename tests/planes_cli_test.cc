@@ -52,6 +52,31 @@ TEST(PlanesCli, MiddleburyPlanesAgainstTheirGroundTruth) {
   }
 }
 
+// The target on rendered planes up to 3 m (the room's are 0.75-2.3 m away): every one
+// of ten frames' planes within 1 degree and 1 % of its distance.
+TEST(PlanesCli, EveryPlaneOfTenRenderedFramesWithinOneDegreeAndOnePercent) {
+  TestFolder folder;
+  const std::string scene = folder / "room";
+  const RunResult simulated = RunStereotrack("simulate planes --frames 10 --out " + scene);
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
+  const std::string out = folder / "planes.csv", points = folder / "points.csv";
+  const RunResult run =
+      RunStereotrack("planes --input " + scene + " --out " + out + " --points " + points);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const RunResult scored = RunStereotrack("eval --truth " + scene + "/truth.csv --estimate " + out +
+                                          " --points " + points + " --json");
+  ASSERT_EQ(scored.exit_code, 0) << scored.err;
+  const nlohmann::json e = nlohmann::json::parse(scored.out);
+  std::cout << "room, 10 frames: " << e["matched"] << " of " << e["truth_planes"]
+            << " planes, normal max " << e["normal_deg"]["max"] << " deg, offset max "
+            << e["offset_percent"]["max"] << " %\n";
+  EXPECT_EQ(e["matched"].get<int>(), e["truth_planes"].get<int>());
+  EXPECT_GE(e["truth_planes"].get<int>(), 30);
+  EXPECT_LE(e["normal_deg"]["max"].get<double>(), 1.0);
+  EXPECT_LE(e["offset_percent"]["max"].get<double>(), 1.0);
+  EXPECT_GE(e["inlier_precision"].get<double>(), 0.95);
+}
+
 TEST(PlanesCli, SimulatedRoomWithEveryOutput) {
   TestFolder folder;
   const std::string scene = folder / "room";
@@ -87,7 +112,7 @@ TEST(PlanesCli, SimulatedRoomWithEveryOutput) {
   EXPECT_EQ(e["matched"].get<int>(), e["truth_planes"].get<int>());
   EXPECT_GE(e["truth_planes"].get<int>(), 9);
   EXPECT_LE(e["normal_deg"]["max"].get<double>(), 1.0);
-  EXPECT_LE(e["offset_percent"]["p95"].get<double>(), 1.0);
+  EXPECT_LE(e["offset_percent"]["max"].get<double>(), 1.0);
   EXPECT_GE(e["inlier_precision"].get<double>(), 0.95);
   EXPECT_GE(e["inlier_recall"].get<double>(), 0.9);
   EXPECT_GT(CsvTable::Read(matches).NumRows(), 300);

@@ -71,6 +71,31 @@ std::optional<Plane> FitPlane(const std::vector<UncertainPoint>& points,
       });
 }
 
+std::optional<Plane> FitPlaneTukey(const std::vector<UncertainPoint>& points,
+                                   const std::vector<int>& indices,
+                                   double c,
+                                   int iterations) {
+  std::optional<Plane> plane = FitPlane(points, indices);
+  std::vector<double> biweight(indices.size());
+  for (int round = 0; plane && round < iterations; ++round) {
+    for (size_t k = 0; k < indices.size(); ++k) {
+      const UncertainPoint& p = points[indices[k]];
+      const double u = plane->SignedDistance(p.x) / (p.sigma_mm * c);
+      biweight[k] = u * u < 1 ? (1 - u * u) * (1 - u * u) : 0;
+    }
+    const std::optional<Plane> next = FitWeighted(
+        indices.size(),
+        [&](size_t k) { return points[indices[k]].x; },
+        [&](size_t k) {
+          const double sigma = points[indices[k]].sigma_mm;
+          return biweight[k] / (sigma * sigma);
+        });
+    if (!next) break;  // too few points left with weight: keep the last fit
+    plane = next;
+  }
+  return plane;
+}
+
 Plane FacingOrigin(Plane plane) {
   if (plane.d < 0) {
     plane.normal = -plane.normal;

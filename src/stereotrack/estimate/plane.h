@@ -55,6 +55,16 @@ std::optional<Plane> FitPlane(const std::vector<UncertainPoint>& points);
 std::optional<Plane> FitPlane(const std::vector<UncertainPoint>& points,
                               const std::vector<int>& indices);
 
+// The same over points[indices], robust to the few that lie a few sigmas off: Tukey's biweight
+// by iteratively reweighted least squares from the weighted fit (each point's weight
+// 1 / sigma^2 times (1 - (r / c)^2)^2 for its residual r in sigmas, 0 beyond c), `iterations`
+// times. c = 4.685 keeps 95 % of least squares' efficiency for normal residuals. nullopt as
+// FitPlane.
+std::optional<Plane> FitPlaneTukey(const std::vector<UncertainPoint>& points,
+                                   const std::vector<int>& indices,
+                                   double c = 4.685,
+                                   int iterations = 5);
+
 // The same plane with its normal towards the origin (d >= 0).
 Plane FacingOrigin(Plane plane);
 

@@ -19,8 +19,12 @@ void SetRms(const std::vector<UncertainPoint>& points, ExtractedPlane* plane) {
 }
 
 // Refits `plane` on its inliers and sets its RMS; false when the fit fails.
-bool Refit(const std::vector<UncertainPoint>& points, ExtractedPlane* plane) {
-  const std::optional<Plane> fitted = FitPlane(points, plane->inliers);
+bool Refit(const std::vector<UncertainPoint>& points,
+           const PlaneSetOptions& options,
+           ExtractedPlane* plane) {
+  const std::optional<Plane> fitted =
+      options.refit_tukey_c > 0 ? FitPlaneTukey(points, plane->inliers, options.refit_tukey_c)
+                                : FitPlane(points, plane->inliers);
   if (!fitted) return false;
   plane->plane = FacingOrigin(*fitted);
   SetRms(points, plane);
@@ -63,17 +67,17 @@ std::optional<std::vector<int>> RansacPlane(const std::vector<UncertainPoint>& p
 }  // namespace
 
 void PlaneSetOptions::Check() const {
-  THROW_CHECK(max_sigmas > 0 && min_inliers >= 3 && min_inlier_fraction >= 0 &&
-                  min_inlier_fraction < 1 && max_planes >= 1 && merge_angle_deg >= 0 &&
-                  max_trials >= 1 && link_spacings >= 0 && tested_link_spacings > 0 &&
-                  link_neighbours >= 1 && hypotheses >= 1 && local_fraction >= 0 &&
-                  local_fraction <= 1 && local_neighbours >= 2 && candidates >= 1 &&
-                  refinements >= 0 && piece_points >= 3 && piece_angle_deg >= 0,
-              "planes: expected max_sigmas > 0, min_inliers >= 3, 0 <= min_inlier_fraction < 1, "
-              "max_planes >= 1, merge_angle_deg >= 0, max_trials >= 1, link spacings >= 0 (the "
-              "tested ones > 0), link_neighbours >= 1, hypotheses >= 1, 0 <= local_fraction <= "
-              "1, local_neighbours >= 2, candidates >= 1, refinements >= 0, piece_points >= 3, "
-              "piece_angle_deg >= 0");
+  THROW_CHECK(
+      max_sigmas > 0 && min_inliers >= 3 && min_inlier_fraction >= 0 && min_inlier_fraction < 1 &&
+          max_planes >= 1 && merge_angle_deg >= 0 && max_trials >= 1 && link_spacings >= 0 &&
+          tested_link_spacings > 0 && link_neighbours >= 1 && hypotheses >= 1 &&
+          local_fraction >= 0 && local_fraction <= 1 && local_neighbours >= 2 && candidates >= 1 &&
+          refinements >= 0 && piece_points >= 3 && piece_angle_deg >= 0 && refit_tukey_c >= 0,
+      "planes: expected max_sigmas > 0, min_inliers >= 3, 0 <= min_inlier_fraction < 1, "
+      "max_planes >= 1, merge_angle_deg >= 0, max_trials >= 1, link spacings >= 0 (the "
+      "tested ones > 0), link_neighbours >= 1, hypotheses >= 1, 0 <= local_fraction <= "
+      "1, local_neighbours >= 2, candidates >= 1, refinements >= 0, piece_points >= 3, "
+      "piece_angle_deg >= 0, refit_tukey_c >= 0");
 }
 
 double PlaneAngleDeg(const Plane& a, const Plane& b) {
@@ -118,7 +122,7 @@ std::vector<ExtractedPlane> ExtractPlanes(const std::vector<UncertainPoint>& poi
     }
     ExtractedPlane plane;
     plane.inliers = std::move(*inliers);
-    if (!Refit(points, &plane)) break;
+    if (!Refit(points, options, &plane)) break;
     failures = 0;
     for (int i : plane.inliers) in_pool[i] = 0;
     std::vector<int> rest;
@@ -142,7 +146,7 @@ std::vector<ExtractedPlane> ExtractPlanes(const std::vector<UncertainPoint>& poi
       merged.inliers.insert(
           merged.inliers.end(), planes[b].inliers.begin(), planes[b].inliers.end());
       std::sort(merged.inliers.begin(), merged.inliers.end());
-      if (Refit(points, &merged)) planes[a] = std::move(merged);
+      if (Refit(points, options, &merged)) planes[a] = std::move(merged);
       planes.erase(planes.begin() + b);
     }
   }

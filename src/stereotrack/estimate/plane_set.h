@@ -61,6 +61,9 @@ struct PlaneSetOptions {
   /// something in front of it (a table leg before the floor).
   int piece_points = 10;
   double piece_angle_deg = 1;
+  /// Each plane's final fit to its inliers: Tukey's biweight with this constant (sigmas), so
+  /// that the few inliers a few sigmas off do not tilt it; 0: weighted least squares.
+  double refit_tukey_c = 4.685;
   /// Plain RANSAC's trials per plane (no image positions) and the seed of the first plane
   /// (the next planes use the following seeds).
   int max_trials = 2000;

@@ -66,5 +66,53 @@ TEST(Plane, FitOverChosenPointsAndFacingTheOrigin) {
   EXPECT_FALSE(FitPlane(points, {0, 2}));
 }
 
+TEST(Plane, TukeyFitIsNotTiltedByTheFewInliersAFewSigmasOff) {
+  // A floor patch 2 m away: 80 points with 5 mm noise, and 5 in one corner 3.5-4.5 sigmas
+  // above it, all within 5 sigmas of the least-squares plane. Over 20 such draws Tukey's
+  // normal and offset errors are well below least squares' (in a single draw they may not be).
+  const Eigen::Vector3d normal = Eigen::Vector3d(0, -0.92, -0.38).normalized();
+  const double d = 1500, sigma = 5;
+  const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
+  const auto angle_deg = [&](const Plane& p) {
+    return std::acos(std::min(1.0, std::abs(p.normal.dot(normal)))) * 180 / M_PI;
+  };
+  double squares_deg = 0, tukey_deg = 0, squares_mm = 0, tukey_mm = 0, clean_deg = 0;
+  for (int draw = 0; draw < 20; ++draw) {
+    Random random(100 + draw);
+    std::vector<UncertainPoint> points;
+    std::vector<int> all;
+    for (int i = 0; i < 85; ++i) {
+      const bool off = i >= 80;
+      const double a = off ? random.Uniform(450, 600) : random.Uniform(-600, 600);
+      const double b = off ? random.Uniform(200, 300) : random.Uniform(-300, 300);
+      const double h = sigma * (off ? random.Uniform(3.5, 4.5) : random.Gaussian());
+      points.push_back({-d * normal + a * u + b * v + h * normal, sigma});
+      all.push_back(i);
+    }
+    const std::optional<Plane> squares = FitPlane(points, all);
+    const std::optional<Plane> tukey = FitPlaneTukey(points, all);
+    ASSERT_TRUE(squares && tukey);
+    for (int i : all) EXPECT_LE(std::abs(squares->SignedDistance(points[i].x)), 5 * sigma);
+    squares_deg += angle_deg(*squares) / 20;
+    tukey_deg += angle_deg(*tukey) / 20;
+    squares_mm += std::abs(FacingOrigin(*squares).d - d) / 20;
+    tukey_mm += std::abs(FacingOrigin(*tukey).d - d) / 20;
+    // Without them, the two fits agree to a small part of the noise's own error.
+    all.resize(80);
+    const std::optional<Plane> clean_squares = FitPlane(points, all);
+    const std::optional<Plane> clean_tukey = FitPlaneTukey(points, all);
+    ASSERT_TRUE(clean_squares && clean_tukey);
+    clean_deg = std::max(
+        clean_deg,
+        std::acos(std::min(1.0, std::abs(clean_squares->normal.dot(clean_tukey->normal)))) * 180 /
+            M_PI);
+  }
+  EXPECT_GT(squares_deg, 0.3);
+  EXPECT_LT(tukey_deg, 0.6 * squares_deg);
+  EXPECT_LT(tukey_mm, 0.6 * squares_mm);
+  EXPECT_LT(clean_deg, 0.1);
+  EXPECT_FALSE(FitPlaneTukey({{{0, 0, 0}, 1}, {{1, 0, 0}, 1}, {{2, 0, 0}, 1}}, {0, 1, 2}));
+}
+
 }  // namespace
 }  // namespace stereotrack

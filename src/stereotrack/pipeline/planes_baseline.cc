@@ -75,7 +75,10 @@ PlanesResult PlanesBaseline::Process(const StereoFrame& frame) {
       match_of_point.push_back(i);
     }
   }
-  labeller_.Label(ExtractPlanes(points, options_.planes), match_of_point, &result);
+  // The reference's least-squares refit, not the default method's robust one.
+  PlaneSetOptions planes = options_.planes;
+  planes.refit_tukey_c = 0;
+  labeller_.Label(ExtractPlanes(points, planes), match_of_point, &result);
   if (!result.found) {
     result.message = fmt::format("no plane among {} points", points.size());
   }
