@@ -29,6 +29,14 @@ Rigid3d RightFromLeft() {
                  Eigen::Vector3d(-120, 0.8, 1.5));
 }
 
+// A wide verged rig: 800 mm baseline, the right camera turned in by 40 degrees (its axis
+// crosses the left one's 0.95 m ahead).
+Rigid3d WideVergedRightFromLeft() {
+  const Eigen::Matrix3d r =
+      Eigen::AngleAxisd(40 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return Rigid3d(r, -r * Eigen::Vector3d(800, 0, 0));
+}
+
 Eigen::Vector2d Project(const Eigen::Vector3d& p) { return p.hnormalized(); }
 
 TEST(TwoViewTriangulation, EveryMethodIsExactOnExactMatches) {
@@ -58,8 +66,10 @@ struct NoisyMatch {
   Eigen::Vector2d left, right;
 };
 
-std::vector<NoisyMatch> NoisyMatches(int count, double sigma_px, double focal_px) {
-  const Rigid3d right_from_left = RightFromLeft();
+std::vector<NoisyMatch> NoisyMatches(int count,
+                                     double sigma_px,
+                                     double focal_px,
+                                     const Rigid3d& right_from_left = RightFromLeft()) {
   Random random(9);
   std::vector<NoisyMatch> matches;
   while (static_cast<int>(matches.size()) < count) {
@@ -74,9 +84,12 @@ std::vector<NoisyMatch> NoisyMatches(int count, double sigma_px, double focal_px
   return matches;
 }
 
-double ReprojectionPx(const Eigen::Vector3d& x, const NoisyMatch& m, double focal_px) {
+double ReprojectionPx(const Eigen::Vector3d& x,
+                      const NoisyMatch& m,
+                      double focal_px,
+                      const Rigid3d& right_from_left) {
   const Eigen::Vector2d el = Project(x) - m.left;
-  const Eigen::Vector2d er = Project(RightFromLeft() * x) - m.right;
+  const Eigen::Vector2d er = Project(right_from_left * x) - m.right;
   return focal_px * std::sqrt(0.5 * (el.squaredNorm() + er.squaredNorm()));
 }
 
@@ -108,10 +121,10 @@ TEST(TwoViewTriangulation, DltIsOpenCvsTriangulatePoints) {
   }
 }
 
-TEST(TwoViewTriangulation, TheOptimalPointReprojectsClosestAndTheMethodsCompare) {
+// On the planes scenes' rig and on a wide verged one.
+void CompareMethods(const char* rig, const Rigid3d& right_from_left) {
   constexpr double kFocal = 700, kSigma = 0.5;
-  const Rigid3d right_from_left = RightFromLeft();
-  const std::vector<NoisyMatch> matches = NoisyMatches(4000, kSigma, kFocal);
+  const std::vector<NoisyMatch> matches = NoisyMatches(4000, kSigma, kFocal, right_from_left);
   struct Score {
     double sum_sq_error_mm = 0, sum_reprojection_px = 0;
     int failed = 0, beaten = 0;
@@ -126,7 +139,7 @@ TEST(TwoViewTriangulation, TheOptimalPointReprojectsClosestAndTheMethodsCompare)
         ++scores[k].failed;
         continue;
       }
-      const double reprojection = ReprojectionPx(*x, m, kFocal);
+      const double reprojection = ReprojectionPx(*x, m, kFocal, right_from_left);
       scores[k].sum_sq_error_mm += (*x - m.truth).squaredNorm();
       scores[k].sum_reprojection_px += reprojection;
       if (kMethods[k] == TriangulationMethod::kOptimal) {
@@ -138,10 +151,8 @@ TEST(TwoViewTriangulation, TheOptimalPointReprojectsClosestAndTheMethodsCompare)
     // Another method's point reprojecting closer than the optimal one's by more than rounding.
     scores[3].beaten += best_other < optimal - 1e-9;
   }
-  std::cout << fmt::format("{} matches at 0.5..3 m, f {} px, 120 mm baseline, {} px noise:\n",
-                           matches.size(),
-                           kFocal,
-                           kSigma);
+  std::cout << fmt::format(
+      "{} matches at 0.5..3 m, f {} px, {}, {} px noise:\n", matches.size(), kFocal, rig, kSigma);
   for (int k = 0; k < 4; ++k) {
     const int n = static_cast<int>(matches.size()) - scores[k].failed;
     std::cout << fmt::format("  {:<14} 3D RMS {:.2f} mm, mean reprojection {:.4f} px, failed {}\n",
@@ -156,6 +167,11 @@ TEST(TwoViewTriangulation, TheOptimalPointReprojectsClosestAndTheMethodsCompare)
   for (int k = 0; k < 3; ++k) {
     EXPECT_LE(scores[3].sum_reprojection_px, scores[k].sum_reprojection_px) << Name(kMethods[k]);
   }
+}
+
+TEST(TwoViewTriangulation, TheOptimalPointReprojectsClosestAndTheMethodsCompare) {
+  CompareMethods("120 mm baseline, turned in by 2 degrees", RightFromLeft());
+  CompareMethods("800 mm baseline, turned in by 40 degrees", WideVergedRightFromLeft());
 }
 
 }  // namespace
