@@ -1,35 +1,43 @@
+# The binary: the subcommand table (stereotrack.cc, commands.h), one folder per application for
+# its commands, and the shared commands (calibrate, simulate, eval, bench, demo) with what the
+# streaming commands share (common/). Includes are relative to this folder ("pen/pen_job.h").
 add_executable(stereotrack
   stereotrack.cc
-  ball_command.cc
-  ball_job.cc
-  bench_command.cc
-  bench_common.cc
-  ball_bench.cc
-  board_command.cc
-  calibrate_command.cc
-  calibration_job.cc
-  demo_command.cc
-  demo_pictures.cc
-  overlay_sink.cc
-  eval_command.cc
-  goal_command.cc
-  markerpen_bench.cc
-  markerpen_command.cc
-  markerpen_job.cc
-  markerpen_net.cc
-  pen_command.cc
-  pen_job.cc
-  planes_bench.cc
-  planes_command.cc
-  planes_job.cc
-  rig_command.cc
-  scene_recipes.cc
-  simulate_command.cc
-  simulation_job.cc
-  stop_signal.cc
-  stream_flags.cc)
+  pen/pen_command.cc
+  pen/pen_job.cc
+  pen/pen_bench.cc
+  ball/ball_command.cc
+  ball/ball_job.cc
+  ball/ball_bench.cc
+  ball/goal_command.cc
+  markerpen/markerpen_command.cc
+  markerpen/markerpen_job.cc
+  markerpen/markerpen_net.cc
+  markerpen/markerpen_pose_jobs.cc
+  markerpen/markerpen_bench.cc
+  planes/planes_command.cc
+  planes/planes_job.cc
+  planes/planes_bench.cc
+  calibrate/calibrate_command.cc
+  calibrate/calibration_job.cc
+  calibrate/board_command.cc
+  calibrate/rig_command.cc
+  simulate/simulate_command.cc
+  simulate/simulation_job.cc
+  simulate/scene_recipes.cc
+  eval/eval_command.cc
+  bench/bench_command.cc
+  bench/bench_common.cc
+  demo/demo_command.cc
+  demo/demo_pictures.cc
+  common/overlay_sink.cc
+  common/stop_signal.cc
+  common/stream_flags.cc)
+target_include_directories(stereotrack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stereotrack PRIVATE
-  stereotrack::calib stereotrack::eval stereotrack::io stereotrack::pipeline stereotrack::sim stereotrack::viz
+  stereotrack::pen stereotrack::ball stereotrack::markerpen stereotrack::planes
+  stereotrack::calib stereotrack::eval stereotrack::io stereotrack::runner stereotrack::sim
+  stereotrack::viz
   CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(stereotrack PRIVATE ${STEREOTRACK_WARNINGS})
 target_compile_definitions(stereotrack PRIVATE STEREOTRACK_DATA_DIR="${STEREOTRACK_DATA_DIR}")

@@ -13,8 +13,8 @@
 #include <memory>
 #include <opencv2/core/utility.hpp>
 
-#include "stereotrack/pipeline/ball_pipeline.h"
-#include "stereotrack/sim/ball_scene.h"
+#include "stereotrack/ball/ball_pipeline.h"
+#include "stereotrack/ball/ball_scene.h"
 #include "stereotrack/sim/default_rig.h"
 #include "stereotrack/sim/stereo_sequence.h"
 

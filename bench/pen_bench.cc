@@ -11,10 +11,10 @@
 #include <memory>
 #include <opencv2/core/utility.hpp>
 
-#include "stereotrack/pipeline/pen_baseline.h"
-#include "stereotrack/pipeline/pen_tracker.h"
+#include "stereotrack/pen/pen_baseline.h"
+#include "stereotrack/pen/pen_scene.h"
+#include "stereotrack/pen/pen_tracker.h"
 #include "stereotrack/sim/default_rig.h"
-#include "stereotrack/sim/pen_scene.h"
 #include "stereotrack/sim/stereo_sequence.h"
 
 namespace stereotrack {

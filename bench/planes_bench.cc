@@ -14,12 +14,12 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "stereotrack/estimate/image_links.h"
-#include "stereotrack/estimate/plane_set.h"
-#include "stereotrack/pipeline/photometric_links.h"
-#include "stereotrack/pipeline/planes_pipeline.h"
+#include "stereotrack/planes/image_links.h"
+#include "stereotrack/planes/photometric_links.h"
+#include "stereotrack/planes/plane_set.h"
+#include "stereotrack/planes/planes_pipeline.h"
+#include "stereotrack/planes/planes_scene.h"
 #include "stereotrack/sim/default_rig.h"
-#include "stereotrack/sim/planes_scene.h"
 #include "stereotrack/sim/stereo_sequence.h"
 
 namespace stereotrack {

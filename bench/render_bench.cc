@@ -10,9 +10,9 @@
 #include <opencv2/core/utility.hpp>
 #include <vector>
 
+#include "stereotrack/pen/pen_scene.h"
 #include "stereotrack/sim/calibration_scene.h"
 #include "stereotrack/sim/default_rig.h"
-#include "stereotrack/sim/pen_scene.h"
 #include "stereotrack/sim/renderer.h"
 
 namespace stereotrack::sim {

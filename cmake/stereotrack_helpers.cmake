@@ -3,11 +3,45 @@
 
 set(STEREOTRACK_WARNINGS -Wall -Wextra)
 
+# The two axes of DESIGN.md "Layers and applications": the shared layers, each of which may
+# only link the layers before it in this list, and the applications, which link shared layers
+# and never each other. tests/include_check.cmake holds the includes to the same lines.
+set(STEREOTRACK_LAYERS util core imgproc estimate detect calib io sim viz eval runner)
+set(STEREOTRACK_APPLICATIONS pen ball markerpen planes)
+
+# Fails the configure when `module` names in DEPS a stereotrack module it may not link.
+function(stereotrack_check_deps module)
+  list(FIND STEREOTRACK_LAYERS ${module} own_rank)
+  foreach(dep IN LISTS ARGN)
+    if(NOT dep MATCHES "^stereotrack::(.+)$")
+      continue()
+    endif()
+    set(name ${CMAKE_MATCH_1})
+    list(FIND STEREOTRACK_LAYERS ${name} dep_rank)
+    if(dep_rank EQUAL -1)
+      message(FATAL_ERROR "stereotrack_${module} links ${dep}: an application, which only "
+                          "apps/, tests/ and bench/ may link (DESIGN.md)")
+    endif()
+    if(NOT own_rank EQUAL -1 AND NOT dep_rank LESS own_rank)
+      message(FATAL_ERROR "stereotrack_${module} links ${dep}, a layer at or above its own "
+                          "(order: ${STEREOTRACK_LAYERS})")
+    endif()
+  endforeach()
+endfunction()
+
 # stereotrack_add_library(<module> SRCS ... [DEPS ...] [PRIVATE_DEPS ...])
-# The DEPS lines are where the layers of DESIGN.md are enforced: a module may only name
-# modules below it.
+# One shared layer or one application (the module's name says which). The DEPS lines are where
+# the layers of DESIGN.md are enforced: a layer may only name layers below it, an application
+# only layers.
 function(stereotrack_add_library module)
   cmake_parse_arguments(ARG "" "" "SRCS;DEPS;PRIVATE_DEPS" ${ARGN})
+  list(FIND STEREOTRACK_LAYERS ${module} layer_rank)
+  list(FIND STEREOTRACK_APPLICATIONS ${module} application_rank)
+  if(layer_rank EQUAL -1 AND application_rank EQUAL -1)
+    message(FATAL_ERROR "stereotrack_add_library(${module}): neither a layer "
+                        "(${STEREOTRACK_LAYERS}) nor an application (${STEREOTRACK_APPLICATIONS})")
+  endif()
+  stereotrack_check_deps(${module} ${ARG_DEPS} ${ARG_PRIVATE_DEPS})
   set(target stereotrack_${module})
   add_library(${target} STATIC ${ARG_SRCS})
   add_library(stereotrack::${module} ALIAS ${target})

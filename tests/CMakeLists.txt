@@ -29,7 +29,7 @@ add_dependencies(pen_long_test stereotrack)
 
 stereotrack_add_test(ball_cli_test
   SRCS ball_cli_test.cc
-  DEPS stereotrack::io nlohmann_json::nlohmann_json opencv_videoio)
+  DEPS stereotrack::ball stereotrack::io nlohmann_json::nlohmann_json opencv_videoio)
 add_dependencies(ball_cli_test stereotrack)
 
 stereotrack_add_test(ball_long_test
@@ -68,3 +68,10 @@ stereotrack_add_test(markerpen_cli_test
   SRCS markerpen_cli_test.cc
   DEPS stereotrack::detect stereotrack::io nlohmann_json::nlohmann_json opencv_imgcodecs)
 add_dependencies(markerpen_cli_test stereotrack)
+
+# The layers and applications of DESIGN.md, held by the includes (the CMake targets hold the
+# links): fails when a file includes across a line.
+add_test(NAME include_check
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/include_check.cmake)
+set_tests_properties(include_check PROPERTIES LABELS unit)

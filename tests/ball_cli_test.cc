@@ -16,8 +16,8 @@
 #include <sstream>
 
 #include "run_binary.h"
+#include "stereotrack/ball/goal_file.h"
 #include "stereotrack/io/csv.h"
-#include "stereotrack/io/goal_file.h"
 #include "stereotrack/io/test_folder.h"
 
 namespace stereotrack {

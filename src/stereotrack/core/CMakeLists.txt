@@ -1,5 +1,5 @@
 stereotrack_add_library(core
-  SRCS camera.cc goal_description.cc marker_pen_model.cc pen_description.cc rectification.cc rigid3.cc stereo_rig.cc
+  SRCS camera.cc rectification.cc rigid3.cc stereo_rig.cc
   DEPS stereotrack::util Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d)
 
 stereotrack_add_test(core_test

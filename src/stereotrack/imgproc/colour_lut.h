@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "stereotrack/core/pen_description.h"
+#include "stereotrack/imgproc/hsv_box.h"
 
 namespace stereotrack {
 

@@ -9,8 +9,14 @@
 namespace stereotrack {
 namespace {
 
+// Two boxes of the kind a tape colour is (the stereo pen's default green and yellow).
+struct TwoTapes {
+  HsvBox green{{45, 100, 50}, {90, 255, 255}};
+  HsvBox yellow{{20, 100, 50}, {30, 255, 255}};
+};
+
 TEST(ColourLut, AgreesWithOpenCvHsvAwayFromBoxBorders) {
-  const PenDescription pen;
+  const TwoTapes pen;
   const ColourLut lut({pen.green, pen.yellow});
   Random random(3);
   int compared = 0, agreed = 0;
@@ -36,7 +42,7 @@ TEST(ColourLut, AgreesWithOpenCvHsvAwayFromBoxBorders) {
 }
 
 TEST(ColourLut, GridSamplesEveryStepthPixel) {
-  const PenDescription pen;
+  const TwoTapes pen;
   const ColourLut lut({pen.green, pen.yellow});
   cv::Mat image(10, 9, CV_8UC3, cv::Scalar(200, 205, 210));
   image.at<cv::Vec3b>(8, 4) = cv::Vec3b(40, 160, 41);

@@ -1,13 +1,13 @@
 stereotrack_add_library(io
-  SRCS atomic_file.cc capture_source.cc csv.cc file_storage_reader.cc frame_source.cc goal_file.cc hershey_font.cc
-       image_files_source.cc image_list.cc ipv4_address.cc line_outputs.cc markerpen_file.cc middlebury_calib.cc pen_file.cc ply_file.cc pose_csv.cc rig_file.cc
-       ros_camera_info.cc serial_line_port.cc stereo_source.cc stroke_files.cc svc_file.cc tcp_line_client.cc tcp_line_server.cc
-       udp_line_sender.cc ur_script.cc
+  SRCS atomic_file.cc capture_source.cc csv.cc file_storage_reader.cc frame_source.cc
+       image_files_source.cc image_list.cc ipv4_address.cc line_outputs.cc middlebury_calib.cc
+       ply_file.cc pose_csv.cc rig_file.cc ros_camera_info.cc serial_line_port.cc
+       stereo_source.cc tcp_line_client.cc tcp_line_server.cc udp_line_sender.cc
   DEPS stereotrack::core opencv_imgcodecs opencv_videoio
   PRIVATE_DEPS spdlog::spdlog)
 
 stereotrack_add_test(io_test
-  SRCS csv_test.cc frame_source_test.cc pen_file_test.cc rig_file_test.cc stereo_source_test.cc
-       goal_file_test.cc serial_line_port_test.cc svc_file_test.cc tcp_line_client_test.cc
-       tcp_line_server_test.cc line_outputs_test.cc middlebury_calib_test.cc hershey_font_test.cc
+  SRCS csv_test.cc frame_source_test.cc rig_file_test.cc stereo_source_test.cc
+       serial_line_port_test.cc tcp_line_client_test.cc tcp_line_server_test.cc
+       line_outputs_test.cc middlebury_calib_test.cc
   DEPS stereotrack::io)

@@ -21,4 +21,10 @@ std::vector<double> PoseCsvRow(int frame, double time_s, const Rigid3d& pose, bo
           found ? 1.0 : 0.0};
 }
 
+Rigid3d PoseFromCsvRow(const CsvTable& table, int row, const std::string& prefix) {
+  auto cell = [&](const char* column) { return table.Number(row, prefix + column); };
+  return Rigid3d(Eigen::Quaterniond(cell("qw"), cell("qx"), cell("qy"), cell("qz")).normalized(),
+                 Eigen::Vector3d(cell("x_mm"), cell("y_mm"), cell("z_mm")));
+}
+
 }  // namespace stereotrack

@@ -8,10 +8,16 @@
 #include <vector>
 
 #include "stereotrack/core/rigid3.h"
+#include "stereotrack/io/csv.h"
 
 namespace stereotrack {
 
 const std::vector<std::string>& PoseCsvColumns();
 std::vector<double> PoseCsvRow(int frame, double time_s, const Rigid3d& pose, bool found);
+
+// The pose of one row of a table with the columns above, each name after `prefix` (e.g.
+// "robot_" for robot_x_mm ... robot_qz): the quaternion normalised. Throws Error (naming the
+// file, line and column) for a missing or non-numeric cell.
+Rigid3d PoseFromCsvRow(const CsvTable& table, int row, const std::string& prefix = "");
 
 }  // namespace stereotrack

@@ -1,0 +1,362 @@
+#include "calibrate/calibration_job.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <optional>
+
+#include "common/summary_json.h"
+#include "stereotrack/calib/board_detector.h"
+#include "stereotrack/calib/coverage.h"
+#include "stereotrack/io/atomic_file.h"
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/frame_source.h"
+#include "stereotrack/io/pose_csv.h"
+#include "stereotrack/io/rig_file.h"
+#include "stereotrack/io/stereo_source.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/progress_bar.h"
+#include "stereotrack/viz/coverage_image.h"
+
+namespace stereotrack::apps {
+namespace {
+
+using nlohmann::json;
+
+// Every detection of one camera: the views with a board and the names of images without.
+struct Detections {
+  std::vector<CalibrationView> views;
+  std::vector<BoardObservation> observations;
+  /// Frame index and time of each view.
+  std::vector<std::pair<int, double>> frames;
+  std::vector<std::string> not_found;
+};
+
+struct StereoDetections {
+  Detections left;
+  Detections right;
+  std::vector<StereoCalibrationView> stereo;
+};
+
+// All images of one run must be of one size.
+class ImageSizeCheck {
+ public:
+  void Check(const cv::Mat& image, const std::string& name) {
+    if (!size_) {
+      size_ = image.size();
+      first_ = name;
+    }
+    THROW_CHECK(image.size() == *size_,
+                "{} is {}x{} but {} is {}x{}; all calibration images "
+                "must be of one size",
+                name,
+                image.cols,
+                image.rows,
+                first_,
+                size_->width,
+                size_->height);
+  }
+  cv::Size size() const { return size_.value_or(cv::Size()); }
+
+ private:
+  std::optional<cv::Size> size_;
+  std::string first_;
+};
+
+void Add(const BoardDetector& detector,
+         const cv::Mat& image,
+         const std::string& name,
+         int frame,
+         double time_s,
+         Detections* detections) {
+  BoardObservation found = detector.Detect(image);
+  if (!found.found) {
+    detections->not_found.push_back(name);
+    return;
+  }
+  detections->views.push_back(MakeView(name, detector.CornerPositions(), found));
+  detections->observations.push_back(std::move(found));
+  detections->frames.emplace_back(frame, time_s);
+}
+
+// The board pose of every kept view in the (left) camera, as a trajectory CSV that
+// `stereotrack eval` compares with a simulated scene's truth.
+void WritePoses(const std::string& path,
+                const Detections& detections,
+                const MonoCalibration& calibration) {
+  CsvWriter poses(path, PoseCsvColumns());
+  size_t k = 0;
+  for (size_t v = 0; v < calibration.views.size(); ++v) {
+    if (calibration.views[v].rejected) continue;
+    poses.Row(PoseCsvRow(detections.frames[v].first,
+                         detections.frames[v].second,
+                         calibration.cam_from_board.at(k++),
+                         true));
+  }
+  poses.Close();
+}
+
+void RequireBoard(const Detections& detections,
+                  int num_images,
+                  const BoardSpec& board,
+                  const std::string& side) {
+  THROW_CHECK(!detections.views.empty(),
+              "{}no board {} found in any of the {} image(s); check the board string (a "
+              "chessboard counts inner corners: a board of 10x7 squares is chessboard:9x6:SIZE)",
+              side,
+              board.ToString(),
+              num_images);
+}
+
+json ViewsJson(const std::vector<ViewReport>& reports) {
+  json views = json::array();
+  for (const ViewReport& view : reports) {
+    views.push_back({{"name", view.name},
+                     {"rms_px", view.rms_px},
+                     {"points", view.num_points},
+                     {"rejected", view.rejected}});
+  }
+  return views;
+}
+
+json CameraJson(const MonoCalibration& calibration,
+                const std::vector<CalibrationView>& views,
+                cv::Size size) {
+  const Camera& camera = calibration.camera;
+  const cv::Mat d = camera.DistortionCoeffs();
+  std::vector<double> distortion(d.begin<double>(), d.end<double>());
+  std::vector<double> distortion_std(calibration.std_dev.begin() + 4,
+                                     calibration.std_dev.begin() + 4 + distortion.size());
+  return {{"fx", camera.fx()},
+          {"fy", camera.fy()},
+          {"cx", camera.cx()},
+          {"cy", camera.cy()},
+          {"distortion", distortion},
+          {"std",
+           {{"fx", calibration.std_dev[0]},
+            {"fy", calibration.std_dev[1]},
+            {"cx", calibration.std_dev[2]},
+            {"cy", calibration.std_dev[3]},
+            {"distortion", distortion_std}}},
+          {"rms_px", calibration.rms_px},
+          {"views_used", calibration.NumKeptViews()},
+          {"coverage", CornerCoverage(views, calibration.views, size).Fraction()},
+          {"views", ViewsJson(calibration.views)}};
+}
+
+std::string CoveragePath(const CalibrationJob& job) {
+  if (!job.coverage.empty()) return job.coverage;
+  if (job.out.empty()) return "";
+  const std::filesystem::path out(job.out);
+  return (out.parent_path() / (out.stem().string() + "_coverage.png")).string();
+}
+
+json RunMono(const CalibrationJob& job, const BoardDetector& detector) {
+  FrameSourceOptions source_options;
+  source_options.grayscale = true;
+  std::unique_ptr<FrameSource> source = OpenFrameSource(job.images, source_options);
+  ProgressBar progress("detecting", source->NumFrames().value_or(0));
+  Detections detections;
+  ImageSizeCheck size;
+  int num_images = 0;
+  Frame frame;
+  while (source->Read(&frame)) {
+    size.Check(frame.image, frame.name);
+    Add(detector, frame.image, frame.name, frame.index, frame.time_s, &detections);
+    ++num_images;
+    progress.Step();
+  }
+  progress.Finish();
+  RequireBoard(detections, num_images, detector.spec(), "");
+  const MonoCalibration result = CalibrateMono(detections.views, size.size(), job.calibration.mono);
+  json summary = {{"mode", "mono"},
+                  {"board", detector.spec().ToString()},
+                  {"image_width", size.size().width},
+                  {"image_height", size.size().height},
+                  {"images", num_images},
+                  {"not_found", detections.not_found},
+                  {"rms_px", result.rms_px},
+                  {"camera", CameraJson(result, detections.views, size.size())}};
+  if (!job.out.empty()) {
+    WriteCamera(job.out, result.camera, result.rms_px);
+    summary["output"] = job.out;
+  }
+  if (!job.poses.empty()) {
+    WritePoses(job.poses, detections, result);
+    summary["poses"] = job.poses;
+  }
+  if (const std::string coverage = CoveragePath(job); !coverage.empty()) {
+    WriteImageFile(coverage, DrawCoverage(detections.views, result.views, size.size(), "camera"));
+    summary["coverage_png"] = coverage;
+  }
+  return summary;
+}
+
+json RunStereo(const CalibrationJob& job, const BoardDetector& detector) {
+  FrameSourceOptions source_options;
+  source_options.grayscale = true;
+  std::unique_ptr<StereoSource> source = job.list.empty()
+                                             ? OpenStereoSource(job.left, job.right, source_options)
+                                             : OpenStereoSource(job.list, "", source_options);
+  ProgressBar progress("detecting", source->NumFrames().value_or(0));
+  StereoDetections detections;
+  ImageSizeCheck size;
+  int num_pairs = 0;
+  StereoFrame frame;
+  while (source->Read(&frame)) {
+    size.Check(frame.left, frame.left_name);
+    size.Check(frame.right, frame.right_name);
+    const size_t left_before = detections.left.views.size();
+    const size_t right_before = detections.right.views.size();
+    Add(detector, frame.left, frame.left_name, frame.index, frame.time_s, &detections.left);
+    Add(detector, frame.right, frame.right_name, frame.index, frame.time_s, &detections.right);
+    if (detections.left.views.size() > left_before &&
+        detections.right.views.size() > right_before) {
+      detections.stereo.push_back(MakeStereoView(frame.left_name + " + " + frame.right_name,
+                                                 detector.CornerPositions(),
+                                                 detections.left.observations.back(),
+                                                 detections.right.observations.back()));
+    }
+    ++num_pairs;
+    progress.Step();
+  }
+  progress.Finish();
+  RequireBoard(detections.left, num_pairs, detector.spec(), "left camera: ");
+  RequireBoard(detections.right, num_pairs, detector.spec(), "right camera: ");
+  const StereoCalibration result = CalibrateStereo(detections.left.views,
+                                                   detections.right.views,
+                                                   detections.stereo,
+                                                   size.size(),
+                                                   job.calibration);
+  std::vector<std::string> not_found = detections.left.not_found;
+  not_found.insert(
+      not_found.end(), detections.right.not_found.begin(), detections.right.not_found.end());
+  json summary = {{"mode", "stereo"},
+                  {"board", detector.spec().ToString()},
+                  {"image_width", size.size().width},
+                  {"image_height", size.size().height},
+                  {"pairs", num_pairs},
+                  {"unpaired", source->unpaired()},
+                  {"not_found", not_found},
+                  {"rms_px", result.rms_px},
+                  {"epipolar_px", result.epipolar_px},
+                  {"baseline_mm", result.rig.BaselineMm()},
+                  {"rectification", RectificationJson(result.rig)},
+                  {"views", ViewsJson(result.views)},
+                  {"left", CameraJson(result.left, detections.left.views, size.size())},
+                  {"right", CameraJson(result.right, detections.right.views, size.size())}};
+  if (!job.out.empty()) {
+    WriteRig(job.out, result.rig, result.rms_px);
+    summary["output"] = job.out;
+  }
+  if (!job.poses.empty()) {
+    WritePoses(job.poses, detections.left, result.left);
+    summary["poses"] = job.poses;
+  }
+  if (const std::string coverage = CoveragePath(job); !coverage.empty()) {
+    cv::Mat picture;
+    cv::hconcat(DrawCoverage(detections.left.views, result.left.views, size.size(), "left"),
+                DrawCoverage(detections.right.views, result.right.views, size.size(), "right"),
+                picture);
+    WriteImageFile(coverage, picture);
+    summary["coverage_png"] = coverage;
+  }
+  return summary;
+}
+
+std::string DescribeCamera(const std::string& name, const json& camera) {
+  std::string text = fmt::format(
+      "{}: fx {:.2f} ± {:.2f}  fy {:.2f} ± {:.2f}  cx {:.2f} ± {:.2f}  cy {:.2f} ± {:.2f}\n",
+      name,
+      camera["fx"].get<double>(),
+      camera["std"]["fx"].get<double>(),
+      camera["fy"].get<double>(),
+      camera["std"]["fy"].get<double>(),
+      camera["cx"].get<double>(),
+      camera["std"]["cx"].get<double>(),
+      camera["cy"].get<double>(),
+      camera["std"]["cy"].get<double>());
+  text += fmt::format("  distortion [{:.5f}]\n",
+                      fmt::join(camera["distortion"].get<std::vector<double>>(), ", "));
+  text += fmt::format("  RMS {:.4f} px over {} views, corners cover {:.0f}% of the image\n",
+                      camera["rms_px"].get<double>(),
+                      camera["views_used"].get<int>(),
+                      100 * camera["coverage"].get<double>());
+  for (const json& view : camera["views"]) {
+    if (view["rejected"].get<bool>()) {
+      text += fmt::format("  rejected view {} ({:.3f} px, {} corners)\n",
+                          view["name"].get<std::string>(),
+                          view["rms_px"].get<double>(),
+                          view["points"].get<int>());
+    }
+  }
+  return text;
+}
+
+}  // namespace
+
+void CalibrationJob::Check() const {
+  const int sources = (!images.empty()) + (!left.empty() || !right.empty()) + (!list.empty());
+  if (sources != 1) {
+    throw UsageError(
+        "calibrate: give exactly one of --images SRC (mono), --left SRC --right "
+        "SRC (stereo) or --list FILE (stereo image list)");
+  }
+  if (left.empty() != right.empty()) {
+    throw UsageError("calibrate: --left and --right go together");
+  }
+  if (subpix_window < 1) {
+    throw UsageError(
+        fmt::format("--subpix-window: expected a positive half window, got {}", subpix_window));
+  }
+}
+
+json RunCalibration(const CalibrationJob& job) {
+  job.Check();
+  BoardDetectorOptions detector_options;
+  detector_options.subpix_window = job.subpix_window;
+  const BoardDetector detector(ParseBoardSpec(job.board), detector_options);
+  return job.IsStereo() ? RunStereo(job, detector) : RunMono(job, detector);
+}
+
+std::string DescribeCalibration(const json& summary) {
+  std::string text;
+  if (summary["mode"] == "mono") {
+    text += fmt::format("mono calibration, {} images, board {}\n",
+                        summary["images"].get<int>(),
+                        summary["board"].get<std::string>());
+    text += DescribeCamera("camera", summary["camera"]);
+  } else {
+    text += fmt::format("stereo calibration, {} pairs, board {}\n",
+                        summary["pairs"].get<int>(),
+                        summary["board"].get<std::string>());
+    text += DescribeCamera("left", summary["left"]);
+    text += DescribeCamera("right", summary["right"]);
+    text += fmt::format(
+        "stereo: RMS {:.4f} px, mean epipolar error {:.4f} px per image, baseline {:.3f} mm\n",
+        summary["rms_px"].get<double>(),
+        summary["epipolar_px"].get<double>(),
+        summary["baseline_mm"].get<double>());
+    for (const json& view : summary["views"]) {
+      if (view["rejected"].get<bool>()) {
+        text += fmt::format("  rejected pair {} ({:.3f} px)\n",
+                            view["name"].get<std::string>(),
+                            view["rms_px"].get<double>());
+      }
+    }
+  }
+  if (!summary["not_found"].empty()) {
+    text += fmt::format("no board in: {}\n",
+                        fmt::join(summary["not_found"].get<std::vector<std::string>>(), ", "));
+  }
+  if (summary.contains("output")) {
+    text += fmt::format("wrote {}\n", summary["output"].get<std::string>());
+  }
+  if (summary.contains("coverage_png")) {
+    text += fmt::format("wrote {}\n", summary["coverage_png"].get<std::string>());
+  }
+  return text;
+}
+
+}  // namespace stereotrack::apps

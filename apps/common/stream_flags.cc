@@ -1,0 +1,134 @@
+#include "common/stream_flags.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "stereotrack/io/memory_stereo_source.h"
+#include "stereotrack/util/error.h"
+
+namespace stereotrack::apps {
+namespace {
+
+nlohmann::json Percentiles(const LatencyHistogram& h) {
+  return {{"count", h.count()},
+          {"p50", h.Quantile(0.5)},
+          {"p99", h.Quantile(0.99)},
+          {"max", h.max()},
+          {"mean", h.mean()}};
+}
+
+}  // namespace
+
+void AddRunnerFlags(CLI::App* command, RunnerOptions* options, bool* preload) {
+  command->add_flag("--realtime",
+                    options->realtime,
+                    "Replay at the frames' own rate, dropping what processing cannot keep up with");
+  command->add_option("--speed", options->speed, "Replay speed with --realtime (2: twice as fast)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--queue", options->queue_capacity, "Frames that may wait for processing")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_flag(
+      "--preload", *preload, "Decode every frame before starting (replays that outrun decoding)");
+}
+
+std::unique_ptr<StereoSource> MaybePreload(std::unique_ptr<StereoSource> source, bool preload) {
+  if (!preload) return source;
+  THROW_CHECK(source->NumFrames().has_value(),
+              "--preload: {} is a live source; only recordings can be read ahead",
+              source->Describe());
+  std::vector<StereoFrame> frames;
+  StereoFrame frame;
+  while (source->Read(&frame)) frames.push_back(frame);
+  spdlog::info("preloaded {} pairs from {}", frames.size(), source->Describe());
+  return std::make_unique<MemoryStereoSource>(std::move(frames));
+}
+
+void AddOutputFlags(CLI::App* command, LineOutputOptions* options, const std::string& what) {
+  command->add_option(
+      "--jsonl", options->jsonl, fmt::format("Write {} as JSON lines to a file", what));
+  command
+      ->add_option("--tcp",
+                   options->tcp_port,
+                   fmt::format("Serve {} to TCP clients on this port (0: any)", what))
+      ->check(CLI::Range(0, 65535));
+  command->add_option("--tcp-host", options->tcp_host, "Address to serve on (0.0.0.0: all)")
+      ->capture_default_str();
+  command->add_option("--tcp-connect",
+                      options->tcp_connect,
+                      fmt::format("Send {} to a TCP server at HOST:PORT", what));
+  command->add_option(
+      "--udp", options->udp, fmt::format("Send {} as UDP datagrams to HOST:PORT", what));
+  command->add_option(
+      "--serial", options->serial, fmt::format("Send {} to a serial port (8N1)", what));
+  command->add_option("--baud", options->baud, "Serial baud rate")->capture_default_str();
+}
+
+nlohmann::json RunnerJson(const RunnerStats& stats, bool timing) {
+  nlohmann::json j = {{"received", stats.received},
+                      {"processed", stats.processed},
+                      {"dropped", stats.dropped()},
+                      {"dropped_queue_full", stats.dropped_queue},
+                      {"dropped_behind_schedule", stats.dropped_late},
+                      {"stopped_by_signal", stats.stopped},
+                      {"seconds", stats.seconds},
+                      {"fps", stats.seconds > 0 ? stats.processed / stats.seconds : 0.0}};
+  if (timing) {
+    j["latency_ms"] = Percentiles(stats.latency_ms);
+    for (const auto& [stage, histogram] : stats.stage_ms)
+      j["stage_ms"][stage] = Percentiles(histogram);
+  }
+  return j;
+}
+
+nlohmann::json OutputsJson(const LineOutputs& outputs) {
+  nlohmann::json j = {{"lines", outputs.lines()}};
+  if (const TcpLineServer* s = outputs.server()) {
+    j["tcp_server"] = {
+        {"port", s->port()}, {"clients", s->clients()}, {"dropped_clients", s->dropped()}};
+  }
+  if (const TcpLineClient* c = outputs.client()) {
+    j["tcp_client"] = {{"connections", c->connections()}, {"dropped", c->dropped()}};
+  }
+  if (const UdpLineSender* u = outputs.udp()) {
+    j["udp"] = {{"sent", u->sent()}, {"dropped", u->dropped()}};
+  }
+  if (const SerialLinePort* p = outputs.serial()) {
+    j["serial"] = {{"reconnects", p->reconnects()}, {"dropped", p->dropped()}};
+  }
+  return j;
+}
+
+std::string RunnerText(const nlohmann::json& runner) {
+  std::string text = fmt::format(
+      "frames: {} received, {} processed, {} dropped ({} from a full queue, {} behind the "
+      "schedule){}\n",
+      runner["received"].get<int>(),
+      runner["processed"].get<int>(),
+      runner["dropped"].get<int>(),
+      runner["dropped_queue_full"].get<int>(),
+      runner["dropped_behind_schedule"].get<int>(),
+      runner["stopped_by_signal"].get<bool>() ? "; stopped by a signal" : "");
+  auto line = [&](const std::string& name, const nlohmann::json& h) {
+    text += fmt::format("  {:<28} median {:8.3f} ms   99% {:8.3f} ms   max {:8.3f} ms\n",
+                        name,
+                        h["p50"].get<double>(),
+                        h["p99"].get<double>(),
+                        h["max"].get<double>());
+  };
+  if (runner.contains("latency_ms")) line("latency (arrival->out)", runner["latency_ms"]);
+  if (runner.contains("stage_ms")) {
+    // The runner's own stages first, then the processing's.
+    const nlohmann::json& stages = runner["stage_ms"];
+    for (const char* stage : {"read", "wait"}) {
+      if (stages.contains(stage)) line(std::string("stage ") + stage, stages[stage]);
+    }
+    for (const auto& [stage, h] : stages.items()) {
+      if (stage != "read" && stage != "wait") line("stage " + stage, h);
+    }
+  }
+  return text;
+}
+
+}  // namespace stereotrack::apps

@@ -1,0 +1,302 @@
+#include "markerpen/markerpen_job.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <opencv2/imgproc.hpp>
+
+#include "common/overlay_sink.h"
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/frame_source.h"
+#include "stereotrack/io/rig_file.h"
+#include "stereotrack/io/stereo_source.h"
+#include "stereotrack/markerpen/marker_layout_adjustment.h"
+#include "stereotrack/markerpen/marker_pose.h"
+#include "stereotrack/markerpen/markerpen_file.h"
+#include "stereotrack/markerpen/markerpen_overlay.h"
+#include "stereotrack/markerpen/markerpen_rig_tracker.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/timing.h"
+
+namespace stereotrack::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> Cells(const MarkerPenResult& r) {
+  auto number = [](double v) { return CsvWriter::Format(v); };
+  auto when = [&](double v) { return r.found ? number(v) : std::string(); };
+  const Rigid3d& p = r.cam_from_pen;
+  return {std::to_string(r.frame),
+          number(r.time_s),
+          r.found ? "1" : "0",
+          when(p.translation.x()),
+          when(p.translation.y()),
+          when(p.translation.z()),
+          when(p.rotation.w()),
+          when(p.rotation.x()),
+          when(p.rotation.y()),
+          when(p.rotation.z()),
+          when(r.tip_mm.x()),
+          when(r.tip_mm.y()),
+          when(r.tip_mm.z()),
+          std::to_string(r.markers),
+          when(r.rms_px),
+          when(r.tip_sigma_mm.x()),
+          when(r.tip_sigma_mm.y()),
+          when(r.tip_sigma_mm.z()),
+          r.acquired ? "1" : "0"};
+}
+
+std::string PoseLine(const MarkerPenResult& r) {
+  const Rigid3d& p = r.cam_from_pen;
+  return nlohmann::json{
+      {"frame", r.frame},
+      {"time_s", r.time_s},
+      {"found", r.found},
+      {"position_mm", {p.translation.x(), p.translation.y(), p.translation.z()}},
+      {"quaternion", {p.rotation.w(), p.rotation.x(), p.rotation.y(), p.rotation.z()}},
+      {"tip_mm", {r.tip_mm.x(), r.tip_mm.y(), r.tip_mm.z()}},
+      {"markers", r.markers}}
+      .dump();
+}
+
+}  // namespace
+
+const std::vector<std::string>& MarkerPenColumns() {
+  static const std::vector<std::string> columns = {"frame",
+                                                   "time_s",
+                                                   "found",
+                                                   "x_mm",
+                                                   "y_mm",
+                                                   "z_mm",
+                                                   "qw",
+                                                   "qx",
+                                                   "qy",
+                                                   "qz",
+                                                   "tip_x_mm",
+                                                   "tip_y_mm",
+                                                   "tip_z_mm",
+                                                   "markers",
+                                                   "rms_px",
+                                                   "tip_sigma_x_mm",
+                                                   "tip_sigma_y_mm",
+                                                   "tip_sigma_z_mm",
+                                                   "acquired"};
+  return columns;
+}
+
+// Fills the camera, model and frame paths from --input DIR where they were not given; returns
+// the frame source.
+std::string ResolveInput(MarkerPenJob* job, const std::string& command) {
+  std::string frames = job->input;
+  if (!job->input.empty() && fs::is_directory(job->input) &&
+      fs::exists(fs::path(job->input) / "markerpen.yaml")) {
+    if (job->camera.empty()) job->camera = (fs::path(job->input) / "camera.yaml").string();
+    if (job->model.empty()) job->model = (fs::path(job->input) / "markerpen.yaml").string();
+    frames = (fs::path(job->input) / "cam").string();
+  }
+  if (frames.empty() || job->camera.empty() || job->model.empty()) {
+    throw UsageError(fmt::format(
+        "markerpen {}: give --input DIR (camera.yaml, markerpen.yaml, cam/), or --input SRC "
+        "with --camera and --model",
+        command));
+  }
+  if (job->out.empty()) throw UsageError(fmt::format("markerpen {}: give --out FILE", command));
+  return frames;
+}
+
+namespace {
+
+// The frames of one or two cameras, one call per instant, and the tracker for them.
+struct TrackInput {
+  std::vector<Camera> cameras;
+  std::function<bool(std::vector<Frame>*)> read;
+  std::function<MarkerPenResult(const std::vector<Frame>&)> process;
+  std::function<void()> reset;
+};
+
+TrackInput OpenTrackInput(MarkerPenJob* job, MarkerPenModel* model) {
+  const bool rig_folder = job->rig.empty() && !job->input.empty() &&
+                          fs::exists(fs::path(job->input) / "rig.yaml") &&
+                          fs::exists(fs::path(job->input) / "markerpen.yaml");
+  FrameSourceOptions source_options;
+  source_options.fps = job->fps;
+  TrackInput input;
+  if (!job->rig.empty() || rig_folder) {
+    if (rig_folder) {
+      job->rig = (fs::path(job->input) / "rig.yaml").string();
+      if (job->left.empty()) job->left = (fs::path(job->input) / "left").string();
+      if (job->right.empty()) job->right = (fs::path(job->input) / "right").string();
+      if (job->model.empty()) job->model = (fs::path(job->input) / "markerpen.yaml").string();
+    }
+    if (job->left.empty() || job->right.empty() || job->model.empty()) {
+      throw UsageError("markerpen track --rig: give --left, --right and --model too");
+    }
+    if (job->method != "default") {
+      throw UsageError(
+          fmt::format("markerpen track --rig: only the default method uses two cameras, not '{}'",
+                      job->method));
+    }
+    if (job->out.empty()) throw UsageError("markerpen track: give --out FILE");
+    const StereoRig rig = ReadRig(job->rig);
+    input.cameras = {rig.left(), rig.right()};
+    *model = ReadMarkerPenFile(job->model);
+    auto tracker = std::make_shared<MarkerPenRigTracker>(
+        input.cameras,
+        std::vector<Rigid3d>{Rigid3d(), rig.right_from_left()},
+        *model,
+        job->options);
+    std::shared_ptr<StereoSource> source = OpenStereoSource(job->left, job->right, source_options);
+    input.read = [source](std::vector<Frame>* frames) {
+      StereoFrame pair;
+      if (!source->Read(&pair)) return false;
+      *frames = {Frame{pair.index, pair.time_s, pair.left, pair.left_name},
+                 Frame{pair.index, pair.time_s, pair.right, pair.right_name}};
+      return true;
+    };
+    input.process = [tracker](const std::vector<Frame>& frames) {
+      return tracker->Process(frames);
+    };
+    input.reset = [tracker] { tracker->Reset(); };
+    return input;
+  }
+  const std::string frames = ResolveInput(job, "track");
+  input.cameras = {ReadCamera(job->camera)};
+  *model = ReadMarkerPenFile(job->model);
+  std::shared_ptr<MarkerPenPipeline> pipeline =
+      CreateMarkerPenPipeline(job->method, input.cameras[0], *model, job->options);
+  std::shared_ptr<FrameSource> source = OpenFrameSource(frames, source_options);
+  input.read = [source](std::vector<Frame>* frames) {
+    frames->resize(1);
+    return source->Read(&frames->front());
+  };
+  input.process = [pipeline](const std::vector<Frame>& frames) {
+    return pipeline->Process(frames[0]);
+  };
+  input.reset = [pipeline] { pipeline->Reset(); };
+  return input;
+}
+
+}  // namespace
+
+nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
+  MarkerPenJob job = given;
+  MarkerPenModel model;
+  TrackInput input = OpenTrackInput(&job, &model);
+  const Camera& camera = input.cameras[0];
+  LineOutputs outputs(job.outputs);
+  CsvWriter table(job.out, MarkerPenColumns());
+  OverlaySink pictures("stereotrack markerpen", job.view, job.overlay, job.fps);
+  RateMeter meter;
+  int processed = 0, found = 0, acquisitions = 0;
+  double track_seconds = 0;
+  std::vector<Frame> frames;
+  try {
+    while (!(job.stop && job.stop->load()) && input.read(&frames)) {
+      const Frame& frame = frames[0];
+      const auto start = std::chrono::steady_clock::now();
+      const MarkerPenResult result = input.process(frames);
+      track_seconds += SecondsSince(start);
+      table.Row(Cells(result));
+      outputs.Send(PoseLine(result));
+      if (pictures.active()) {
+        MarkerPenOverlay picture;
+        picture.found = result.found;
+        picture.cam_from_pen = result.cam_from_pen;
+        picture.tip_in_pen = model.tip_mm;
+        picture.status = fmt::format("frame {}  {} markers  {}",
+                                     frame.index,
+                                     result.markers,
+                                     meter.Text(1000 * SecondsSince(start)));
+        if (pictures.Show(DrawMarkerPenOverlay(frame.image, camera, picture), job.stop) ==
+            ViewerAction::kResetTrack) {
+          input.reset();
+        }
+      }
+      ++processed;
+      found += result.found;
+      acquisitions += result.acquired;
+    }
+  } catch (const Error&) {
+    table.Close();  // the rows so far stay
+    outputs.Close();
+    pictures.Close();
+    throw;
+  }
+  table.Close();
+  outputs.Close();
+  pictures.Close();
+  if (processed > 0 && found == 0) {
+    spdlog::warn("markerpen: the pen was not found in any of {} frames (dictionary {}, ids of {})",
+                 processed,
+                 model.dictionary,
+                 job.model);
+  }
+  nlohmann::json summary = {{"method", job.method},
+                            {"cameras", input.cameras.size()},
+                            {"frames", processed},
+                            {"found", found},
+                            {"acquisitions", acquisitions},
+                            {"track_seconds", track_seconds},
+                            {"fps", track_seconds > 0 ? processed / track_seconds : 0.0},
+                            {"output", job.out}};
+  pictures.AddTo(&summary);
+  return summary;
+}
+
+nlohmann::json RunMarkerPenGeometry(const MarkerPenJob& given) {
+  MarkerPenJob job = given;
+  const std::string frames = ResolveInput(&job, "calibrate-geometry");
+  const Camera camera = ReadCamera(job.camera);
+  const MarkerPenModel model = ReadMarkerPenFile(job.model);
+  std::unique_ptr<MarkerPenPipeline> pipeline =
+      CreateMarkerPenPipeline("default", camera, model, job.options);
+  const ArucoDetector detector(model.dictionary, true);
+  FrameSourceOptions source_options;
+  source_options.fps = job.fps;
+  std::unique_ptr<FrameSource> source = OpenFrameSource(frames, source_options);
+  std::vector<Rigid3d> poses;
+  std::vector<LayoutObservation> observations;
+  int processed = 0;
+  Frame frame;
+  while (source->Read(&frame)) {
+    ++processed;
+    pipeline->Reset();  // every frame on its own: the layout's errors must not carry over
+    const MarkerPenResult result = pipeline->Process(frame);
+    if (!result.found || result.markers < 2) continue;
+    cv::Mat grey = frame.image;
+    if (grey.channels() == 3) cv::cvtColor(frame.image, grey, cv::COLOR_BGR2GRAY);
+    const MarkerDetections found =
+        DetectMarkers(detector, grey, cv::Rect(0, 0, grey.cols, grey.rows), camera, true);
+    for (size_t d = 0; d < found.ids.size(); ++d) {
+      const std::optional<int> m = model.IndexOf(found.ids[d]);
+      if (!m) continue;
+      LayoutObservation o;
+      o.frame = static_cast<int>(poses.size());
+      o.marker = *m;
+      for (int c = 0; c < 4; ++c) o.corners_px[c] = {found.corners[d][c].x, found.corners[d][c].y};
+      observations.push_back(o);
+    }
+    poses.push_back(result.cam_from_pen);
+  }
+  const LayoutAdjustmentResult r = AdjustMarkerLayout(camera, model, poses, observations);
+  if (!r.success) throw Error(fmt::format("{}: {}", frames, r.message));
+  WriteMarkerPenFile(job.out, r.model);
+  int kept_nominal = 0;
+  for (int n : r.frames_per_marker) kept_nominal += n < 3;
+  return {{"frames", processed},
+          {"frames_used", poses.size()},
+          {"marker_views", r.observations},
+          {"rms_px_before", r.rms_px_before},
+          {"rms_px_after", r.rms_px_after},
+          {"markers_kept_nominal", kept_nominal},
+          {"frames_per_marker", r.frames_per_marker},
+          {"output", job.out}};
+}
+
+}  // namespace stereotrack::apps

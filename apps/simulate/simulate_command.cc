@@ -1,0 +1,165 @@
+// stereotrack simulate: renders a scene with exact ground truth into a folder that the
+// pipelines read with --input DIR (rig.yaml or camera.yaml, left/ right/ or cam/, truth.csv,
+// scene.yaml, and the scene's own files).
+
+#include <iostream>
+#include <memory>
+
+#include "calibrate/board_validator.h"
+#include "commands.h"
+#include "simulate/simulation_job.h"
+#include "stereotrack/util/error.h"
+
+namespace stereotrack::apps {
+
+void AddSimulateCommand(CLI::App& app) {
+  auto args = std::make_shared<SimulationJob>();
+  CLI::App* command =
+      app.add_subcommand("simulate", "Render a synthetic scene with exact ground truth");
+  command
+      ->add_option(
+          "scene", args->scene, "Scene to render: calibration, pen, ball, markerpen, planes")
+      ->required()
+      ->check(CLI::IsMember({"calibration", "pen", "ball", "markerpen", "planes"}));
+  command->add_option("--out", args->out, "Output folder")->required();
+  command
+      ->add_option("--frames",
+                   args->frames,
+                   "Number of frames (default: calibration 20, pen the whole recording)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--seed", args->seed, "Seed: the same seed gives the same bytes")
+      ->capture_default_str();
+  command->add_option("--fps", args->fps, "Frame rate (default: 30, the ball scene 60)");
+  // calibration scene
+  sim::CalibrationSceneOptions& c = args->calibration.options;
+  command->add_option("--board", c.board, "Board (calibration scene)")
+      ->check(BoardValidator())
+      ->capture_default_str();
+  command->add_flag("--mono", c.mono, "One camera (calibration scene)");
+  command->add_option("--min-distance-mm", c.min_distance_mm, "Nearest board (calibration)")
+      ->capture_default_str();
+  command->add_option("--max-distance-mm", c.max_distance_mm, "Farthest board (calibration)")
+      ->capture_default_str();
+  command->add_option("--max-tilt-deg", c.max_tilt_deg, "Largest board tilt (calibration)")
+      ->capture_default_str();
+  // pen scene
+  sim::PenSceneOptions& p = args->pen.options;
+  command->add_option("--trajectory",
+                      args->pen.trajectory,
+                      "Tablet recording (SVC) the pen writes (default: built-in loops)");
+  command->add_option("--text",
+                      args->pen.text,
+                      "Text the pen writes in a single-stroke font; \\n starts a line (pen)");
+  command->add_option("--font", args->pen.font, "Hershey font (.jhf) for --text (pen)")
+      ->capture_default_str();
+  command
+      ->add_option("--letter-height-mm",
+                   args->pen.writing.letter_height_mm,
+                   "Capital letter height for --text (pen)")
+      ->capture_default_str();
+  command
+      ->add_option("--writing-speed",
+                   args->pen.writing.writing_speed_mm_s,
+                   "Tip speed writing --text, mm/s (pen)")
+      ->capture_default_str();
+  command->add_option("--distance-mm", p.distance_mm, "Camera to writing distance (pen)")
+      ->capture_default_str();
+  command->add_option("--elevation-deg", p.elevation_deg, "Rig's view below horizontal (pen)")
+      ->capture_default_str();
+  command->add_option("--hover-mm", p.hover_mm, "Tip height while the pen is up (pen)")
+      ->capture_default_str();
+  command->add_flag("--ruler",
+                    args->pen.ruler,
+                    "The ruler test: 50 mm lines along x and y (pen; vary --distance-mm)");
+  command->add_flag(
+      "--pivot", args->pen.pivot, "The pen turning about its still tip, for tip calibration (pen)");
+  command
+      ->add_option(
+          "--distractors", p.distractors, "Coloured patches on the desk, band colours first (pen)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  // ball scene
+  sim::BallSceneOptions& b = args->ball.options;
+  command->add_option("--shots", b.shots, "Number of shots (ball)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--min-speed", b.min_speed_m_s, "Slowest kick, m/s (ball)")
+      ->capture_default_str();
+  command->add_option("--max-speed", b.max_speed_m_s, "Fastest kick, m/s (ball)")
+      ->capture_default_str();
+  command
+      ->add_option("--rest-s", b.rest_s, "The ball lies on its spot this long before a kick (ball)")
+      ->capture_default_str();
+  command->add_option("--gap-s", b.gap_s, "Time from a crossing to the next shot (ball)")
+      ->capture_default_str();
+  command
+      ->add_option("--max-spin", b.max_spin_rad_s, "Fastest spin, rad/s, each shot 0..this (ball)")
+      ->check(CLI::Range(0.0, 200.0))
+      ->capture_default_str();
+  command->add_flag(
+      "--magnus", b.magnus, "The spin bends the flight (Magnus lift); off: it only turns (ball)");
+  command->add_flag("--second-ball", b.second_ball, "A still ball on the grass (ball)");
+  command->add_flag("--walker", b.walker, "A person walking across the background (ball)");
+  // marker pen scene
+  sim::MarkerPenSceneOptions& m = args->markerpen.options;
+  command->add_option("--motion", m.motion, "free, pivot or static (markerpen)")
+      ->check(CLI::IsMember({"free", "pivot", "static"}))
+      ->capture_default_str();
+  command->add_option("--pen-distance-mm", m.distance_mm, "Camera to pen centre (markerpen)")
+      ->capture_default_str();
+  command->add_option("--light", m.light, "Light level, 1 default, 0.4 dim (markerpen)")
+      ->capture_default_str();
+  command
+      ->add_option("--stereo-baseline-mm",
+                   args->markerpen.stereo_baseline_mm,
+                   "A second camera this far right, turned in to the pen (markerpen; 0: one)")
+      ->capture_default_str();
+  command->add_flag("--video", args->video, "Also write left.avi/right.avi (MJPEG)");
+  auto* clutter = command->add_option("--clutter",
+                                      args->clutter,
+                                      "Random objects in the background, half in the target's "
+                                      "colours (calibration, pen, ball, markerpen)");
+  clutter->check(CLI::NonNegativeNumber)->capture_default_str();
+  // camera effects
+  command
+      ->add_option(
+          "--time-offset-s", args->right_time_offset_s, "Right camera exposes this much later (s)")
+      ->capture_default_str();
+  command->add_option("--drop-rate", args->drop_rate, "Share of frames missing on one side (0..1)")
+      ->capture_default_str();
+  sim::RenderOptions& r = args->render;
+  command->add_option("--supersampling", r.supersampling, "Samples per pixel side (1..8)")
+      ->capture_default_str();
+  command->add_option("--exposure-s", r.exposure_s, "Exposure for motion blur (s)")
+      ->capture_default_str();
+  command->add_option("--motion-samples", r.motion_samples, "Time samples per exposure (1..32)")
+      ->capture_default_str();
+  command->add_option("--read-noise", r.read_noise_dn, "Read noise sigma (DN, 0..10)")
+      ->capture_default_str();
+  command->add_option("--shot-noise", r.shot_noise, "Shot noise variance per DN (0..1)")
+      ->capture_default_str();
+  command->add_option("--vignetting", r.vignetting, "Light lost in the corners (0..1)")
+      ->capture_default_str();
+  command->add_option("--defocus-px", r.defocus_sigma_px, "Defocus blur sigma (px)")
+      ->capture_default_str();
+  command->add_option("--jpeg", r.jpeg_quality, "JPEG round trip quality (0 off, 1..100)")
+      ->capture_default_str();
+  command->callback([args] {
+    try {
+      args->calibration.options.clutter = args->clutter;
+      args->ball.options.clutter = args->clutter;
+      args->markerpen.options.clutter = args->clutter;
+      args->pen.options.clutter = args->clutter;
+      args->render.Check();
+      args->calibration.options.Check();
+      args->pen.options.Check();
+      args->ball.options.Check();
+      args->markerpen.options.Check();
+    } catch (const Error& e) {
+      throw UsageError(e.what());
+    }
+    std::cout << RunSimulation(*args) << "\n";
+  });
+}
+
+}  // namespace stereotrack::apps

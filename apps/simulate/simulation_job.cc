@@ -1,0 +1,141 @@
+#include "simulate/simulation_job.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "stereotrack/io/atomic_file.h"
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/rig_file.h"
+#include "stereotrack/sim/renderer.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/progress_bar.h"
+#include "stereotrack/util/random.h"
+
+namespace stereotrack::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+void WriteRenderOptions(cv::FileStorage& fs, const sim::RenderOptions& r) {
+  fs << "render"
+     << "{"
+     << "supersampling" << r.supersampling << "adaptive" << static_cast<int>(r.adaptive)
+     << "adaptive_contrast" << r.adaptive_contrast << "exposure_s" << r.exposure_s
+     << "motion_samples" << r.motion_samples << "gain_dn" << r.gain_dn << "read_noise_dn"
+     << r.read_noise_dn << "shot_noise" << r.shot_noise << "vignetting" << r.vignetting
+     << "defocus_sigma_px" << r.defocus_sigma_px << "jpeg_quality" << r.jpeg_quality << "}";
+}
+
+SceneRecipe MakeRecipe(const SimulationJob& job) {
+  if (job.scene == "calibration") {
+    return CalibrationRecipe(job.calibration, job.frames, job.fps, job.seed);
+  }
+  if (job.scene == "pen") return PenRecipe(job.pen, job.frames, job.fps, job.seed);
+  if (job.scene == "ball") return BallRecipe(job.ball, job.frames, job.fps, job.seed);
+  if (job.scene == "markerpen")
+    return MarkerPenRecipe(job.markerpen, job.frames, job.fps, job.seed);
+  if (job.scene == "planes") return PlanesRecipe(job.planes, job.frames, job.fps, job.seed);
+  throw UsageError(
+      fmt::format("simulate: unknown scene '{}'; expected calibration, pen, ball, markerpen "
+                  "or planes",
+                  job.scene));
+}
+
+}  // namespace
+
+std::string RunSimulation(const SimulationJob& args) {
+  THROW_CHECK(args.fps >= 0, "--fps: expected a positive rate, got {}", args.fps);
+  THROW_CHECK(args.drop_rate >= 0 && args.drop_rate < 1,
+              "--drop-rate: expected 0..1, got {}",
+              args.drop_rate);
+  const SceneRecipe recipe = MakeRecipe(args);
+  const StereoRig& rig = recipe.rig;
+  const fs::path out(args.out);
+  fs::create_directories(out);
+  if (recipe.mono) {
+    WriteCamera((out / "camera.yaml").string(), rig.left());
+  } else {
+    WriteRig((out / "rig.yaml").string(), rig);
+  }
+  struct View {
+    std::string folder;
+    Rigid3d world_from_camera;
+    std::unique_ptr<sim::Renderer> renderer;
+    cv::VideoWriter video;
+  };
+  std::vector<View> views;
+  views.push_back({recipe.mono ? "cam" : "left",
+                   Rigid3d(),
+                   std::make_unique<sim::Renderer>(rig.left(), args.render),
+                   cv::VideoWriter()});
+  if (!recipe.mono) {
+    views.push_back({"right",
+                     rig.left_from_right(),
+                     std::make_unique<sim::Renderer>(rig.right(), args.render),
+                     cv::VideoWriter()});
+  }
+  for (View& view : views) {
+    fs::create_directories(out / view.folder);
+    if (!args.video) continue;
+    const std::string path = (out / (view.folder + ".avi")).string();
+    view.video.open(path,
+                    cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                    recipe.fps,
+                    view.renderer->camera().size());
+    THROW_CHECK(view.video.isOpened(), "{}: cannot be written", path);
+  }
+
+  CsvWriter truth((out / "truth.csv").string(), recipe.truth_columns);
+  ProgressBar progress("rendering", recipe.frames);
+  std::vector<std::string> dropped;
+  for (int frame = 0; frame < recipe.frames; ++frame) {
+    const double time_s = frame / recipe.fps;
+    const sim::SceneAt scene_at = [&](double t) { return recipe.scene_at(frame, t); };
+    // A dropped frame is missing on one side, as when a camera skips one.
+    Random drop(Random::Mix(args.seed, 1000003 + frame));
+    const int dropped_view = drop.Uniform() < args.drop_rate
+                                 ? drop.UniformInt(0, static_cast<int>(views.size()) - 1)
+                                 : -1;
+    for (size_t v = 0; v < views.size(); ++v) {
+      if (static_cast<int>(v) == dropped_view) {
+        dropped.push_back(fmt::format("{}/{:06d}.png", views[v].folder, frame));
+        continue;
+      }
+      // The right camera may expose a little later than the left (unsynchronised triggers).
+      const double exposure_time = time_s + (v == 1 ? args.right_time_offset_s : 0.0);
+      const cv::Mat image = views[v].renderer->Render(scene_at,
+                                                      exposure_time,
+                                                      views[v].world_from_camera,
+                                                      Random::Mix(args.seed, frame * 2 + v));
+      WriteImageFile((out / views[v].folder / fmt::format("{:06d}.png", frame)).string(), image);
+      if (views[v].video.isOpened()) views[v].video.write(image);
+    }
+    for (const std::vector<std::string>& row : recipe.truth_rows(frame, time_s)) truth.Row(row);
+    progress.Step();
+  }
+  truth.Close();
+  progress.Finish();
+
+  const std::string scene_yaml = (out / "scene.yaml").string();
+  AtomicFileStorage file(scene_yaml);
+  cv::FileStorage& fs = file.storage();
+  fs << "scene" << args.scene << "frames" << recipe.frames << "seed" << static_cast<int>(args.seed)
+     << "fps" << recipe.fps;
+  recipe.write_files(args.out, fs);
+  WriteRenderOptions(fs, args.render);
+  fs << "clutter" << args.clutter << "right_time_offset_s" << args.right_time_offset_s
+     << "drop_rate" << args.drop_rate << "dropped" << dropped;
+  file.Commit();
+  return fmt::format("{}: {} frames of the {} scene ({}), {}",
+                     args.out,
+                     recipe.frames,
+                     args.scene,
+                     recipe.mono ? "mono" : "stereo",
+                     recipe.description);
+}
+
+}  // namespace stereotrack::apps

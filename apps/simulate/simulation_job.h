@@ -1,0 +1,45 @@
+#pragma once
+
+// The work of `stereotrack simulate` (and of the demo): render a scene into a folder with its
+// rig, images, truth.csv, scene.yaml and the scene's own files.
+
+#include <cstdint>
+#include <string>
+
+#include "simulate/scene_recipes.h"
+#include "stereotrack/sim/renderer.h"
+
+namespace stereotrack::apps {
+
+struct SimulationJob {
+  /// calibration, pen, ball, markerpen or planes.
+  std::string scene;
+  /// Output folder (created).
+  std::string out;
+  /// Number of frames; 0: the scene's default.
+  int frames = 0;
+  /// Seed of everything random; the same seed gives the same bytes.
+  uint64_t seed = 1;
+  /// Frame rate of the timestamps; 0: the scene's own (30, the ball 60).
+  double fps = 0;
+  CalibrationSceneArgs calibration;
+  PenSceneArgs pen;
+  BallSceneArgs ball;
+  MarkerPenSceneArgs markerpen;
+  PlanesSceneArgs planes;
+  sim::RenderOptions render;
+  /// Background clutter objects (the scenes that have a background for them).
+  int clutter = 0;
+  /// The right camera's exposure starts this much after the left one's (s).
+  double right_time_offset_s = 0;
+  /// Also write each camera's frames as an MJPEG video (left.avi, right.avi or cam.avi); a
+  /// dropped frame is missing there too.
+  bool video = false;
+  /// Share of frames missing on one side (a random one), as when a camera skips frames.
+  double drop_rate = 0;
+};
+
+// Renders the job; returns the line to show the user. Throws Error for bad input.
+std::string RunSimulation(const SimulationJob& job);
+
+}  // namespace stereotrack::apps

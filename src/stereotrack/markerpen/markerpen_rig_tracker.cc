@@ -1,0 +1,173 @@
+#include "stereotrack/markerpen/markerpen_rig_tracker.h"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+#include <set>
+
+#include "stereotrack/estimate/multi_view_pose.h"
+#include "stereotrack/markerpen/marker_pose.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/median.h"
+
+namespace stereotrack {
+namespace {
+
+// The correspondences of every camera as the pose refinement takes them.
+std::vector<PoseView> PoseViews(const std::vector<Camera>& cameras,
+                                const std::vector<Rigid3d>& view_from_reference,
+                                const std::vector<MarkerCorrespondences>& seen) {
+  std::vector<PoseView> views;
+  for (size_t v = 0; v < cameras.size(); ++v) {
+    PoseView view{cameras[v], view_from_reference[v], {}, {}};
+    for (size_t i = 0; i < seen[v].object.size(); ++i) {
+      view.object.emplace_back(seen[v].object[i].x, seen[v].object[i].y, seen[v].object[i].z);
+      view.image.emplace_back(seen[v].image[i].x, seen[v].image[i].y);
+    }
+    views.push_back(std::move(view));
+  }
+  return views;
+}
+
+// The points of `views` whose residual is at most `limit` px.
+std::vector<PoseView> Inliers(const std::vector<PoseView>& views,
+                              const std::vector<std::vector<double>>& residuals,
+                              double limit) {
+  std::vector<PoseView> kept;
+  for (size_t v = 0; v < views.size(); ++v) {
+    PoseView view{views[v].camera, views[v].view_from_reference, {}, {}};
+    for (size_t i = 0; i < views[v].object.size(); ++i) {
+      if (residuals[v][i] > limit) continue;
+      view.object.push_back(views[v].object[i]);
+      view.image.push_back(views[v].image[i]);
+    }
+    kept.push_back(std::move(view));
+  }
+  return kept;
+}
+
+size_t CountPoints(const std::vector<PoseView>& views) {
+  size_t n = 0;
+  for (const PoseView& view : views) n += view.object.size();
+  return n;
+}
+
+}  // namespace
+
+MarkerPenRigTracker::MarkerPenRigTracker(std::vector<Camera> cameras,
+                                         std::vector<Rigid3d> view_from_reference,
+                                         const MarkerPenModel& model,
+                                         const MarkerPenOptions& options)
+    : cameras_(std::move(cameras)),
+      view_from_reference_(std::move(view_from_reference)),
+      model_(model),
+      options_(options),
+      detector_(model.dictionary, true) {
+  model_.Check("marker pen model");
+  options_.Check();
+  THROW_CHECK(!cameras_.empty() && cameras_.size() == view_from_reference_.size(),
+              "marker pen: expected one pose per camera, got {} cameras and {} poses",
+              cameras_.size(),
+              view_from_reference_.size());
+}
+
+MarkerPenResult MarkerPenRigTracker::Process(const std::vector<Frame>& frames) {
+  THROW_CHECK(frames.size() == cameras_.size(),
+              "marker pen: expected a frame from each of {} cameras, got {}",
+              cameras_.size(),
+              frames.size());
+  MarkerPenResult result;
+  result.frame = frames[0].index;
+  result.time_s = frames[0].time_s;
+  std::vector<MarkerCorrespondences> seen(cameras_.size());
+  std::set<int> markers;
+  for (size_t v = 0; v < cameras_.size(); ++v) {
+    CheckFrameSize(frames[v], cameras_[v]);
+    cv::Mat grey = frames[v].image;
+    if (grey.channels() == 3) cv::cvtColor(frames[v].image, grey, cv::COLOR_BGR2GRAY);
+    bool whole = false;
+    seen[v] = See(static_cast<int>(v), grey, &whole);
+    result.acquired |= whole;
+    markers.insert(seen[v].markers.begin(), seen[v].markers.end());
+  }
+  result.markers = static_cast<int>(markers.size());
+  if (markers.empty()) {
+    previous_.reset();
+    result.message = "no marker of the pen's dictionary and ids in view";
+    return result;
+  }
+  const std::vector<PoseView> views = PoseViews(cameras_, view_from_reference_, seen);
+  // Start: the previous pose, or the best single-marker pose of any camera.
+  Rigid3d start;
+  double best = INFINITY;
+  if (previous_) best = MultiViewRms(views, *previous_), start = *previous_;
+  for (size_t v = 0; v < cameras_.size(); ++v) {
+    const Rigid3d reference_from_view = view_from_reference_[v].Inverse();
+    for (size_t k = 0; k < seen[v].markers.size(); ++k) {
+      for (const Rigid3d& pose : MarkerPoses(seen[v], static_cast<int>(k), cameras_[v])) {
+        const Rigid3d candidate = reference_from_view * pose;
+        const double rms = MultiViewRms(views, candidate);
+        if (rms < best) best = rms, start = candidate;
+      }
+    }
+  }
+  MultiViewPose pose = RefineMultiViewPose(views, start);
+  std::vector<double> residuals;
+  for (const auto& view : pose.residuals)
+    residuals.insert(residuals.end(), view.begin(), view.end());
+  const double limit =
+      std::max(options_.outlier_factor * Median(residuals), options_.min_outlier_px);
+  const std::vector<PoseView> kept = Inliers(views, pose.residuals, limit);
+  const size_t used = CountPoints(kept);
+  if (used < residuals.size() && used >= 4)
+    pose = RefineMultiViewPose(kept, pose.reference_from_object);
+  result.found = true;
+  result.cam_from_pen = pose.reference_from_object;
+  result.tip_mm = pose.reference_from_object * model_.tip_mm;
+  result.corners_used = static_cast<int>(used >= 4 ? used : residuals.size());
+  result.rms_px = pose.rms_px;
+  result.tip_sigma_mm = PointSigma(pose, model_.tip_mm);
+  previous_ = pose.reference_from_object;
+  return result;
+}
+
+MarkerCorrespondences MarkerPenRigTracker::See(int view, const cv::Mat& grey, bool* whole) const {
+  const Camera& camera = cameras_[view];
+  auto detect = [&](const cv::Rect& window) {
+    return Correspond(DetectMarkers(detector_, grey, window, camera, options_.edge_refinement),
+                      model_);
+  };
+  MarkerCorrespondences c;
+  if (previous_) c = detect(Window(view, *previous_));
+  // The whole frame where the window shows fewer than two markers (the pen lost, or moved
+  // further than the window's margin): one marker alone gives a weak pose.
+  if (c.markers.size() < 2) {
+    *whole = true;
+    MarkerCorrespondences all = detect(cv::Rect(0, 0, grey.cols, grey.rows));
+    if (all.markers.size() > c.markers.size()) c = std::move(all);
+  }
+  return c;
+}
+
+cv::Rect MarkerPenRigTracker::Window(int view, const Rigid3d& reference_from_pen) const {
+  const Camera& camera = cameras_[view];
+  const Rigid3d cam_from_pen = view_from_reference_[view] * reference_from_pen;
+  const cv::Rect frame(0, 0, camera.width(), camera.height());
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (const auto& marker : model_.corners) {
+    for (const Eigen::Vector3d& x : marker) {
+      const Eigen::Vector3d in_cam = cam_from_pen * x;
+      if (in_cam.z() <= 0) continue;
+      const Eigen::Vector2d p = camera.Project(in_cam);
+      x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y());
+      x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+    }
+  }
+  if (!(x1 > x0 && y1 > y0)) return frame;
+  const double mx = options_.window_margin * (x1 - x0), my = options_.window_margin * (y1 - y0);
+  const cv::Rect grown(cv::Point(static_cast<int>(x0 - mx), static_cast<int>(y0 - my)),
+                       cv::Point(static_cast<int>(x1 + mx) + 1, static_cast<int>(y1 + my) + 1));
+  const cv::Rect clipped = grown & frame;
+  return clipped.area() > 0 ? clipped : frame;
+}
+
+}  // namespace stereotrack

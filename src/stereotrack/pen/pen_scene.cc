@@ -1,0 +1,279 @@
+#include "stereotrack/pen/pen_scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stereotrack/sim/clutter.h"
+#include "stereotrack/sim/textures.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/random.h"
+
+namespace stereotrack::sim {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+double Smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3 - 2 * x);
+}
+
+// The rotation whose z axis is `axis` (any x, y perpendicular to it).
+Eigen::Quaterniond FrameAlong(const Eigen::Vector3d& axis) {
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis);
+}
+
+}  // namespace
+
+void PenModel::Check() const {
+  THROW_CHECK(diameter_mm > 0 && tip_radius_mm >= 0 && 0 < cone_length_mm &&
+                  cone_length_mm <= green_start_mm && green_start_mm < green_end_mm &&
+                  green_end_mm <= yellow_start_mm && yellow_start_mm < yellow_end_mm &&
+                  yellow_end_mm < length_mm,
+              "pen model: expected 0 < cone ({}) <= green start ({}) < green end ({}) <= yellow "
+              "start ({}) < yellow end ({}) < length ({}) mm",
+              cone_length_mm,
+              green_start_mm,
+              green_end_mm,
+              yellow_start_mm,
+              yellow_end_mm,
+              length_mm);
+}
+
+void PenSceneOptions::Check() const {
+  pen.Check();
+  THROW_CHECK(distance_mm > 50, "pen scene: distance must be > 50 mm, got {}", distance_mm);
+  THROW_CHECK(elevation_deg > 10 && elevation_deg <= 90,
+              "pen scene: elevation must be 10..90 degrees, got {}",
+              elevation_deg);
+  THROW_CHECK(hover_mm >= 0 && lift_s > 0, "pen scene: hover must be >= 0 and lift time > 0");
+  THROW_CHECK(distractors >= 0 && clutter >= 0, "pen scene: distractors and clutter must be >= 0");
+}
+
+std::vector<HandwritingSample> BuiltInHandwriting() {
+  std::vector<HandwritingSample> samples;
+  const double rate = 125.0;
+  for (int i = 0; i <= 6 * 125; ++i) {
+    const double t = i / rate;
+    HandwritingSample s;
+    s.time_s = t;
+    // Loops drifting to the right, like cursive "e"s: 12 mm wide, 9 mm tall.
+    const double phase = 2 * M_PI * 1.3 * t;
+    s.x_mm = -45 + 15 * t + 6 * std::sin(phase);
+    s.y_mm = 4.5 * std::cos(phase) + 1.5 * std::sin(0.7 * phase);
+    s.pen_down = !((t > 1.8 && t < 2.2) || (t > 4.1 && t < 4.5));
+    s.altitude_deg = 55 + 5 * std::sin(0.9 * t);
+    s.azimuth_deg = 50 + 10 * std::sin(0.6 * t + 1);
+    s.pressure = s.pen_down ? 0.5 : 0.0;
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+std::vector<HandwritingSample> RulerLines() {
+  // The reference's ruler test: a 50 mm line along x (1.6 s), a lift (0.8 s), a 50 mm line
+  // along y (1.6 s); sample i of 500 at i / 125 s, so both ends of each line are samples.
+  std::vector<HandwritingSample> samples;
+  for (int i = 0; i <= 500; ++i) {
+    HandwritingSample s;
+    s.time_s = i / 125.0;
+    s.altitude_deg = 60;
+    s.azimuth_deg = 45;
+    if (i <= 200) {
+      s.x_mm = -25 + 50 * i / 200.0;
+      s.pen_down = true;
+    } else if (i < 300) {
+      const double w = (i - 200) / 100.0;
+      s.x_mm = 25 - 25 * w;
+      s.y_mm = -25 * w;
+    } else {
+      s.y_mm = -25 + 50 * (i - 300) / 200.0;
+      s.pen_down = true;
+    }
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+std::vector<HandwritingSample> PivotMotion() {
+  std::vector<HandwritingSample> samples;
+  for (int i = 0; i <= 500; ++i) {
+    HandwritingSample s;
+    s.time_s = i / 125.0;
+    s.pen_down = true;
+    const double phase = 2 * M_PI * s.time_s / 4.0;
+    s.altitude_deg = 60 - 15 * std::cos(phase);
+    s.azimuth_deg = 45 - 45 * std::cos(2 * phase);
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+PenScene::PenScene(const StereoRig& rig,
+                   std::vector<HandwritingSample> recording,
+                   const PenSceneOptions& options)
+    : rig_(rig), recording_(std::move(recording)), options_(options) {
+  options_.Check();
+  THROW_CHECK(recording_.size() >= 2, "pen scene: the recording has fewer than 2 samples");
+  // Centre the writing on the desk origin.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const HandwritingSample& s : recording_) {
+    x0 = std::min(x0, s.x_mm);
+    x1 = std::max(x1, s.x_mm);
+    y0 = std::min(y0, s.y_mm);
+    y1 = std::max(y1, s.y_mm);
+  }
+  for (HandwritingSample& s : recording_) {
+    s.x_mm -= 0.5 * (x0 + x1);
+    s.y_mm -= 0.5 * (y0 + y1);
+  }
+  // The rig looks at the desk origin from in front and above; its baseline is along desk x.
+  const double elevation = options_.elevation_deg * kDegToRad;
+  const Eigen::Vector3d z_cam(0, std::cos(elevation), -std::sin(elevation));
+  const Eigen::Vector3d x_cam = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d y_cam = z_cam.cross(x_cam);
+  Eigen::Matrix3d desk_from_cam;
+  desk_from_cam << x_cam, y_cam, z_cam;
+  const Eigen::Vector3d rig_centre = -options_.distance_mm * z_cam;
+  const Eigen::Vector3d left_centre =
+      rig_centre - 0.5 * rig_.BaselineMm() * x_cam;  // the left camera of a rig along +x
+  rig_from_desk_ = Rigid3d(desk_from_cam, left_centre).Inverse();
+
+  // Distractors: beside the writing (its half-extent plus a margin), on the sheet.
+  Random random(Random::Mix(options_.seed, 5));
+  const Colour colours[4] = {options_.pen.green,
+                             options_.pen.yellow,
+                             Colour(0.15f, 0.15f, 0.75f),
+                             Colour(0.7f, 0.35f, 0.1f)};
+  const double half_x = 0.5 * (x1 - x0) + 25;
+  for (int i = 0; i < options_.distractors; ++i) {
+    const Eigen::Vector2d size(random.Uniform(30, 70), random.Uniform(20, 60));
+    const double side = i % 2 == 0 ? -1.0 : 1.0;
+    const Eigen::Vector2d corner(side > 0 ? random.Uniform(half_x, 140.0 - size.x())
+                                          : random.Uniform(-140.0, -half_x - size.x()),
+                                 random.Uniform(-100.0, 100.0 - size.y()));
+    patches_.push_back({corner, size, colours[i % 4]});
+  }
+  paper_ = NoiseTexture(Colour(0.80f, 0.82f, 0.84f), 2.0, 0.04f, options_.seed);
+  desk_ = NoiseTexture(Colour(0.22f, 0.34f, 0.50f), 30.0, 0.3f, options_.seed + 7);
+  const PenModel pen = options_.pen;
+  body_ = [pen](const LocalHit& hit) {
+    if (hit.face != 0) return pen.body;
+    const double from_tip = hit.uv.y() + pen.cone_length_mm;
+    if (from_tip >= pen.green_start_mm && from_tip <= pen.green_end_mm) return pen.green;
+    if (from_tip >= pen.yellow_start_mm && from_tip <= pen.yellow_end_mm) return pen.yellow;
+    return pen.body;
+  };
+}
+
+PenState PenScene::StateAt(double time_s) const {
+  const auto next = std::upper_bound(
+      recording_.begin(), recording_.end(), time_s, [](double t, const HandwritingSample& s) {
+        return t < s.time_s;
+      });
+  const size_t i1 = std::clamp<size_t>(next - recording_.begin(), 1, recording_.size() - 1);
+  const HandwritingSample& a = recording_[i1 - 1];
+  const HandwritingSample& b = recording_[i1];
+  const double w = std::clamp((time_s - a.time_s) / std::max(1e-9, b.time_s - a.time_s), 0.0, 1.0);
+  PenState state;
+  state.pen_down = (w < 0.5 ? a : b).pen_down;
+  state.altitude_deg = a.altitude_deg + w * (b.altitude_deg - a.altitude_deg);
+  state.azimuth_deg = a.azimuth_deg + w * std::remainder(b.azimuth_deg - a.azimuth_deg, 360.0);
+  // Height: 0 on the paper, rising to the hover height within lift_s of the nearest pen-down
+  // moment.
+  double from_down = 0;
+  if (!state.pen_down) {
+    from_down = 1e9;
+    for (const HandwritingSample& s : recording_) {
+      if (s.pen_down) from_down = std::min(from_down, std::abs(s.time_s - time_s));
+    }
+  }
+  const double height = options_.hover_mm * Smoothstep(from_down / options_.lift_s);
+  state.tip_in_desk =
+      Eigen::Vector3d(a.x_mm + w * (b.x_mm - a.x_mm), a.y_mm + w * (b.y_mm - a.y_mm), height);
+  const double altitude = state.altitude_deg * kDegToRad;
+  const double azimuth = state.azimuth_deg * kDegToRad;
+  state.axis_in_desk = Eigen::Vector3d(std::cos(altitude) * std::sin(azimuth),
+                                       std::cos(altitude) * std::cos(azimuth),
+                                       std::sin(altitude));
+  return state;
+}
+
+Scene PenScene::SceneAt(double time_s) const {
+  const PenState state = StateAt(time_s);
+  Scene scene;
+  scene.background = Colour(0.3f, 0.3f, 0.3f);
+  scene.lighting.to_light = rig_from_desk_.rotation * Eigen::Vector3d(0.3, -0.4, 1.0).normalized();
+  // An A4 sheet on a desk (the sheet 0.1 mm proud of it).
+  scene.Add(
+      {"paper",
+       Rectangle{Eigen::Vector2d(297, 210)},
+       rig_from_desk_ * Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-148.5, -105, 0)),
+       paper_});
+  scene.Add(
+      {"desk",
+       Rectangle{Eigen::Vector2d(1600, 1000)},
+       rig_from_desk_ * Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-800, -450, -0.1)),
+       desk_});
+  for (const Patch& patch : patches_) {
+    scene.Add({"distractor",
+               Rectangle{patch.size},
+               rig_from_desk_ * Rigid3d(Eigen::Quaterniond::Identity(),
+                                        Eigen::Vector3d(patch.corner.x(),
+                                                        patch.corner.y(),
+                                                        0.05 + 0.01 * scene.objects().size())),
+               Uniform(patch.colour)});
+  }
+  ClutterOptions clutter;
+  clutter.count = options_.clutter;
+  clutter.seed = Random::Mix(options_.seed, 9);
+  clutter.min_size_mm = 20;
+  clutter.max_size_mm = 80;
+  clutter.distractor_colours = {options_.pen.green, options_.pen.yellow};
+  AddClutter(clutter,
+             rig_from_desk_ * Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-300, 115, 0)),
+             Eigen::Vector3d(600, 200, 40),
+             &scene);
+  const PenModel& pen = options_.pen;
+  const Rigid3d desk_from_pen(FrameAlong(state.axis_in_desk), state.tip_in_desk);
+  const Rigid3d rig_from_pen = rig_from_desk_ * desk_from_pen;
+  scene.Add({"pen tip",
+             Frustum{pen.tip_radius_mm, 0.5 * pen.diameter_mm, pen.cone_length_mm},
+             rig_from_pen,
+             Uniform(pen.tip)});
+  scene.Add(
+      {"pen body",
+       Frustum{0.5 * pen.diameter_mm, 0.5 * pen.diameter_mm, pen.length_mm - pen.cone_length_mm},
+       rig_from_pen *
+           Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, pen.cone_length_mm)),
+       body_});
+  return scene;
+}
+
+bool PenScene::BandsInView(const PenState& state, double margin_px) const {
+  const Rigid3d rig_from_pen =
+      rig_from_desk_ * Rigid3d(FrameAlong(state.axis_in_desk), state.tip_in_desk);
+  const PenModel& pen = options_.pen;
+  const double r = 0.5 * pen.diameter_mm;
+  for (double z : {pen.green_start_mm, pen.green_end_mm, pen.yellow_start_mm, pen.yellow_end_mm}) {
+    for (const Eigen::Vector3d& offset : {Eigen::Vector3d(r, 0, 0),
+                                          Eigen::Vector3d(-r, 0, 0),
+                                          Eigen::Vector3d(0, r, 0),
+                                          Eigen::Vector3d(0, -r, 0)}) {
+      const Eigen::Vector3d in_left = rig_from_pen * (Eigen::Vector3d(0, 0, z) + offset);
+      for (int side = 0; side < 2; ++side) {
+        const Camera& camera = side == 0 ? rig_.left() : rig_.right();
+        const Eigen::Vector3d p = side == 0 ? in_left : rig_.right_from_left() * in_left;
+        if (p.z() <= 1) return false;
+        const Eigen::Vector2d px = camera.Project(p);
+        if (px.x() < margin_px || px.y() < margin_px || px.x() > camera.width() - 1 - margin_px ||
+            px.y() > camera.height() - 1 - margin_px) {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace stereotrack::sim

@@ -1,0 +1,116 @@
+#include "stereotrack/pen/pen_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "stereotrack/sim/default_rig.h"
+#include "stereotrack/sim/renderer.h"
+#include "stereotrack/util/error.h"
+
+namespace stereotrack::sim {
+namespace {
+
+class PenSceneTest : public testing::Test {
+ protected:
+  PenSceneTest()
+      : rig_(DefaultStereoRig()), scene_(rig_, BuiltInHandwriting(), PenSceneOptions()) {}
+  StereoRig rig_;
+  PenScene scene_;
+};
+
+TEST_F(PenSceneTest, StateFollowsTheRecording) {
+  const std::vector<HandwritingSample> recording = BuiltInHandwriting();
+  const PenState down = scene_.StateAt(1.0);
+  EXPECT_TRUE(down.pen_down);
+  EXPECT_NEAR(down.tip_in_desk.z(), 0.0, 1e-12);
+  EXPECT_NEAR(down.axis_in_desk.norm(), 1.0, 1e-12);
+  // The axis rises at the altitude angle.
+  EXPECT_NEAR(std::asin(down.axis_in_desk.z()) * 180 / M_PI, down.altitude_deg, 1e-9);
+  const PenState up = scene_.StateAt(2.0);  // mid-lift in the built-in recording
+  EXPECT_FALSE(up.pen_down);
+  EXPECT_NEAR(up.tip_in_desk.z(), PenSceneOptions().hover_mm, 1e-9);
+  EXPECT_GT(scene_.StateAt(1.83).tip_in_desk.z(), 0.0);  // lifting
+  EXPECT_LT(scene_.StateAt(1.83).tip_in_desk.z(), PenSceneOptions().hover_mm);
+}
+
+TEST_F(PenSceneTest, TheWritingSitsAtTheConfiguredDistance) {
+  const Eigen::Vector3d origin_in_rig = scene_.RigFromDesk() * Eigen::Vector3d::Zero();
+  // The right camera sits 100 mm along +x of the left one: the rig's centre is at x = +50.
+  EXPECT_NEAR((origin_in_rig - Eigen::Vector3d(50, 0, 0)).norm(), 320.0, 1.0);
+  EXPECT_TRUE(scene_.BandsInView(scene_.StateAt(0.5)));
+}
+
+TEST_F(PenSceneTest, BandsAppearWhereTheTruthProjectsThem) {
+  RenderOptions options;
+  options.read_noise_dn = 0;
+  options.shot_noise = 0;
+  const Renderer renderer(rig_.left(), options);
+  const double t = 1.0;
+  const cv::Mat image =
+      renderer.Render([&](double time) { return scene_.SceneAt(time); }, t, {}, 1);
+  cv::Mat hsv;
+  cv::cvtColor(image, hsv, cv::COLOR_BGR2HSV);
+  // The reference's colour rule: green H 45..90, yellow H 20..30, S 100..255, V 50..255.
+  cv::Mat green;
+  cv::Mat yellow;
+  cv::inRange(hsv, cv::Scalar(45, 100, 50), cv::Scalar(90, 255, 255), green);
+  cv::inRange(hsv, cv::Scalar(20, 100, 50), cv::Scalar(30, 255, 255), yellow);
+  ASSERT_GT(cv::countNonZero(green), 100);
+  ASSERT_GT(cv::countNonZero(yellow), 100);
+  // The projection of each band's axis midpoint falls on the band, and the band's centroid
+  // lies within the band's projected radius of it (a shaded cylinder's centroid is not on the
+  // axis, which is why the pipeline fits a model).
+  const PenState state = scene_.StateAt(t);
+  const PenModel pen;
+  for (const auto& [mask, middle] :
+       {std::pair{green, 0.5 * (pen.green_start_mm + pen.green_end_mm)},
+        {yellow, 0.5 * (pen.yellow_start_mm + pen.yellow_end_mm)}}) {
+    const Eigen::Vector3d in_rig =
+        scene_.RigFromDesk() * (state.tip_in_desk + middle * state.axis_in_desk);
+    const Eigen::Vector2d projected = rig_.left().Project(in_rig);
+    EXPECT_EQ(mask.at<uchar>(static_cast<int>(std::lround(projected.y())),
+                             static_cast<int>(std::lround(projected.x()))),
+              255);
+    const cv::Moments m = cv::moments(mask, true);
+    const double radius_px = 0.5 * pen.diameter_mm * rig_.left().fx() / in_rig.z();
+    EXPECT_LT(std::hypot(m.m10 / m.m00 - projected.x(), m.m01 / m.m00 - projected.y()), radius_px);
+  }
+}
+
+TEST(PenScene, RulerLinesAreTwo50mmStrokes) {
+  const std::vector<HandwritingSample> ruler = RulerLines();
+  std::vector<double> strokes;
+  bool down = false;
+  for (size_t i = 1; i < ruler.size(); ++i) {
+    if (ruler[i].pen_down && !down) strokes.push_back(0);
+    if (ruler[i].pen_down && ruler[i - 1].pen_down) {
+      strokes.back() +=
+          std::hypot(ruler[i].x_mm - ruler[i - 1].x_mm, ruler[i].y_mm - ruler[i - 1].y_mm);
+    }
+    down = ruler[i].pen_down;
+  }
+  ASSERT_EQ(strokes.size(), 2u);
+  EXPECT_NEAR(strokes[0], 50.0, 1e-9);
+  EXPECT_NEAR(strokes[1], 50.0, 1e-9);
+}
+
+TEST(PenScene, DistractorsLieOnTheDeskBesideTheWriting) {
+  PenSceneOptions options;
+  options.distractors = 4;
+  const PenScene scene(DefaultStereoRig(), BuiltInHandwriting(), options);
+  int patches = 0;
+  const Scene at_start = scene.SceneAt(0.0);
+  for (const Object& object : at_start.objects()) patches += object.name == "distractor";
+  EXPECT_EQ(patches, 4);
+  EXPECT_TRUE(scene.BandsInView(scene.StateAt(0.0)));
+}
+
+TEST(PenModel, ChecksTheOrderOfTheBands) {
+  PenModel pen;
+  pen.green_end_mm = 50;  // past the yellow start
+  EXPECT_THROW(pen.Check(), Error);
+}
+
+}  // namespace
+}  // namespace stereotrack::sim

@@ -1,0 +1,87 @@
+#pragma once
+
+// The default pen method: measure the pen in the raw frames around the prediction (full-frame
+// acquisition only to start or restart), reconstruct the axis as the line where the two
+// back-projected axis planes meet, and place the tip on it from every observed band edge:
+// each edge pixel's ray enters the pen's cylinder at a point whose distance along the axis,
+// minus that edge's known distance from the tip, is an estimate of the tip (the rim offset of
+// a cylinder seen at an angle is thereby modelled, not ignored). Edges from the left and right
+// images must agree, which rejects a wrong pairing with a distractor.
+
+#include <functional>
+#include <optional>
+
+#include "stereotrack/core/frame.h"
+#include "stereotrack/core/stereo_rig.h"
+#include "stereotrack/imgproc/colour_lut.h"
+#include "stereotrack/pen/pen_acquisition.h"
+#include "stereotrack/pen/pen_description.h"
+#include "stereotrack/pen/pen_image.h"
+#include "stereotrack/pen/pen_pipeline.h"
+
+namespace stereotrack {
+
+struct PenTrackerOptions {
+  PenMeasureOptions measure;
+  PenAcquisitionOptions acquisition;
+  /// Smallest angle between the two axis planes (degrees); below it the pen lies (nearly) in
+  /// an epipolar plane and its axis is not determined.
+  double min_plane_angle_deg = 2.0;
+  /// Tip estimates further than this from their median are left out (mm).
+  double max_edge_deviation_mm = 1.5;
+  /// Largest disagreement of the left and right tip estimates along the axis (mm), and largest
+  /// RMS of the kept per-edge estimates about their mean: beyond either, the frame is measured
+  /// again from a full-frame search (a tracked seed that was far off gives both).
+  double max_stereo_disagreement_mm = 0.5;
+  double max_tip_spread_mm = 0.35;
+  /// Nearest and farthest tip accepted (mm from the left camera).
+  double min_depth_mm = 50;
+  double max_depth_mm = 3000;
+  /// Measure the two images at once on OpenCV's thread pool (one camera per thread).
+  bool parallel_cameras = false;
+
+  void Check() const;
+};
+
+class PenTracker : public PenPipeline {
+ public:
+  // Throws Error for bad options or a pen description that fails its Check.
+  PenTracker(const StereoRig& rig,
+             const PenDescription& pen,
+             const PenTrackerOptions& options = {});
+
+  // One stereo frame (8-bit BGR, the rig's size). Frames of another size or a missing side give
+  // found = false with a message; nothing throws for bad images.
+  PenResult Process(const StereoFrame& frame) override;
+
+  // Forget the track: the next frame searches the whole image.
+  void Reset() override;
+
+ private:
+  struct Solution;
+  std::optional<Solution> Solve(const PenImageMeasurement& left,
+                                const PenImageMeasurement& right) const;
+  PenImageSeed SeedFromPose(int side,
+                            const Eigen::Vector3d& tip,
+                            const Eigen::Vector3d& axis,
+                            double half_width_px) const;
+  std::optional<Solution> Track(const StereoFrame& frame, double time_s);
+  std::optional<Solution> Acquire(const StereoFrame& frame);
+  // work(0) and work(1), on two threads when options_.parallel_cameras.
+  void ForEachCamera(const std::function<void(int)>& work) const;
+
+  StereoRig rig_;
+  PenDescription pen_;
+  PenTrackerOptions options_;
+  ColourLut lut_;
+  struct State {
+    double time_s;
+    Eigen::Vector3d tip;
+    Eigen::Vector3d axis;
+    std::array<double, 2> half_width_px;
+  };
+  std::optional<State> last_;
+  std::optional<State> before_last_;
+};
+
+}  // namespace stereotrack

@@ -1,0 +1,7 @@
+stereotrack_add_library(runner
+  SRCS runner.cc
+  DEPS stereotrack::io)
+
+stereotrack_add_test(runner_test
+  SRCS runner_test.cc
+  DEPS stereotrack::runner)

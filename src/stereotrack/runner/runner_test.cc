@@ -1,0 +1,240 @@
+// The runner: every frame offline; a replay behind its schedule skips frames (a slow source;
+// the real ball pipeline under a replay faster than it is in ball/ball_runner_test.cc); the stop
+// flag; errors from either side; GStreamer's test source as a live camera.
+
+#include "stereotrack/runner/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include "stereotrack/io/memory_stereo_source.h"
+#include "stereotrack/util/error.h"
+#include "stereotrack/util/timing.h"
+
+namespace stereotrack {
+namespace {
+
+// `count` small pairs at `fps`, each image filled with its index.
+std::vector<StereoFrame> NumberedPairs(int count, double fps) {
+  std::vector<StereoFrame> frames(count);
+  for (int k = 0; k < count; ++k) {
+    frames[k].index = k;
+    frames[k].time_s = k / fps;
+    frames[k].left = cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(k % 256));
+    frames[k].right = frames[k].left.clone();
+  }
+  return frames;
+}
+
+void SleepMs(double ms) {
+  std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(ms));
+}
+
+TEST(StreamRunner, OfflineProcessesEveryFrameInOrder) {
+  MemoryStereoSource source(NumberedPairs(50, 30));
+  std::vector<int> seen;
+  const RunnerStats stats =
+      StreamRunner(&source, {}).Run([&](const StereoFrame& f, StageClock* clock) {
+        seen.push_back(f.index);
+        clock->Lap("process");
+      });
+  ASSERT_EQ(seen.size(), 50u);
+  for (int k = 0; k < 50; ++k) EXPECT_EQ(seen[k], k);
+  EXPECT_EQ(stats.received, 50);
+  EXPECT_EQ(stats.processed, 50);
+  EXPECT_EQ(stats.dropped(), 0);
+  EXPECT_FALSE(stats.stopped);
+  EXPECT_EQ(stats.latency_ms.count(), 50);
+  EXPECT_EQ(stats.stage_ms.at("process").count(), 50);
+  EXPECT_EQ(stats.stage_ms.at("read").count(), 50);
+}
+
+// With a processing slower than the source, each frame waits behind the one in hand: the
+// look-ahead sees frame k + 1 just before frame k is processed (the very first may be taken
+// before the second arrives). A live run, which may drop the frame waiting, shows none.
+TEST(StreamRunner, LookAheadShowsTheFrameWaitingBehindTheOneInHand) {
+  for (const bool live : {false, true}) {
+    MemoryStereoSource source(NumberedPairs(20, 30));
+    RunnerOptions options;
+    options.live = live;
+    std::vector<int> processed;
+    int seen = 0;
+    StreamRunner(&source, options)
+        .Run(
+            [&](const StereoFrame& f, StageClock*) {
+              processed.push_back(f.index);
+              SleepMs(5);
+            },
+            [&](const StereoFrame& next) {
+              ++seen;
+              EXPECT_EQ(next.index, static_cast<int>(processed.size()) + 1) << "out of turn";
+            });
+    if (live) {
+      EXPECT_EQ(seen, 0);
+    } else {
+      EXPECT_EQ(processed.size(), 20u);
+      EXPECT_GE(seen, 15) << "of 19 frames behind another";
+    }
+  }
+}
+
+// A source whose decoding takes longer than a frame period, as PNG reading can.
+class SlowSource : public MemoryStereoSource {
+ public:
+  using MemoryStereoSource::MemoryStereoSource;
+  bool ReadPair(StereoFrame* frame, const BothSides& both) override {
+    SleepMs(25);
+    return MemoryStereoSource::ReadPair(frame, both);
+  }
+};
+
+TEST(StreamRunner, ReplayBehindItsScheduleSkipsFramesInsteadOfFallingBehind) {
+  SlowSource source(NumberedPairs(100, 100));  // due every 10 ms, read in 25 ms
+  RunnerOptions options;
+  options.realtime = true;
+  std::vector<int> seen;
+  const RunnerStats stats =
+      StreamRunner(&source, options).Run([&](const StereoFrame& f, StageClock*) {
+        seen.push_back(f.index);
+      });
+  EXPECT_EQ(stats.received, 100);
+  EXPECT_GE(stats.dropped_late, 40);
+  EXPECT_EQ(stats.processed + stats.dropped(), 100);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  // Reading all 100 in turn would leave the last 1.5 s behind its time.
+  EXPECT_LT(stats.latency_ms.max(), 150);
+}
+
+TEST(StreamRunner, StopFlagEndsTheRunAfterTheFrameInHand) {
+  MemoryStereoSource source(NumberedPairs(1000, 30));
+  std::atomic<bool> stop = false;
+  RunnerOptions options;
+  options.stop = &stop;
+  int processed = 0;
+  const RunnerStats stats =
+      StreamRunner(&source, options).Run([&](const StereoFrame& f, StageClock*) {
+        ++processed;
+        if (f.index == 10) stop = true;
+      });
+  EXPECT_TRUE(stats.stopped);
+  EXPECT_EQ(stats.processed, processed);
+  EXPECT_LE(processed, 10 + 1 + options.queue_capacity + 1);
+}
+
+// Notes which thread did each camera's part of each read.
+class ThreadNotingSource : public MemoryStereoSource {
+ public:
+  using MemoryStereoSource::MemoryStereoSource;
+  bool ReadPair(StereoFrame* frame, const BothSides& both) override {
+    both([&] { left_threads.insert(std::this_thread::get_id()); },
+         [&] { right_threads.insert(std::this_thread::get_id()); });
+    return MemoryStereoSource::ReadPair(frame, both);
+  }
+  std::set<std::thread::id> left_threads, right_threads;
+};
+
+TEST(StreamRunner, EachCameraIsReadOnItsOwnThread) {
+  ThreadNotingSource source(NumberedPairs(20, 30));
+  StreamRunner(&source, {}).Run([](const StereoFrame&, StageClock*) {});
+  ASSERT_EQ(source.left_threads.size(), 1u);
+  ASSERT_EQ(source.right_threads.size(), 1u);
+  EXPECT_NE(*source.left_threads.begin(), *source.right_threads.begin());
+  EXPECT_NE(*source.left_threads.begin(), std::this_thread::get_id());
+  // A plain Read() does both parts on the caller's thread.
+  ThreadNotingSource plain(NumberedPairs(1, 30));
+  StereoFrame frame;
+  plain.Read(&frame);
+  EXPECT_EQ(plain.left_threads, plain.right_threads);
+}
+
+// An error in one camera's part reaches the caller after the other part has finished.
+TEST(StreamRunner, ACameraErrorComesThroughItsThread) {
+  class BrokenLeft : public MemoryStereoSource {
+   public:
+    using MemoryStereoSource::MemoryStereoSource;
+    bool ReadPair(StereoFrame* frame, const BothSides& both) override {
+      both([] { throw Error("left.png: not an image"); }, [&] { right_done = true; });
+      return MemoryStereoSource::ReadPair(frame, both);
+    }
+    bool right_done = false;
+  };
+  BrokenLeft source(NumberedPairs(3, 30));
+  StreamRunner runner(&source, {});
+  try {
+    runner.Run([](const StereoFrame&, StageClock*) {});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("left.png"), std::string::npos);
+  }
+  EXPECT_TRUE(source.right_done);
+}
+
+class FailingSource : public MemoryStereoSource {
+ public:
+  using MemoryStereoSource::MemoryStereoSource;
+  bool ReadPair(StereoFrame* frame, const BothSides& both) override {
+    if (++reads_ == 4) throw Error("frame 3: cannot decode broken.png");
+    return MemoryStereoSource::ReadPair(frame, both);
+  }
+
+ private:
+  int reads_ = 0;
+};
+
+TEST(StreamRunner, SourceErrorComesAfterTheFramesAlreadyRead) {
+  FailingSource source(NumberedPairs(10, 30));
+  std::vector<int> seen;
+  StreamRunner runner(&source, {});
+  EXPECT_THROW(runner.Run([&](const StereoFrame& f, StageClock*) { seen.push_back(f.index); }),
+               Error);
+  EXPECT_EQ(seen, (std::vector<int>{0, 1, 2}));
+}
+
+TEST(StreamRunner, ProcessingErrorStopsTheCapture) {
+  MemoryStereoSource source(NumberedPairs(1000, 30));
+  StreamRunner runner(&source, {});
+  EXPECT_THROW(runner.Run([&](const StereoFrame& f, StageClock*) {
+    if (f.index == 5) throw Error("bad frame");
+  }),
+               Error);
+}
+
+TEST(StreamRunner, BadOptionsAreUsageErrors) {
+  MemoryStereoSource source(NumberedPairs(1, 30));
+  RunnerOptions options;
+  options.speed = 0;
+  EXPECT_THROW(StreamRunner(&source, options), UsageError);
+  options.speed = 2;  // without realtime
+  EXPECT_THROW(StreamRunner(&source, options), UsageError);
+  options.speed = 1;
+  options.queue_capacity = 0;
+  EXPECT_THROW(StreamRunner(&source, options), UsageError);
+}
+
+TEST(StreamRunner, GstreamerTestSourceRunsAsALiveCamera) {
+  const std::string camera =
+      "gst:videotestsrc num-buffers=40 pattern=ball is-live=true ! "
+      "video/x-raw,width=320,height=240,framerate=60/1";
+  std::unique_ptr<StereoSource> source = OpenStereoSource(camera, camera);
+  RunnerOptions options;
+  options.live = true;
+  int frames = 0;
+  const RunnerStats stats =
+      StreamRunner(source.get(), options).Run([&](const StereoFrame& f, StageClock*) {
+        EXPECT_EQ(f.left.size(), cv::Size(320, 240));
+        EXPECT_EQ(f.right.size(), cv::Size(320, 240));
+        ++frames;
+        if (f.index % 10 == 5) SleepMs(100);  // now and then 6 frames behind the camera
+      });
+  EXPECT_EQ(stats.received, 40);
+  EXPECT_EQ(stats.processed, frames);
+  EXPECT_EQ(stats.processed + stats.dropped(), 40);
+  EXPECT_GT(stats.dropped_queue, 0);
+}
+
+}  // namespace
+}  // namespace stereotrack
