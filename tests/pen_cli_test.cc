@@ -182,13 +182,20 @@ TEST_F(PenCommand, BadInputIsAClearMessageAndKeepsTheRowsAlreadyWritten) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("000006.png"), std::string::npos) << r.err;
   EXPECT_EQ(CsvTable::Read(folder_ + "/c.csv").NumRows(), 6);
-  // A missing right frame: reported, the pair skipped, the run goes on.
+  // A missing frame on either side: reported, a row with found = 0 at its own number and time,
+  // and the run goes on with every later frame in its place.
   fs::remove(folder_ + "/left/000006.png");
   fs::remove(folder_ + "/right/000003.png");
   r = RunStereotrack("pen --input " + folder_ + " --out " + folder_ + "/d.csv");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("000003.png"), std::string::npos) << r.err;
-  EXPECT_EQ(CsvTable::Read(folder_ + "/d.csv").NumRows(), 10);
+  const CsvTable d = CsvTable::Read(folder_ + "/d.csv");
+  ASSERT_EQ(d.NumRows(), 12);
+  for (int row = 0; row < d.NumRows(); ++row) {
+    EXPECT_EQ(d.Number(row, "frame"), row);
+    EXPECT_DOUBLE_EQ(d.Number(row, "time_s"), row / 10.0);  // the scene's timestamps.csv
+    EXPECT_EQ(d.Number(row, "found"), row == 3 || row == 6 ? 0 : 1) << "frame " << row;
+  }
   // Usage errors exit 2.
   EXPECT_EQ(RunStereotrack("pen --out x.csv").exit_code, 2);
   EXPECT_EQ(RunStereotrack("pen --input " + folder_ + " --out x.csv --method fast").exit_code, 2);

@@ -143,6 +143,8 @@ nlohmann::json RunBall(const BallJob& given) {
   std::unique_ptr<BallPipeline> pipeline = CreateBallPipeline(job.method, rig, goal, job.options);
   FrameSourceOptions source_options;
   source_options.fps = job.fps;
+  // A frame missing on one side is a row with found = 0, at its own number and time.
+  source_options.deliver_unpaired = true;
   std::unique_ptr<StereoSource> source =
       MaybePreload(OpenStereoSource(job.left, job.right, source_options), job.preload);
   LineOutputs outputs(job.outputs);
@@ -179,8 +181,13 @@ nlohmann::json RunBall(const BallJob& given) {
                                  frame.time_s,
                                  job.method,
                                  meter.Text(latency_ms));
-    switch (
-        pictures.Show(DrawBallOverlay(frame.left, rig.left(), goal, picture), job.runner.stop)) {
+    switch (pictures.Show(
+        DrawBallOverlay(frame.left.empty() ? cv::Mat(rig.image_size(), CV_8UC3, cv::Scalar::all(0))
+                                           : frame.left,
+                        rig.left(),
+                        goal,
+                        picture),
+        job.runner.stop)) {
       case ViewerAction::kResetTrack:
         pipeline->ResetTrack();
         break;
@@ -206,7 +213,8 @@ nlohmann::json RunBall(const BallJob& given) {
       ++commands;
       command_latency_ms.Add(clock->MsSinceArrival());
     }
-    if (!result.found && !result.tracking && result.message.rfind("the images", 0) == 0) {
+    if (!result.found && !result.tracking &&
+        (result.message.rfind("the images", 0) == 0 || result.message == "an image is missing")) {
       if (bad_frames++ < 5) spdlog::warn("frame {}: {}", frame.index, result.message);
     }
     table.Row(Cells(result));

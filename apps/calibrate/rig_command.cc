@@ -1,5 +1,8 @@
 // stereotrack rig: read a rig or camera file in any supported format, summarise, convert.
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -57,6 +60,9 @@ json Summary(const CalibrationFile& file, const std::string& path) {
   const Eigen::Vector3d t = rig.left_from_right().translation;
   summary["left_from_right_translation_mm"] = {t.x(), t.y(), t.z()};
   summary["rectification"] = RectificationJson(rig);
+  summary["timing"] = {{"time_offset_s", rig.timing().time_offset_s},
+                       {"readout_left_s", rig.timing().readout_left_s},
+                       {"readout_right_s", rig.timing().readout_right_s}};
   return summary;
 }
 
@@ -94,6 +100,18 @@ std::string Describe(const json& s) {
         r["right_rotation_deg"].get<double>(),
         r["rectified_focal_px"].get<double>(),
         100 * r["valid_area_fraction_alpha1"].get<double>());
+    const json& timing = s["timing"];
+    const double offset = timing["time_offset_s"].get<double>();
+    const double readout_left = timing["readout_left_s"].get<double>();
+    const double readout_right = timing["readout_right_s"].get<double>();
+    text += offset == 0 && readout_left == 0 && readout_right == 0
+                ? "  timing: synchronised global shutters (no timing keys)\n"
+                : fmt::format(
+                      "  timing: the right camera exposes {:.3f} ms after the left; readout "
+                      "(rolling shutter, top to bottom) left {:.3f} ms, right {:.3f} ms\n",
+                      1e3 * offset,
+                      1e3 * readout_left,
+                      1e3 * readout_right);
   }
   if (s.contains("rms_px"))
     text += fmt::format("  stored RMS {:.4f} px\n", s["rms_px"].get<double>());
@@ -120,6 +138,13 @@ std::vector<std::string> Convert(const CalibrationFile& file, const RigArgs& arg
   const std::string left = stem + "_left.yaml";
   const std::string right = stem + "_right.yaml";
   WriteRosRig(left, right, *file.rig);
+  if (!file.rig->timing().Synchronised()) {
+    spdlog::warn(
+        "rig: ROS camera_info has no keys for the timing (time_offset_s, readout); {} "
+        "and {} leave it out",
+        left,
+        right);
+  }
   return {left, right};
 }
 

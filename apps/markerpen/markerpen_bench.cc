@@ -120,7 +120,13 @@ nlohmann::json BenchMarkerPen(const BenchArgs& args) {
   result["ratio"] = Median(fps["default"]) / Median(fps["baseline"]);
   result["acquisition_ms"] = 1000 / Median(fps["acquisition"]);
   std::vector<StereoFrame> as_pairs;
-  for (const Frame& f : frames) as_pairs.push_back({f.index, f.time_s, f.image, f.image, "", ""});
+  for (const Frame& f : frames) {
+    StereoFrame pair;
+    pair.index = f.index;
+    pair.time_s = f.time_s;
+    pair.left = pair.right = f.image;
+    as_pairs.push_back(pair);
+  }
   result["memory_floor_fps"] = 2 * MemoryFloorFps(as_pairs);
   return result;
 }

@@ -78,6 +78,8 @@ PenDescription ReadPenOrDefault(const PenJob& job) {
 std::unique_ptr<StereoSource> OpenFrames(const PenJob& job) {
   FrameSourceOptions source_options;
   source_options.fps = job.fps;
+  // A frame missing on one side is a row with found = 0, at its own number and time.
+  source_options.deliver_unpaired = true;
   return MaybePreload(OpenStereoSource(job.left, job.right, source_options), job.preload);
 }
 
@@ -259,7 +261,7 @@ nlohmann::json RunPen(const PenJob& given) {
   runner_options.progress_label = "pen";
   bool first = true;
   auto process = [&](const StereoFrame& frame, StageClock* clock) {
-    if (first) {
+    if (first && !frame.left.empty()) {
       THROW_CHECK(frame.left.size() == rig.image_size(),
                   "{}: frames are {}x{} but {} is for {}x{} images",
                   frame.left_name,
@@ -270,7 +272,11 @@ nlohmann::json RunPen(const PenJob& given) {
                   rig.image_size().height);
       first = false;
     }
-    if (pictures.active()) overlay_frames[frame.index] = frame.left.clone();
+    if (pictures.active()) {
+      overlay_frames[frame.index] = frame.left.empty()
+                                        ? cv::Mat(rig.image_size(), CV_8UC3, cv::Scalar::all(0))
+                                        : frame.left.clone();
+    }
     const PenResult result = pipeline->Process(frame);
     clock->Lap("track");
     latency_ms = clock->MsSinceArrival();

@@ -125,6 +125,33 @@ void AddSimulateCommand(CLI::App& app) {
       ->add_option(
           "--time-offset-s", args->right_time_offset_s, "Right camera exposes this much later (s)")
       ->capture_default_str();
+  command
+      ->add_option(
+          "--readout-s",
+          [args](const std::vector<std::string>& value) {
+            args->readout_left_s = args->readout_right_s = std::stod(value.at(0));
+            return true;
+          },
+          "Rolling-shutter readout of both cameras, top to bottom row (s; 0: global)")
+      ->check(CLI::Range(0.0, 0.999))
+      ->type_name("FLOAT");
+  command->add_option("--readout-left-s", args->readout_left_s, "The left camera's readout (s)")
+      ->check(CLI::Range(0.0, 0.999));
+  command->add_option("--readout-right-s", args->readout_right_s, "The right camera's readout (s)")
+      ->check(CLI::Range(0.0, 0.999));
+  command
+      ->add_option("--clock-drift-ppm",
+                   args->clock_drift_ppm,
+                   "The right camera's clock runs this much fast, so the offset grows (ppm)")
+      ->capture_default_str();
+  command
+      ->add_option("--timestamp-jitter-s",
+                   args->timestamp_jitter_s,
+                   "Jitter of the timestamps.csv each camera's folder gets (s)")
+      ->capture_default_str();
+  command->add_flag("--timing-in-rig",
+                    args->timing_in_rig,
+                    "Write the true offset and readouts into rig.yaml (else only scene.yaml)");
   command->add_option("--drop-rate", args->drop_rate, "Share of frames missing on one side (0..1)")
       ->capture_default_str();
   sim::RenderOptions& r = args->render;

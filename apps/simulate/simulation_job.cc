@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -52,8 +53,20 @@ std::string RunSimulation(const SimulationJob& args) {
   THROW_CHECK(args.drop_rate >= 0 && args.drop_rate < 1,
               "--drop-rate: expected 0..1, got {}",
               args.drop_rate);
+  THROW_CHECK(args.timestamp_jitter_s >= 0 && args.timestamp_jitter_s < 0.1,
+              "--timestamp-jitter-s: expected 0..0.1 s, got {}",
+              args.timestamp_jitter_s);
+  THROW_CHECK(std::abs(args.clock_drift_ppm) <= 1e4,
+              "--clock-drift-ppm: expected at most 10000 ppm either way, got {}",
+              args.clock_drift_ppm);
   const SceneRecipe recipe = MakeRecipe(args);
-  const StereoRig& rig = recipe.rig;
+  StereoRig rig = recipe.rig;
+  RigTiming timing;
+  timing.time_offset_s = args.right_time_offset_s;
+  timing.readout_left_s = args.readout_left_s;
+  timing.readout_right_s = args.readout_right_s;
+  timing.Check("simulate (--time-offset-s, --readout-s)");
+  if (args.timing_in_rig) rig.set_timing(timing);
   const fs::path out(args.out);
   fs::create_directories(out);
   if (recipe.mono) {
@@ -66,20 +79,30 @@ std::string RunSimulation(const SimulationJob& args) {
     Rigid3d world_from_camera;
     std::unique_ptr<sim::Renderer> renderer;
     cv::VideoWriter video;
+    std::unique_ptr<CsvWriter> timestamps;
+  };
+  auto renderer = [&](const Camera& camera, double readout_s) {
+    sim::RenderOptions options = args.render;
+    options.readout_s = readout_s;
+    return std::make_unique<sim::Renderer>(camera, options);
   };
   std::vector<View> views;
   views.push_back({recipe.mono ? "cam" : "left",
                    Rigid3d(),
-                   std::make_unique<sim::Renderer>(rig.left(), args.render),
-                   cv::VideoWriter()});
+                   renderer(rig.left(), args.readout_left_s),
+                   cv::VideoWriter(),
+                   nullptr});
   if (!recipe.mono) {
     views.push_back({"right",
                      rig.left_from_right(),
-                     std::make_unique<sim::Renderer>(rig.right(), args.render),
-                     cv::VideoWriter()});
+                     renderer(rig.right(), args.readout_right_s),
+                     cv::VideoWriter(),
+                     nullptr});
   }
   for (View& view : views) {
     fs::create_directories(out / view.folder);
+    view.timestamps = std::make_unique<CsvWriter>((out / view.folder / "timestamps.csv").string(),
+                                                  std::vector<std::string>{"frame", "time_s"});
     if (!args.video) continue;
     const std::string path = (out / (view.folder + ".avi")).string();
     view.video.open(path,
@@ -105,8 +128,13 @@ std::string RunSimulation(const SimulationJob& args) {
         dropped.push_back(fmt::format("{}/{:06d}.png", views[v].folder, frame));
         continue;
       }
-      // The right camera may expose a little later than the left (unsynchronised triggers).
-      const double exposure_time = time_s + (v == 1 ? args.right_time_offset_s : 0.0);
+      // The right camera may expose later than the left (unsynchronised triggers), and drift
+      // from it when its clock runs at another rate; the driver reports the nominal time.
+      const double exposure_time =
+          time_s + (v == 1 ? args.right_time_offset_s + args.clock_drift_ppm * 1e-6 * time_s : 0.0);
+      Random jitter(Random::Mix(args.seed, 2000003 + frame * 2 + v));
+      views[v].timestamps->Row(
+          std::vector<double>{double(frame), time_s + args.timestamp_jitter_s * jitter.Gaussian()});
       const cv::Mat image = views[v].renderer->Render(scene_at,
                                                       exposure_time,
                                                       views[v].world_from_camera,
@@ -118,6 +146,7 @@ std::string RunSimulation(const SimulationJob& args) {
     progress.Step();
   }
   truth.Close();
+  for (View& view : views) view.timestamps->Close();
   progress.Finish();
 
   const std::string scene_yaml = (out / "scene.yaml").string();
@@ -128,7 +157,10 @@ std::string RunSimulation(const SimulationJob& args) {
   recipe.write_files(args.out, fs);
   WriteRenderOptions(fs, args.render);
   fs << "clutter" << args.clutter << "right_time_offset_s" << args.right_time_offset_s
-     << "drop_rate" << args.drop_rate << "dropped" << dropped;
+     << "readout_left_s" << args.readout_left_s << "readout_right_s" << args.readout_right_s
+     << "clock_drift_ppm" << args.clock_drift_ppm << "timestamp_jitter_s" << args.timestamp_jitter_s
+     << "timing_in_rig" << static_cast<int>(args.timing_in_rig) << "drop_rate" << args.drop_rate
+     << "dropped" << dropped;
   file.Commit();
   return fmt::format("{}: {} frames of the {} scene ({}), {}",
                      args.out,

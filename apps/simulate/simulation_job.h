@@ -32,6 +32,18 @@ struct SimulationJob {
   int clutter = 0;
   /// The right camera's exposure starts this much after the left one's (s).
   double right_time_offset_s = 0;
+  /// Each camera's rolling-shutter readout, top row to bottom row (s); 0: a global shutter.
+  double readout_left_s = 0;
+  double readout_right_s = 0;
+  /// The right camera's clock runs this much fast (ppm; negative: slow), so its exposures drift
+  /// from the left's: the offset grows by clock_drift_ppm * 1e-6 s every second.
+  double clock_drift_ppm = 0;
+  /// Gaussian jitter of the timestamps a driver would report (s): each camera's
+  /// timestamps.csv holds the nominal frame times plus this jitter, never the true offset.
+  double timestamp_jitter_s = 0;
+  /// Write the true offset and readouts into rig.yaml (as a temporal calibration would find
+  /// them); without it rig.yaml says nothing of the timing and scene.yaml alone has the truth.
+  bool timing_in_rig = false;
   /// Also write each camera's frames as an MJPEG video (left.avi, right.avi or cam.avi); a
   /// dropped frame is missing there too.
   bool video = false;

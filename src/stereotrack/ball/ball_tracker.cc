@@ -106,17 +106,39 @@ void BallTracker::EndTrack() {
   missed_ = 0;
 }
 
-std::optional<BallTracker::Measurement> BallTracker::MatchRight(const StereoFrame& frame,
-                                                                const BallBlob& left,
-                                                                double min_depth_mm,
-                                                                double max_depth_mm) const {
+double BallTracker::SeenAt(const StereoFrame& frame, RigSide side, double row) const {
+  return rig_.timing().RowTime(side, frame.Stamp(side), row, rig_.image_size().height);
+}
+
+BallTracker::RightShift BallTracker::TrackedRightShift() const {
+  const Rigid3d right_from_goal = rig_.right_from_left() * rig_from_goal_;
+  const Eigen::Vector3d position = right_from_goal * filter_->state().head<3>();
+  const Eigen::Vector3d velocity = right_from_goal.rotation * filter_->state().tail<3>();
+  return [this, position, velocity](double lag_s) -> Eigen::Vector2d {
+    const Eigen::Vector3d later = position + lag_s * velocity;
+    if (position.z() <= 1 || later.z() <= 1) return Eigen::Vector2d::Zero();
+    return rig_.right().Project(later) - rig_.right().Project(position);
+  };
+}
+
+std::optional<BallTracker::Measurement> BallTracker::MatchRight(
+    const StereoFrame& frame,
+    const BallBlob& left,
+    double min_depth_mm,
+    double max_depth_mm,
+    const RightShift& right_shift) const {
   const Rigid3d right_from_left = rig_.right_from_left();
   const Camera& right_camera = rig_.right();
+  const double left_time = SeenAt(frame, RigSide::kLeft, left.centre_px.y());
+  // Where the right camera sees the ball lies along the epipolar segment, moved by the ball's
+  // image motion from the left's exposure to the right's (at about the same row).
+  const double lag0_s = SeenAt(frame, RigSide::kRight, left.centre_px.y()) - left_time;
+  const Eigen::Vector2d lag_shift = lag0_s != 0 ? right_shift(lag0_s) : Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> segment;
   const Eigen::Vector3d along = left.ray / left.ray.z();
   for (double depth : {min_depth_mm, std::sqrt(min_depth_mm * max_depth_mm), max_depth_mm}) {
     const Eigen::Vector3d p = right_from_left * (depth * along);
-    if (p.z() > 1) segment.push_back(right_camera.Project(p));
+    if (p.z() > 1) segment.push_back(right_camera.Project(p) + lag_shift);
   }
   if (segment.size() < 2) return std::nullopt;
   const double focal = right_camera.fx();
@@ -129,7 +151,14 @@ std::optional<BallTracker::Measurement> BallTracker::MatchRight(const StereoFram
   std::optional<Measurement> best;
   double best_score = 1e18;
   for (const BallBlob& blob : blobs) {
-    const auto point = TriangulateMidpoint(left.ray, blob.ray, rig_.left_from_right());
+    // The right ray as it would have been at the left's time.
+    Eigen::Vector3d right_ray = blob.ray;
+    const double lag_s = SeenAt(frame, RigSide::kRight, blob.centre_px.y()) - left_time;
+    const Eigen::Vector2d shift = lag_s != 0 ? right_shift(lag_s) : Eigen::Vector2d::Zero();
+    if (shift != Eigen::Vector2d::Zero()) {
+      right_ray = right_camera.UndistortPoint(blob.centre_px - shift).homogeneous().normalized();
+    }
+    const auto point = TriangulateMidpoint(left.ray, right_ray, rig_.left_from_right());
     if (!point) continue;
     const double depth = point->point.z();
     if (depth < min_depth_mm || depth > max_depth_mm) continue;
@@ -156,6 +185,7 @@ std::optional<BallTracker::Measurement> BallTracker::MatchRight(const StereoFram
     m.covariance = r * rig_cov * r.transpose();
     m.left = left;
     m.right = blob;
+    m.time_s = left_time;
     best = m;
   }
   return best;
@@ -170,6 +200,7 @@ std::vector<BallTracker::Measurement> BallTracker::Acquire(const StereoFrame& fr
                                           whole,
                                           options_.detector,
                                           options_.acquire_step);
+  const bool lagging = !frame.SeenTogether(rig_.timing());
   for (const BallBlob& left : blobs) {
     // Still objects: their depth jitters, their image does not.
     const bool still =
@@ -178,10 +209,28 @@ std::vector<BallTracker::Measurement> BallTracker::Acquire(const StereoFrame& fr
                  std::abs(before.radius_px - left.radius_px) < options_.still_px;
         });
     if (still) continue;
-    auto m = MatchRight(frame, left, options_.min_depth_mm, options_.max_depth_mm);
+    // Without a track, the ball's image motion is its move from the nearest blob of the frame
+    // before (a kicked ball is the fastest thing in view; a blob new in view has none).
+    Eigen::Vector2d motion = Eigen::Vector2d::Zero();
+    const double dt = SeenAt(frame, RigSide::kLeft, left.centre_px.y()) - previous_left_time_s_;
+    if (lagging && dt > 0) {
+      double nearest = 0.25 * frame.left.cols;
+      for (const BallBlob& before : previous_left_) {
+        const double moved = (left.centre_px - before.centre_px).norm();
+        if (moved >= nearest) continue;
+        nearest = moved;
+        motion = (left.centre_px - before.centre_px) / dt;
+      }
+    }
+    auto m = MatchRight(frame,
+                        left,
+                        options_.min_depth_mm,
+                        options_.max_depth_mm,
+                        [motion](double lag_s) -> Eigen::Vector2d { return motion * lag_s; });
     if (m) found.push_back(*m);
   }
   previous_left_ = std::move(blobs);
+  previous_left_time_s_ = SeenAt(frame, RigSide::kLeft, 0.5 * rig_.image_size().height);
   return found;
 }
 
@@ -204,9 +253,10 @@ std::optional<BallTracker::Measurement> BallTracker::MeasureNear(const StereoFra
   const double depth_spread = std::max(4 * std::sqrt(cov_rig(2, 2)), 0.2 * depth);
   const double near = std::max(options_.min_depth_mm, depth - depth_spread);
   const double far = std::min(options_.max_depth_mm, depth + depth_spread);
+  const RightShift right_shift = TrackedRightShift();
   for (const BallBlob& left :
        FindBalls(frame.left, background_[0].image(), rig_.left(), *window, options_.detector, 1)) {
-    auto m = MatchRight(frame, left, near, far);
+    auto m = MatchRight(frame, left, near, far, right_shift);
     if (!m) continue;
     const double chi2 = filter_->Mahalanobis(m->goal_mm, m->covariance);
     if (chi2 >= best_chi2) continue;
@@ -235,15 +285,24 @@ BallResult BallTracker::Process(const StereoFrame& frame) {
     result.message = "learning the background";
     return result;
   }
-  // The frame's time may step back (a restarted source): start over.
-  if (filter_ && frame.time_s < filter_->time_s()) EndTrack();
+  // The frame's time may step back (a restarted source): start over. (A rolling shutter's
+  // measurement holds for its row's time, up to a readout after the frame's.)
+  if (filter_ && frame.time_s + rig_.timing().readout_left_s < filter_->time_s()) EndTrack();
   cv::Rect keep_out[2];
   std::optional<Measurement> tracked;
   if (filter_) {
-    filter_->PredictTo(frame.time_s);
+    filter_->PredictTo(std::max(frame.time_s, filter_->time_s()));
+    // Under a rolling shutter the ball is seen at the time of its row: predict to there.
+    const Eigen::Vector3d predicted = rig_from_goal_ * filter_->state().head<3>();
+    if (rig_.timing().readout_left_s > 0 && predicted.z() > 1) {
+      const double row =
+          std::clamp(rig_.left().Project(predicted).y(), 0.0, rig_.image_size().height - 1.0);
+      filter_->PredictTo(std::max(SeenAt(frame, RigSide::kLeft, row), filter_->time_s()));
+    }
     cv::Rect window;
     tracked = MeasureNear(frame, &window);
     if (tracked) {
+      if (tracked->time_s > filter_->time_s()) filter_->PredictTo(tracked->time_s);
       filter_->Update(tracked->goal_mm, tracked->covariance);
       ++updates_;
       missed_ = 0;
@@ -278,7 +337,7 @@ BallResult BallTracker::Process(const StereoFrame& frame) {
                        candidates.end());
     }
     std::vector<BallCandidate> points;
-    for (const Measurement& m : candidates) points.push_back({m.goal_mm, m.covariance});
+    for (const Measurement& m : candidates) points.push_back({m.goal_mm, m.covariance, m.time_s});
     const std::optional<KickStart> start = kicks_.Add(frame.time_s, points);
     if (start) {
       if (filter_) result.message = "track replaced by a kick";
@@ -310,6 +369,8 @@ BallResult BallTracker::Process(const StereoFrame& frame) {
   result.missed = missed_;
   const BallState& state = filter_->state();
   PredictForGoal(goal_, filter_->model(), state, filter_->covariance(), false, &result);
+  // The state holds for the filter's time, which a rolling shutter puts after the frame's.
+  result.cross_time_s += filter_->time_s() - frame.time_s;
   result.arm.valid =
       Confirmed() && result.crossing &&
       std::max(result.cross_sigma.x(), result.cross_sigma.y()) < options_.trust_sigma_mm;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "stereotrack/ball/ball_pipeline.h"
 #include "stereotrack/ball/ball_scene.h"
@@ -22,22 +23,26 @@ struct Shot {
   std::vector<StereoFrame> frames;  ///< The shot, then one frame with no ball.
 };
 
-// One shot of seed 4 (kicked 8.6 m out at 24 m/s), rendered once per test process.
+// One shot of seed 4 (kicked 8.6 m out at 24 m/s), the cameras exposing as `timing` says.
+std::unique_ptr<Shot> RenderShot(const RigTiming& timing) {
+  auto s = std::make_unique<Shot>();
+  s->rig.set_timing(timing);
+  sim::BallSceneOptions options;
+  options.shots = 1;
+  options.seed = 4;
+  options.rest_s = 0.15;
+  options.gap_s = 0.05;
+  s->scene = std::make_unique<sim::BallScene>(options, s->rig);
+  s->goal.goal_from_rig = s->scene->GoalFromRig();
+  const int frames = static_cast<int>(s->scene->Duration() * 60) + 2;
+  s->frames = sim::RenderStereoSequence(
+      s->rig, [&](double t) { return s->scene->SceneAt(t); }, 60.0, 0, frames, options.seed);
+  return s;
+}
+
+// The shot with synchronised global shutters, rendered once per test process.
 const Shot& RenderedShot() {
-  static const Shot* shot = [] {
-    auto* s = new Shot;
-    sim::BallSceneOptions options;
-    options.shots = 1;
-    options.seed = 4;
-    options.rest_s = 0.15;
-    options.gap_s = 0.05;
-    s->scene = std::make_unique<sim::BallScene>(options, s->rig);
-    s->goal.goal_from_rig = s->scene->GoalFromRig();
-    const int frames = static_cast<int>(s->scene->Duration() * 60) + 2;
-    s->frames = sim::RenderStereoSequence(
-        s->rig, [&](double t) { return s->scene->SceneAt(t); }, 60.0, 0, frames, options.seed);
-    return s;
-  }();
+  static const std::unique_ptr<Shot> shot = RenderShot(RigTiming());
   return *shot;
 }
 
@@ -49,8 +54,10 @@ struct BallRun {
 
 BallRun RunMethod(const std::string& method,
                   const std::vector<StereoFrame>& frames,
-                  const Shot& shot) {
-  std::unique_ptr<BallPipeline> pipeline = CreateBallPipeline(method, shot.rig, shot.goal);
+                  const Shot& shot,
+                  const std::optional<StereoRig>& rig = std::nullopt) {
+  std::unique_ptr<BallPipeline> pipeline =
+      CreateBallPipeline(method, rig.value_or(shot.rig), shot.goal);
   BallRun run;
   int last_track = -1;
   for (const StereoFrame& frame : frames) {
@@ -135,6 +142,34 @@ TEST(BallTracker, SurvivesThreeLostFrames) {
   const BallResult* r = LatestBefore(run, truth, 0.1);
   ASSERT_NE(r, nullptr);
   EXPECT_LT(std::hypot(r->cross_y_mm - truth.cross.y(), r->cross_z_mm - truth.cross.z()), 20);
+}
+
+// A ZED-like pair that reads out its rows over 11 ms, the right camera 8 ms behind the left:
+// told the timing, the tracker predicts the crossing as from synchronised cameras; not told,
+// the right image's ball is 20 cm on and the two do not meet.
+TEST(BallTracker, PredictsTheCrossingFromCamerasThatDoNotExposeTogether) {
+  RigTiming timing;
+  timing.time_offset_s = 0.008;
+  timing.readout_left_s = timing.readout_right_s = 0.011;
+  const std::unique_ptr<Shot> shot = RenderShot(timing);
+  const sim::Shot& truth = shot->scene->shots()[0];
+  const double cross_time = truth.kick_time_s + truth.cross_time_s;
+  const BallRun run = RunMethod("default", shot->frames, *shot);
+  EXPECT_EQ(run.tracks, 1);
+  for (double before : {0.15, 0.1}) {
+    const BallResult* r = LatestBefore(run, truth, before);
+    ASSERT_NE(r, nullptr) << before;
+    EXPECT_LT(std::hypot(r->cross_y_mm - truth.cross.y(), r->cross_z_mm - truth.cross.z()), 20)
+        << before;
+    EXPECT_LT(std::abs(r->cross_time_s - cross_time), 0.005) << before;
+  }
+  StereoRig untimed = shot->rig;
+  untimed.set_timing(RigTiming());
+  const BallRun blind = RunMethod("default", shot->frames, *shot, untimed);
+  const BallResult* r = LatestBefore(blind, truth, 0.1);
+  if (r) {
+    EXPECT_GT(std::hypot(r->cross_y_mm - truth.cross.y(), r->cross_z_mm - truth.cross.z()), 20);
+  }
 }
 
 // The reference method on the same frames: it finds the ball, with the errors of its

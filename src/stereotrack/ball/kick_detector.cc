@@ -27,19 +27,18 @@ std::optional<KickStart> KickDetector::Add(double time_s,
                                            const std::vector<BallCandidate>& candidates) {
   while (!frames_.empty() && time_s - frames_.back().time_s > options_.max_gap_s) frames_.clear();
   frames_.push_back({time_s, candidates});
+  for (BallCandidate& c : frames_.back().candidates) c.time_s = c.time_s.value_or(time_s);
   while (frames_.size() > 3) frames_.pop_front();
   if (frames_.size() < 3) return std::nullopt;
   const FrameCandidates& f0 = frames_[0];
   const FrameCandidates& f1 = frames_[1];
   const FrameCandidates& f2 = frames_[2];
-  const double dt1 = f1.time_s - f0.time_s;
-  const double dt2 = f2.time_s - f1.time_s;
-  if (dt1 <= 0 || dt2 <= 0) return std::nullopt;
-  const double k = dt2 / dt1;
   std::optional<KickStart> best;
   double best_significance = 0;
   for (const BallCandidate& c0 : f0.candidates) {
     for (const BallCandidate& c1 : f1.candidates) {
+      const double dt1 = *c1.time_s - *c0.time_s;
+      if (dt1 <= 0) continue;
       const Eigen::Vector3d v01 = (c1.position - c0.position) / dt1;
       const double speed = v01.norm();
       if (speed < options_.min_speed_mm_s || speed > options_.max_speed_mm_s) continue;
@@ -48,9 +47,11 @@ std::optional<KickStart> KickDetector::Add(double time_s,
       // from the mid-interval velocity).
       BallState s1;
       s1 << c1.position, v01 + 0.5 * dt1 * model_.Acceleration(v01);
-      const BallState predicted = model_.Propagate(s1, dt2);
       for (const BallCandidate& c2 : f2.candidates) {
-        if (!Moved(c0, c2)) continue;
+        const double dt2 = *c2.time_s - *c1.time_s;
+        if (dt2 <= 0 || !Moved(c0, c2)) continue;
+        const double k = dt2 / dt1;
+        const BallState predicted = model_.Propagate(s1, dt2);
         const Eigen::Vector3d miss = c2.position - predicted.head<3>();
         const Eigen::Matrix3d s =
             c2.covariance + (1 + k) * (1 + k) * c1.covariance + k * k * c0.covariance;
@@ -58,7 +59,7 @@ std::optional<KickStart> KickDetector::Add(double time_s,
         if (chi2 >= options_.chi2) continue;
         // How many sigmas the speed over the triple stands above zero: a far object's depth
         // jitter makes a large but insignificant speed.
-        const double dt02 = f2.time_s - f0.time_s;
+        const double dt02 = *c2.time_s - *c0.time_s;
         const Eigen::Vector3d v02_raw = (c2.position - c0.position) / dt02;
         const Eigen::Vector3d along = v02_raw.normalized();
         const double sigma_along =
@@ -67,7 +68,7 @@ std::optional<KickStart> KickDetector::Add(double time_s,
         if (significance < options_.min_speed_sigmas || significance <= best_significance) continue;
         best_significance = significance;
         KickStart start;
-        start.time_s = f2.time_s;
+        start.time_s = *c2.time_s;
         // Velocity at f2 from the two-interval difference and the model's acceleration.
         const Eigen::Vector3d v02 = (c2.position - c0.position) / dt02;
         start.state << c2.position, v02 + 0.5 * dt02 * model_.Acceleration(v02);
@@ -80,7 +81,7 @@ std::optional<KickStart> KickDetector::Add(double time_s,
         start.covariance.topRightCorner<3, 3>() = c2.covariance / dt02;
         start.covariance.bottomLeftCorner<3, 3>() = c2.covariance / dt02;
         start.triple = {c0, c1, c2};
-        start.times = {f0.time_s, f1.time_s, f2.time_s};
+        start.times = {*c0.time_s, *c1.time_s, *c2.time_s};
         start.first_velocity = v01;
         best = start;
       }

@@ -19,6 +19,9 @@ struct BallCandidate {
   /// Goal frame (mm) and its covariance (mm^2).
   Eigen::Vector3d position;
   Eigen::Matrix3d covariance;
+  /// When it was seen, where that differs from its frame's time (a rolling shutter exposes
+  /// each row at its own time); absent: the frame's time.
+  std::optional<double> time_s;
 };
 
 struct KickDetectorOptions {
@@ -62,8 +65,9 @@ class KickDetector {
  public:
   KickDetector(const BallisticModel& model, const KickDetectorOptions& options);
 
-  // Adds one frame's candidates; returns the start of a track if this frame completes a triple
-  // (the one whose speed is most significant), and then forgets all candidates.
+  // Adds one frame's candidates (seen at `time_s`, or at their own times); returns the start of
+  // a track if this frame completes a triple (the one whose speed is most significant), and
+  // then forgets all candidates.
   std::optional<KickStart> Add(double time_s, const std::vector<BallCandidate>& candidates);
   void Clear() { frames_.clear(); }
 

@@ -5,7 +5,10 @@
 #include <cstdint>
 #include <cstring>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
+
+#include "stereotrack/core/rig_timing.h"
 
 namespace stereotrack {
 
@@ -21,12 +24,28 @@ struct Frame {
 };
 
 struct StereoFrame {
+  /// Position in the stream, from 0: the frame's own number (a missing frame leaves a gap).
   int index = 0;
+  /// The pair's time, seconds from the start of the stream: the left camera's own timestamp.
   double time_s = 0.0;
+  /// The right camera's own timestamp, where the source has one per camera (two streams, two
+  /// image folders with timestamps.csv); absent: the pair has the one time `time_s`.
+  std::optional<double> right_time_s;
+  /// The images; one side is empty for a frame whose partner is missing (sources deliver such
+  /// frames only when asked to, FrameSourceOptions::deliver_unpaired).
   cv::Mat left;
   cv::Mat right;
   std::string left_name;
   std::string right_name;
+
+  // The timestamp `side` gave its image (RigTiming turns it into a row's exposure time).
+  double Stamp(RigSide side) const {
+    return side == RigSide::kLeft ? time_s : right_time_s.value_or(time_s);
+  }
+  // True when both images, every row, were exposed at the frame's one time.
+  bool SeenTogether(const RigTiming& timing) const {
+    return timing.Synchronised() && Stamp(RigSide::kRight) == time_s;
+  }
 };
 
 // Reads every byte of both images once and returns their sum: what merely reading a pair

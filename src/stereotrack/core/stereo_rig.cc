@@ -28,6 +28,11 @@ StereoRig::StereoRig(Camera left, Camera right, const Rigid3d& left_from_right)
   THROW_CHECK(BaselineMm() > 0, "stereo rig: the baseline is zero");
 }
 
+void StereoRig::set_timing(const RigTiming& timing) {
+  timing.Check("stereo rig");
+  timing_ = timing;
+}
+
 Eigen::Matrix3d StereoRig::EssentialMatrix() const {
   return stereotrack::EssentialMatrix(right_from_left());
 }

@@ -1,12 +1,14 @@
 #pragma once
 
-// Two calibrated cameras and the pose between them. The rig frame is the left camera.
-// Files keep OpenCV's R, T (right_from_left); in code the rig carries `left_from_right`.
+// Two calibrated cameras, the pose between them and when they expose (rig_timing.h). The rig
+// frame is the left camera. Files keep OpenCV's R, T (right_from_left); in code the rig carries
+// `left_from_right`.
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "stereotrack/core/camera.h"
+#include "stereotrack/core/rig_timing.h"
 #include "stereotrack/core/rigid3.h"
 
 namespace stereotrack {
@@ -24,6 +26,12 @@ class StereoRig {
   cv::Size image_size() const { return left_.size(); }
   // Distance between the optical centres (mm).
   double BaselineMm() const { return left_from_right_.translation.norm(); }
+  const Camera& camera(RigSide side) const { return side == RigSide::kLeft ? left_ : right_; }
+
+  // When the cameras expose; all zero (a synchronised global-shutter pair) unless set.
+  const RigTiming& timing() const { return timing_; }
+  // Throws Error (RigTiming::Check, naming "stereo rig") for values out of range.
+  void set_timing(const RigTiming& timing);
 
   // Essential matrix E with x_right^T E x_left = 0 for normalised coordinates, E = [t]x R
   // from right_from_left (OpenCV's convention).
@@ -41,6 +49,7 @@ class StereoRig {
   Camera left_;
   Camera right_;
   Rigid3d left_from_right_;
+  RigTiming timing_;
 };
 
 }  // namespace stereotrack

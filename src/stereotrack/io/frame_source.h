@@ -1,7 +1,8 @@
 #pragma once
 
 // Frame sources behind one interface, made by one factory from a source string:
-//   DIR                  every image in a folder, sorted naturally (img2 before img10)
+//   DIR                  every image in a folder, sorted naturally (img2 before img10); a
+//                        timestamps.csv beside the images gives their times (frame_timestamps.h)
 //   'DIR/left*.png'      a glob (quote it so the shell passes it through)
 //   FILE.png             a single image
 //   FILE.mp4|.avi|...    a video file
@@ -20,10 +21,14 @@
 namespace stereotrack {
 
 struct FrameSourceOptions {
-  /// Frame rate that timestamps image sequences (which carry none): time_s = index / fps.
+  /// Frame rate that timestamps image sequences without a timestamps.csv: time_s = index / fps
+  /// (index: the frame's own number, from the file name).
   double fps = 30.0;
   /// Decode images as single-channel grey instead of BGR.
   bool grayscale = false;
+  /// Stereo image sets: deliver a frame that has no partner on the other side, with that side's
+  /// image empty (a pipeline reports it as not found), instead of leaving it out.
+  bool deliver_unpaired = false;
 
   // Throws Error unless fps > 0.
   void Check() const;

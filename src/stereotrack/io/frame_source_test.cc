@@ -26,6 +26,8 @@ std::vector<int> ReadValues(FrameSource* source, std::vector<double>* times = nu
   return values;
 }
 
+// Frames are numbered as their names are (img10 is frame 10, so a missing file moves no other
+// frame), and timed by that number over the frame rate.
 TEST(FrameSource, FolderIsSortedNaturallyAndTimestampedByFps) {
   TestFolder folder;
   for (int n : {10, 2, 1})
@@ -37,7 +39,7 @@ TEST(FrameSource, FolderIsSortedNaturallyAndTimestampedByFps) {
   EXPECT_EQ(source->NumFrames(), 3);
   std::vector<double> times;
   EXPECT_EQ(ReadValues(source.get(), &times), (std::vector<int>{1, 2, 10}));
-  EXPECT_EQ(times, (std::vector<double>{0.0, 0.1, 0.2}));
+  EXPECT_EQ(times, (std::vector<double>{0.1, 0.2, 1.0}));
 }
 
 TEST(FrameSource, GlobAndSingleImage) {

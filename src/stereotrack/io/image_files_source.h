@@ -1,6 +1,7 @@
 #pragma once
 
-// A sequence of image files read one per frame.
+// A sequence of image files read one per frame, each numbered as its file is and timed by the
+// timestamps.csv beside them or by its number over the frame rate (frame_timestamps.h).
 
 #include <string>
 #include <vector>
@@ -21,9 +22,14 @@ class ImageFilesSource : public FrameSource {
   bool Read(Frame* frame) override;
   std::string Describe() const override { return description_; }
   std::optional<int> NumFrames() const override { return static_cast<int>(paths_.size()); }
+  // Frames left out for their timestamps, each with why (also logged when the source opens).
+  const std::vector<std::string>& dropped() const { return dropped_; }
 
  private:
   std::vector<std::string> paths_;
+  std::vector<int> indices_;
+  std::vector<double> times_s_;
+  std::vector<std::string> dropped_;
   std::string description_;
   FrameSourceOptions options_;
   size_t next_ = 0;

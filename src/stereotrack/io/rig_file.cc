@@ -70,6 +70,24 @@ std::optional<double> OptionalReal(const FileStorageReader& reader, const std::s
   return reader.Real(key);
 }
 
+// The optional timing keys (rig_timing.h): time_offset_s, and readout_s for both cameras or
+// readout_left_s / readout_right_s; absent keys are 0.
+RigTiming ReadRigTiming(const FileStorageReader& reader, const std::string& path) {
+  RigTiming timing;
+  timing.time_offset_s = OptionalReal(reader, "time_offset_s").value_or(0.0);
+  const std::optional<double> both = OptionalReal(reader, "readout_s");
+  const std::optional<double> left = OptionalReal(reader, "readout_left_s");
+  const std::optional<double> right = OptionalReal(reader, "readout_right_s");
+  THROW_CHECK(!both || (!left && !right),
+              "{}: readout_s is both cameras' readout; it cannot stand beside readout_left_s or "
+              "readout_right_s",
+              path);
+  timing.readout_left_s = both.value_or(left.value_or(0.0));
+  timing.readout_right_s = both.value_or(right.value_or(0.0));
+  timing.Check(path);
+  return timing;
+}
+
 }  // namespace
 
 const char* CalibrationFormatName(CalibrationFormat format) {
@@ -90,6 +108,7 @@ CalibrationFile LoadCalibration(const std::string& path, const LoadCalibrationOp
   if (reader.Has("M1")) {
     if (reader.Has("R") || reader.Has("T")) {
       file.rig = ReadRigKeys(reader, reader, ImageSize(reader, options));
+      file.rig->set_timing(ReadRigTiming(reader, path));
       file.rms_px = OptionalReal(reader, "rms");
     } else {
       const std::string extrinsics_path =
@@ -101,6 +120,7 @@ CalibrationFile LoadCalibration(const std::string& path, const LoadCalibrationOp
                   extrinsics_path);
       const FileStorageReader extrinsics(extrinsics_path);
       file.rig = ReadRigKeys(reader, extrinsics, ImageSize(reader, options));
+      file.rig->set_timing(ReadRigTiming(extrinsics, extrinsics_path));
       file.format = CalibrationFormat::kOpenCvPair;
     }
   } else if (IsRosCameraInfo(reader)) {
@@ -161,6 +181,14 @@ void WriteRig(const std::string& path, const StereoRig& rig, std::optional<doubl
   fs << "R1" << cv::Mat(rect.r1) << "R2" << cv::Mat(rect.r2);
   fs << "P1" << cv::Mat(rect.p1) << "P2" << cv::Mat(rect.p2) << "Q" << cv::Mat(rect.q);
   if (rms_px) fs << "rms" << *rms_px;
+  // The timing keys only where they say something, so a synchronised rig's file is as before.
+  const RigTiming& timing = rig.timing();
+  if (timing.time_offset_s != 0) fs << "time_offset_s" << timing.time_offset_s;
+  if (timing.readout_left_s == timing.readout_right_s) {
+    if (timing.readout_left_s != 0) fs << "readout_s" << timing.readout_left_s;
+  } else {
+    fs << "readout_left_s" << timing.readout_left_s << "readout_right_s" << timing.readout_right_s;
+  }
   file.Commit();
 }
 

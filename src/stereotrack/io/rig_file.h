@@ -2,10 +2,13 @@
 
 // Rig (stereo) and camera (mono) files, DESIGN.md "Files users exchange":
 //  - OpenCV: rig keys M1 D1 M2 D2 R T E F R1 R2 P1 P2 Q image_width image_height rms, with
-//    R, T = right_from_left (T in mm); camera keys camera_matrix distortion_coefficients
-//    image_width image_height (avg_reprojection_error);
-//  - OpenCV's stereo_calib sample pair intrinsics.yml (M1 D1 M2 D2) + extrinsics.yml (R T ...);
-//  - ROS camera_info YAML, one file per camera (translations in metres there, mm here).
+//    R, T = right_from_left (T in mm), and the optional timing keys time_offset_s, readout_s or
+//    readout_left_s / readout_right_s (core/rig_timing.h; absent = 0); camera keys
+//    camera_matrix distortion_coefficients image_width image_height (avg_reprojection_error);
+//  - OpenCV's stereo_calib sample pair intrinsics.yml (M1 D1 M2 D2) + extrinsics.yml (R T ...,
+//    and the timing keys);
+//  - ROS camera_info YAML, one file per camera (translations in metres there, mm here; it has
+//    no keys for the timing, which a ROS rig therefore reads as synchronised).
 
 #include <optional>
 #include <string>

@@ -174,3 +174,60 @@ TEST(RigFile, WriteNeverLeavesAHalfFile) {
 
 }  // namespace
 }  // namespace stereotrack
+
+namespace stereotrack {
+namespace {
+
+TEST(RigFile, TimingKeysRoundTripAndAbsentKeysMeanASynchronisedRig) {
+  TestFolder folder;
+  StereoRig rig = SomeRig();
+  WriteRig(folder / "plain.yaml", rig);
+  cv::FileStorage plain(folder / "plain.yaml", cv::FileStorage::READ);
+  for (const char* key : {"time_offset_s", "readout_s", "readout_left_s", "readout_right_s"}) {
+    EXPECT_TRUE(plain[key].empty()) << key << ": a synchronised rig's file is as before";
+  }
+  EXPECT_TRUE(ReadRig(folder / "plain.yaml").timing().Synchronised());
+
+  RigTiming timing;
+  timing.time_offset_s = -0.0125;
+  timing.readout_left_s = timing.readout_right_s = 0.0113;
+  rig.set_timing(timing);
+  WriteRig(folder / "zed.yaml", rig);
+  cv::FileStorage zed(folder / "zed.yaml", cv::FileStorage::READ);
+  EXPECT_DOUBLE_EQ(static_cast<double>(zed["readout_s"]), 0.0113);  // one key for both
+  const RigTiming read = ReadRig(folder / "zed.yaml").timing();
+  EXPECT_DOUBLE_EQ(read.time_offset_s, -0.0125);
+  EXPECT_DOUBLE_EQ(read.readout_left_s, 0.0113);
+  EXPECT_DOUBLE_EQ(read.readout_right_s, 0.0113);
+
+  timing.readout_right_s = 0.03;
+  rig.set_timing(timing);
+  WriteRig(folder / "webcams.yaml", rig);
+  const RigTiming webcams = ReadRig(folder / "webcams.yaml").timing();
+  EXPECT_DOUBLE_EQ(webcams.readout_left_s, 0.0113);
+  EXPECT_DOUBLE_EQ(webcams.readout_right_s, 0.03);
+}
+
+TEST(RigFile, BadTimingKeysNameTheFile) {
+  TestFolder folder;
+  WriteRig(folder / "rig.yaml", SomeRig());
+  std::string text;
+  {
+    std::ifstream in(folder / "rig.yaml");
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  for (const std::string& keys : {std::string("readout_s: 0.01\nreadout_left_s: 0.02\n"),
+                                  std::string("readout_s: -0.01\n"),
+                                  std::string("time_offset_s: 2.5\n")}) {
+    const std::string path = Write(folder, "bad.yaml", text + keys);
+    try {
+      ReadRig(path);
+      FAIL() << keys << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stereotrack

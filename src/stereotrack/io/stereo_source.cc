@@ -2,8 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <map>
 
+#include "stereotrack/io/frame_timestamps.h"
 #include "stereotrack/io/image_files_source.h"
 #include "stereotrack/io/image_list.h"
 #include "stereotrack/util/error.h"
@@ -36,36 +38,102 @@ bool StereoSource::Skip() {
 
 namespace {
 
+// Pairs of image files, each frame numbered as its files are (the number in both names, or the
+// pair's position), timed by the timestamps.csv beside each side's images (both or neither) or
+// by its number over the frame rate.
 class PairedFilesSource : public StereoSource {
  public:
-  PairedFilesSource(FilePairing pairing, std::string description, const FrameSourceOptions& options)
-      : pairs_(std::move(pairing.pairs)), description_(std::move(description)), options_(options) {
+  PairedFilesSource(FilePairing pairing,
+                    std::string description,
+                    const FrameSourceOptions& options,
+                    const std::optional<FrameTimestamps>& left_times = std::nullopt,
+                    const std::optional<FrameTimestamps>& right_times = std::nullopt)
+      : description_(std::move(description)), options_(options) {
     options_.Check();
+    std::vector<Entry> entries;
+    for (size_t i = 0; i < pairing.pairs.size(); ++i) {
+      Entry entry;
+      entry.number = pairing.numbers[i];
+      entry.left = pairing.pairs[i].first;
+      entry.right = pairing.pairs[i].second;
+      entries.push_back(std::move(entry));
+    }
+    if (options_.deliver_unpaired) {
+      for (size_t i = 0; i < pairing.unpaired.size(); ++i) {
+        Entry entry;
+        entry.number = pairing.unpaired_numbers[i];
+        (pairing.unpaired_sides[i] == RigSide::kLeft ? entry.left : entry.right) =
+            pairing.unpaired[i];
+        entries.push_back(std::move(entry));
+      }
+    }
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+      return a.number < b.number;
+    });
+    // A frame is numbered as its files are, so one missing on a side, or the first frames
+    // trimmed from both, moves no other frame's number or time.
+    for (Entry& entry : entries) {
+      entry.index = static_cast<int>(entry.number);
+      if (!left_times) {
+        entry.time_s = entry.index / options_.fps;
+        entries_.push_back(std::move(entry));
+        continue;
+      }
+      std::string why;
+      std::optional<double> left_time, right_time;
+      if (!entry.left.empty()) left_time = left_times->TimeOf(entry.number, &why);
+      if (!entry.right.empty() && why.empty()) right_time = right_times->TimeOf(entry.number, &why);
+      if (!why.empty()) {
+        dropped_.push_back(why);
+        continue;
+      }
+      entry.time_s = left_time ? *left_time : *right_time;
+      entry.right_time_s = right_time;
+      entries_.push_back(std::move(entry));
+    }
     unpaired_ = std::move(pairing.unpaired);
   }
 
   bool ReadPair(StereoFrame* frame, const BothSides& both) override {
-    if (next_ >= pairs_.size()) return false;
-    frame->index = static_cast<int>(next_);
-    frame->time_s = static_cast<double>(next_) / options_.fps;
-    frame->left_name = pairs_[next_].first;
-    frame->right_name = pairs_[next_].second;
-    both([&] { frame->left = ReadImage(frame->left_name, options_.grayscale); },
-         [&] { frame->right = ReadImage(frame->right_name, options_.grayscale); });
-    ++next_;
-    CheckSameSize(*frame);
+    if (next_ >= entries_.size()) return false;
+    const Entry& entry = entries_[next_++];
+    frame->index = entry.index;
+    frame->time_s = entry.time_s;
+    frame->right_time_s = entry.right_time_s;
+    frame->left_name = entry.left.empty() ? "(no left image)" : entry.left;
+    frame->right_name = entry.right.empty() ? "(no right image)" : entry.right;
+    frame->left.release();
+    frame->right.release();
+    both(
+        [&] {
+          if (!entry.left.empty()) frame->left = ReadImage(entry.left, options_.grayscale);
+        },
+        [&] {
+          if (!entry.right.empty()) frame->right = ReadImage(entry.right, options_.grayscale);
+        });
+    if (!entry.left.empty() && !entry.right.empty()) CheckSameSize(*frame);
     return true;
   }
   bool Skip() override {
-    if (next_ >= pairs_.size()) return false;
+    if (next_ >= entries_.size()) return false;
     ++next_;
     return true;
   }
   std::string Describe() const override { return description_; }
-  std::optional<int> NumFrames() const override { return static_cast<int>(pairs_.size()); }
+  std::optional<int> NumFrames() const override { return static_cast<int>(entries_.size()); }
 
  private:
-  std::vector<std::pair<std::string, std::string>> pairs_;
+  struct Entry {
+    long long number = 0;
+    /// The files; one is empty for a frame without a partner.
+    std::string left;
+    std::string right;
+    int index = 0;
+    double time_s = 0;
+    std::optional<double> right_time_s;
+  };
+
+  std::vector<Entry> entries_;
   std::string description_;
   FrameSourceOptions options_;
   size_t next_ = 0;
@@ -102,6 +170,7 @@ class TwoStreamsSource : public StereoSource {
     }
     frame->index = left.index;
     frame->time_s = left.time_s;
+    frame->right_time_s = right.time_s;
     frame->left = std::move(left.image);
     frame->right = std::move(right.image);
     frame->left_name = std::move(left.name);
@@ -179,19 +248,28 @@ FilePairing PairByNumber(const std::vector<std::string>& left,
                 "by position, but there are {} left and {} right images",
                 left.size(),
                 right.size());
-    for (size_t i = 0; i < left.size(); ++i) pairing.pairs.emplace_back(left[i], right[i]);
+    for (size_t i = 0; i < left.size(); ++i) {
+      pairing.pairs.emplace_back(left[i], right[i]);
+      pairing.numbers.push_back(static_cast<long long>(i));
+    }
     return pairing;
   }
+  auto unpaired = [&](const std::string& file, long long number, RigSide side) {
+    pairing.unpaired.push_back(file);
+    pairing.unpaired_numbers.push_back(number);
+    pairing.unpaired_sides.push_back(side);
+  };
   for (const auto& [number, file] : *left_numbers) {
     const auto partner = right_numbers->find(number);
     if (partner == right_numbers->end()) {
-      pairing.unpaired.push_back(file);
+      unpaired(file, number, RigSide::kLeft);
     } else {
       pairing.pairs.emplace_back(file, partner->second);
+      pairing.numbers.push_back(number);
     }
   }
   for (const auto& [number, file] : *right_numbers) {
-    if (!left_numbers->count(number)) pairing.unpaired.push_back(file);
+    if (!left_numbers->count(number)) unpaired(file, number, RigSide::kRight);
   }
   return pairing;
 }
@@ -212,6 +290,7 @@ std::unique_ptr<StereoSource> OpenStereoSource(const std::string& left,
     FilePairing pairing;
     for (size_t i = 0; i + 1 < files->size(); i += 2) {
       pairing.pairs.emplace_back((*files)[i], (*files)[i + 1]);
+      pairing.numbers.push_back(static_cast<long long>(i / 2));
     }
     const std::string description = fmt::format("{} ({} pairs)", left, pairing.pairs.size());
     return std::make_unique<PairedFilesSource>(std::move(pairing), description, options);
@@ -224,10 +303,18 @@ std::unique_ptr<StereoSource> OpenStereoSource(const std::string& left,
   if (left_files && right_files) {
     FilePairing pairing = PairByNumber(*left_files, *right_files);
     if (!pairing.unpaired.empty()) {
-      spdlog::warn("stereo images: {} file(s) have no partner and are skipped: {}",
+      spdlog::warn("stereo images: {} file(s) have no partner and {}: {}",
                    pairing.unpaired.size(),
+                   options.deliver_unpaired ? "come with the other side missing" : "are skipped",
                    fmt::join(pairing.unpaired, ", "));
     }
+    const std::optional<FrameTimestamps> left_times = TimestampsBeside(*left_files);
+    const std::optional<FrameTimestamps> right_times = TimestampsBeside(*right_files);
+    THROW_CHECK(left_times.has_value() == right_times.has_value(),
+                "stereo images: {} has a timestamps.csv but {} has none; give both cameras' "
+                "timestamps or neither",
+                left_times ? left : right,
+                left_times ? right : left);
     THROW_CHECK(!pairing.pairs.empty(),
                 "stereo images: no left image in {} has a right partner "
                 "with the same number in {}",
@@ -235,7 +322,14 @@ std::unique_ptr<StereoSource> OpenStereoSource(const std::string& left,
                 right);
     const std::string description =
         fmt::format("{} + {} ({} pairs)", left, right, pairing.pairs.size());
-    return std::make_unique<PairedFilesSource>(std::move(pairing), description, options);
+    auto source = std::make_unique<PairedFilesSource>(
+        std::move(pairing), description, options, left_times, right_times);
+    if (!source->dropped().empty()) {
+      spdlog::warn("stereo images: {} frame(s) left out for their timestamps: {}",
+                   source->dropped().size(),
+                   fmt::join(source->dropped(), "; "));
+    }
+    return source;
   }
   return std::make_unique<TwoStreamsSource>(OpenFrameSource(left, options),
                                             OpenFrameSource(right, options));

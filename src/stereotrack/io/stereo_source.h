@@ -39,9 +39,13 @@ class StereoSource {
   // Frames that have no partner on the other side: files known at opening, or the tail of a
   // stream whose other side ended first (known once reading gets there).
   const std::vector<std::string>& unpaired() const { return unpaired_; }
+  // Frames left out for their timestamps (one going backwards or repeating, or none in a
+  // timestamps.csv), each with why.
+  const std::vector<std::string>& dropped() const { return dropped_; }
 
  protected:
   std::vector<std::string> unpaired_;
+  std::vector<std::string> dropped_;
 };
 
 // Opens a stereo source. With `right` empty, `left` must be `sbs:SRC` or an image list holding
@@ -53,13 +57,17 @@ std::unique_ptr<StereoSource> OpenStereoSource(const std::string& left,
 
 struct FilePairing {
   std::vector<std::pair<std::string, std::string>> pairs;
-  /// Files with no partner on the other side.
+  /// Each pair's frame number: the number both names carry, or the position.
+  std::vector<long long> numbers;
+  /// Files with no partner on the other side, their numbers and their sides.
   std::vector<std::string> unpaired;
+  std::vector<long long> unpaired_numbers;
+  std::vector<RigSide> unpaired_sides;
 };
 
 // Pairs files by the last number in their names; where a side has names without numbers, or
 // a number twice, pairs by position instead (then both sides must be of one length). One file
-// a side is one pair.
+// a side is one pair (frame 0).
 FilePairing PairByNumber(const std::vector<std::string>& left,
                          const std::vector<std::string>& right);
 

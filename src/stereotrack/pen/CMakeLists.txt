@@ -2,7 +2,8 @@
 # tracker and baseline, the writing surface, handwriting files and fonts, the scene, overlay
 # and plots.
 stereotrack_add_library(pen
-  SRCS pen_description.cc pen_file.cc pen_image.cc pen_acquisition.cc pen_tracker.cc
+  SRCS pen_description.cc pen_file.cc pen_image.cc pen_image_motion.cc pen_acquisition.cc
+       pen_tracker.cc
        pen_baseline.cc pen_pipeline.cc pen_colour_tuning.cc writing_surface.cc stroke_files.cc
        svc_file.cc hershey_font.cc text_handwriting.cc pen_scene.cc pen_overlay.cc
        handwriting_plot.cc

@@ -75,8 +75,42 @@ PenTracker::PenTracker(const StereoRig& rig,
 }
 
 void PenTracker::Reset() {
+  ForgetTrack();
+  for (PenImageMotion& motion : image_motion_) motion.Clear();
+  observed_frame_ = {-1, -1};
+}
+
+void PenTracker::ForgetTrack() {
   last_.reset();
   before_last_.reset();
+}
+
+double PenTracker::SeenAt(const StereoFrame& frame, int side, double row) const {
+  const RigSide rig_side = side == 0 ? RigSide::kLeft : RigSide::kRight;
+  return rig_.timing().RowTime(rig_side, frame.Stamp(rig_side), row, rig_.image_size().height);
+}
+
+PenImageMeasurement PenTracker::AtFrameTime(const StereoFrame& frame,
+                                            int side,
+                                            const PenImageMeasurement& measurement) const {
+  if (frame.SeenTogether(rig_.timing())) return measurement;
+  const Camera& camera = side == 0 ? rig_.left() : rig_.right();
+  return ShiftMeasurement(
+      measurement,
+      [&](double row) -> Eigen::Vector2d {
+        return image_motion_[side].Shift(SeenAt(frame, side, row), frame.time_s);
+      },
+      camera.fx(),
+      camera.fy());
+}
+
+void PenTracker::Observe(const StereoFrame& frame,
+                         int side,
+                         const PenImageMeasurement& measurement) {
+  image_motion_[side].Observe(measurement,
+                              side == 0 ? rig_.left() : rig_.right(),
+                              SeenAt(frame, side, PenImageMotion::MeanRow(measurement)));
+  observed_frame_[side] = frame.index;
 }
 
 std::optional<PenTracker::Solution> PenTracker::Solve(const PenImageMeasurement& left,
@@ -196,21 +230,30 @@ std::optional<PenTracker::Solution> PenTracker::Track(const StereoFrame& frame, 
       predicted = true;
     }
   }
+  const bool together = frame.SeenTogether(rig_.timing());
   std::array<PenImageMeasurement, 2> measured;
   ForEachCamera([&](int side) {
     const cv::Mat& image = side == 0 ? frame.left : frame.right;
     const Camera& camera = side == 0 ? rig_.left() : rig_.right();
     PenImageSeed seed = SeedFromPose(side, tip, axis, last_->half_width_px[side]);
-    if (!predicted) seed.search_px = std::max(4.0, 0.6 * seed.half_width_px);
+    if (!together) {
+      // Where this camera saw the pen: moved along its image motion to its exposure.
+      seed.origin += image_motion_[side].velocity_px_s() *
+                     (SeenAt(frame, side, seed.origin.y()) - frame.time_s);
+    }
+    if (!predicted || (!together && !image_motion_[side].has_velocity())) {
+      seed.search_px = std::max(4.0, 0.6 * seed.half_width_px);
+    }
     measured[side] = MeasurePen(image, camera, lut_, seed, options_.measure);
     // A prediction that was far off (a sudden stroke or landing) leaves the edges near the
     // borders of their search windows: measure again from where they were found.
     if (measured[side].found && FarFromSeed(seed, measured[side].seed)) {
       measured[side] = MeasurePen(image, camera, lut_, measured[side].seed, options_.measure);
     }
+    if (measured[side].found) Observe(frame, side, measured[side]);
   });
   if (!measured[0].found || !measured[1].found) return std::nullopt;
-  return Solve(measured[0], measured[1]);
+  return Solve(AtFrameTime(frame, 0, measured[0]), AtFrameTime(frame, 1, measured[1]));
 }
 
 void PenTracker::ForEachCamera(const std::function<void(int)>& work) const {
@@ -238,12 +281,25 @@ std::optional<PenTracker::Solution> PenTracker::Acquire(const StereoFrame& frame
       if (m.found) m = MeasurePen(image, camera, lut_, m.seed, options_.measure);
       if (m.found) candidates[side].push_back(std::move(m));
     }
+    // The candidate nearest to where this camera last saw the pen carries its image motion on
+    // (unless a track already took this frame's measurement).
+    if (candidates[side].empty() || observed_frame_[side] == frame.index) return;
+    const auto nearest =
+        std::min_element(candidates[side].begin(),
+                         candidates[side].end(),
+                         [&](const PenImageMeasurement& a, const PenImageMeasurement& b) {
+                           const Camera& camera = side == 0 ? rig_.left() : rig_.right();
+                           return image_motion_[side].DistanceTo(a, camera) <
+                                  image_motion_[side].DistanceTo(b, camera);
+                         });
+    Observe(frame, side, *nearest);
   });
   std::optional<Solution> best;
   double best_score = 1e300;
-  for (const PenImageMeasurement& left : candidates[0]) {
-    for (const PenImageMeasurement& right : candidates[1]) {
-      const std::optional<Solution> s = Solve(left, right);
+  for (const PenImageMeasurement& left_measured : candidates[0]) {
+    const PenImageMeasurement left = AtFrameTime(frame, 0, left_measured);
+    for (const PenImageMeasurement& right_measured : candidates[1]) {
+      const std::optional<Solution> s = Solve(left, AtFrameTime(frame, 1, right_measured));
       if (!s) continue;
       const double score = s->disagreement_mm + s->spread_mm;
       if (score < best_score) best_score = score, best = s;
@@ -260,7 +316,7 @@ PenResult PenTracker::Process(const StereoFrame& frame) {
   if (!result.message.empty()) return result;
   std::optional<Solution> solution = Track(frame, frame.time_s);
   if (!solution) {
-    Reset();
+    ForgetTrack();
     solution = Acquire(frame);
     result.acquired = true;
   }

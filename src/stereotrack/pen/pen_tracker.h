@@ -7,6 +7,12 @@
 // minus that edge's known distance from the tip, is an estimate of the tip (the rim offset of
 // a cylinder seen at an angle is thereby modelled, not ignored). Edges from the left and right
 // images must agree, which rejects a wrong pairing with a distractor.
+//
+// Camera timing (the rig's RigTiming and each frame's per-camera stamps): the result holds for
+// the frame's time (the left camera's stamp, its first row). Each image saw the pen at its own
+// time (an offset, a rolling shutter's row); its measurement is moved along that camera's own
+// image motion of the pen (pen_image_motion.h) to the frame's time before the two are solved
+// together. A synchronised global-shutter rig moves nothing.
 
 #include <functional>
 #include <optional>
@@ -17,6 +23,7 @@
 #include "stereotrack/pen/pen_acquisition.h"
 #include "stereotrack/pen/pen_description.h"
 #include "stereotrack/pen/pen_image.h"
+#include "stereotrack/pen/pen_image_motion.h"
 #include "stereotrack/pen/pen_pipeline.h"
 
 namespace stereotrack {
@@ -61,6 +68,16 @@ class PenTracker : public PenPipeline {
   struct Solution;
   std::optional<Solution> Solve(const PenImageMeasurement& left,
                                 const PenImageMeasurement& right) const;
+  // When `side` (0 left, 1 right) exposed image row `row` of `frame`.
+  double SeenAt(const StereoFrame& frame, int side, double row) const;
+  // A measurement of `side` moved along its image motion to the frame's time.
+  PenImageMeasurement AtFrameTime(const StereoFrame& frame,
+                                  int side,
+                                  const PenImageMeasurement& measurement) const;
+  // Takes a found measurement into its camera's image motion.
+  void Observe(const StereoFrame& frame, int side, const PenImageMeasurement& measurement);
+  // Forgets the track (not the image motion): the next frame searches the whole image.
+  void ForgetTrack();
   PenImageSeed SeedFromPose(int side,
                             const Eigen::Vector3d& tip,
                             const Eigen::Vector3d& axis,
@@ -82,6 +99,9 @@ class PenTracker : public PenPipeline {
   };
   std::optional<State> last_;
   std::optional<State> before_last_;
+  /// Each camera's image motion of the pen, and the frame it last took a measurement from.
+  std::array<PenImageMotion, 2> image_motion_;
+  std::array<int, 2> observed_frame_{-1, -1};
 };
 
 }  // namespace stereotrack

@@ -38,16 +38,22 @@ PenDescription DescriptionOf(const sim::PenModel& model) {
   return pen;
 }
 
-// Renders `frames` frames at 30 fps of the pen scene and runs `method` over them.
+// Renders `frames` frames at 30 fps of the pen scene, the cameras exposing as `timing` says,
+// and runs `method` over them, told the timing or not.
 PenRun RunPen(const std::string& method,
               const sim::PenSceneOptions& options,
               int frames,
               int first_frame = 0,
-              std::optional<PenDescription> description = std::nullopt) {
-  const StereoRig rig = sim::DefaultStereoRig();
+              std::optional<PenDescription> description = std::nullopt,
+              const RigTiming& timing = {},
+              bool told = true) {
+  StereoRig rig = sim::DefaultStereoRig();
+  rig.set_timing(timing);
   const sim::PenScene scene(rig, sim::BuiltInHandwriting(), options);
+  StereoRig tracker_rig = rig;
+  if (!told) tracker_rig.set_timing(RigTiming());
   std::unique_ptr<PenPipeline> pipeline =
-      CreatePenPipeline(method, rig, description.value_or(DescriptionOf(options.pen)));
+      CreatePenPipeline(method, tracker_rig, description.value_or(DescriptionOf(options.pen)));
   WritingSurface surface;
   std::vector<HandwritingRow> rows;
   std::vector<sim::PenState> truth;
@@ -90,6 +96,30 @@ TEST(PenTracker, MeetsTheIssueFiguresOnHandwritingAt320mm) {
   EXPECT_LE(run.altitude_deg.rms, 1.0);
   EXPECT_LE(run.azimuth_deg.rms, 1.0);
   RecordProperty("tip_rms_mm", std::to_string(run.tip_mm.rms));
+}
+
+// Two cameras 12 ms apart, each reading its rows out over 20 ms (webcams): told the timing, the
+// tracker moves each image's measurement along that camera's image motion to the frame's time.
+// It finds the pen in more frames and nearer the truth than without; it does not reach a
+// synchronised rig's figures (README: "Camera timing").
+TEST(PenTracker, MovesEachImageToTheFramesTimeWhenTheCamerasDoNotExposeTogether) {
+  sim::PenSceneOptions options;
+  options.seed = 11;
+  RigTiming timing;
+  timing.time_offset_s = 0.012;
+  timing.readout_left_s = timing.readout_right_s = 0.020;
+  const PenRun told = RunPen("default", options, 30, 0, std::nullopt, timing, true);
+  const PenRun blind = RunPen("default", options, 30, 0, std::nullopt, timing, false);
+  RecordProperty("told_found", told.found);
+  RecordProperty("told_tip_rms_mm", std::to_string(told.tip_mm.rms));
+  RecordProperty("told_tip_median_mm", std::to_string(told.tip_mm.median));
+  RecordProperty("blind_found", blind.found);
+  RecordProperty("blind_tip_rms_mm", std::to_string(blind.tip_mm.rms));
+  RecordProperty("blind_tip_median_mm", std::to_string(blind.tip_mm.median));
+  EXPECT_EQ(told.false_reports, 0);
+  EXPECT_GE(told.found, blind.found);
+  EXPECT_LT(told.tip_mm.median, blind.tip_mm.median);
+  EXPECT_LT(told.tip_mm.rms, 0.6 * blind.tip_mm.rms);
 }
 
 TEST(PenTracker, HoldsTheTipAtTheNearAndFarEndsOfTheRange) {

@@ -178,6 +178,9 @@ void RenderOptions::Check() const {
   THROW_CHECK(motion_samples >= 1 && motion_samples <= 32,
               "render: motion samples must be 1..32, got {}",
               motion_samples);
+  THROW_CHECK(readout_s >= 0 && readout_s < 1,
+              "render: a rolling shutter's readout must be in [0, 1) s, got {}",
+              readout_s);
   THROW_CHECK(gain_dn > 0, "render: gain must be positive, got {}", gain_dn);
   THROW_CHECK(read_noise_dn >= 0 && read_noise_dn <= 10,
               "render: read noise must be 0..10 DN, got {}",
@@ -257,13 +260,18 @@ Colour Renderer::Supersample(const SceneView& view, int x, int y) const {
 }
 
 cv::Mat Renderer::RenderRadiance(const Scene& scene, const Rigid3d& world_from_camera) const {
+  const SceneView view(scene, world_from_camera);
+  return RadianceByRow([&](int) -> const SceneView& { return view; });
+}
+
+cv::Mat Renderer::RadianceByRow(const std::function<const SceneView&(int)>& view_of_row) const {
   const int width = camera_.width();
   const int height = camera_.height();
-  const SceneView view(scene, world_from_camera);
   if (!options_.adaptive || options_.supersampling == 1) {
     cv::Mat radiance(height, width, CV_32FC3);
     cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& rows) {
       for (int y = rows.start; y < rows.end; ++y) {
+        const SceneView& view = view_of_row(y);
         cv::Vec3f* out = radiance.ptr<cv::Vec3f>(y);
         for (int x = 0; x < width; ++x) {
           const Colour c = Supersample(view, x, y);
@@ -283,6 +291,7 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, const Rigid3d& world_from_c
     cv::Mat object(3, width, CV_32SC1);
     auto trace_row = [&](int y) {
       y = std::clamp(y, 0, height - 1);
+      const SceneView& view = view_of_row(y);
       cv::Vec3f* out = centre.ptr<cv::Vec3f>(y % 3);
       int* id = object.ptr<int>(y % 3);
       const float* ray = &centre_rays_[static_cast<size_t>(y) * width * 3];
@@ -307,6 +316,7 @@ cv::Mat Renderer::RenderRadiance(const Scene& scene, const Rigid3d& world_from_c
       edge_row(colour, id, options_.adaptive_contrast, edge.data());
       cv::Vec3f* out = radiance.ptr<cv::Vec3f>(y);
       const cv::Vec3f* here = centre.ptr<cv::Vec3f>(y % 3);
+      const SceneView& view = view_of_row(y);
       for (int x = 0; x < width; ++x) {
         if (edge[x]) {
           const Colour c = Supersample(view, x, y);
@@ -327,8 +337,23 @@ cv::Mat Renderer::Render(const SceneAt& scene_at,
   cv::Mat radiance;
   const int steps = options_.exposure_s > 0 ? options_.motion_samples : 1;
   for (int i = 0; i < steps; ++i) {
-    const double t = time_s + options_.exposure_s * ((i + 0.5) / steps - 0.5);
-    const cv::Mat instant = RenderRadiance(scene_at(steps == 1 ? time_s : t), world_from_camera);
+    const double t = steps == 1 ? time_s : time_s + options_.exposure_s * ((i + 0.5) / steps - 0.5);
+    cv::Mat instant;
+    if (options_.readout_s == 0) {
+      instant = RenderRadiance(scene_at(t), world_from_camera);
+    } else {
+      // A rolling shutter: every row its own instant, so every row its own scene and view.
+      const int height = camera_.height();
+      std::vector<Scene> scenes;
+      scenes.reserve(height);
+      std::vector<SceneView> views;
+      views.reserve(height);
+      for (int y = 0; y < height; ++y) {
+        scenes.push_back(scene_at(t + y * options_.readout_s / height));
+        views.emplace_back(scenes.back(), world_from_camera);
+      }
+      instant = RadianceByRow([&](int y) -> const SceneView& { return views[y]; });
+    }
     if (radiance.empty()) {
       radiance = instant;
     } else {

@@ -30,6 +30,9 @@ struct RenderOptions {
   double exposure_s = 0.0;
   /// Time samples within the exposure (range 1..32; used when exposure_s > 0).
   int motion_samples = 4;
+  /// Rolling-shutter readout, top row to bottom row (s): row y exposes at
+  /// time_s + y * readout_s / height (core/rig_timing.h); 0 renders every row at time_s.
+  double readout_s = 0.0;
   /// Digital numbers per unit radiance (255 maps a white surface fully lit to full scale).
   double gain_dn = 235.0;
   /// Gaussian read noise, standard deviation in DN (range 0..10).
@@ -63,8 +66,9 @@ class Renderer {
   cv::Mat RenderRadiance(const Scene& scene, const Rigid3d& world_from_camera) const;
 
   // The 8-bit BGR camera image of the exposure centred on time_s (so a scene's truth at time_s
-  // is where a blurred object is on average). Noise is drawn from `noise_seed` alone, so the
-  // same seed gives the same bytes.
+  // is where a blurred object is on average), each row at its own time under a rolling shutter
+  // (the scene is asked for every row's instant). Noise is drawn from `noise_seed` alone, so
+  // the same seed gives the same bytes.
   cv::Mat Render(const SceneAt& scene_at,
                  double time_s,
                  const Rigid3d& world_from_camera,
@@ -77,6 +81,8 @@ class Renderer {
 
  private:
   cv::Mat ApplySensor(const cv::Mat& radiance, uint64_t noise_seed) const;
+  // Radiance with each row traced in the view `view_of_row` gives it.
+  cv::Mat RadianceByRow(const std::function<const SceneView&(int)>& view_of_row) const;
   // The mean of all samples of pixel (x, y).
   Colour Supersample(const SceneView& view, int x, int y) const;
 

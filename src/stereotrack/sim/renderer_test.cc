@@ -166,5 +166,48 @@ TEST(Renderer, MotionBlurAveragesTheExposure) {
   EXPECT_EQ(image.at<cv::Vec3b>(10, 5)[0], 0);
 }
 
+TEST(Renderer, ARollingShutterExposesEachRowAtItsOwnTime) {
+  // A vertical bar moving right at 100 mm/s, 100 mm away: 100 px/s in a 100 px focal image. Read
+  // out top to bottom in 0.5 s, the bar leans: row y sees it where it is at y * 0.5 / height.
+  const Camera camera(100, 80, {100, 100, 49.5, 39.5, 0, 0, 0, 0, 0, 0, 0, 0});
+  RenderOptions options;
+  options.supersampling = 4;
+  options.adaptive = false;
+  options.read_noise_dn = 0;
+  options.shot_noise = 0;
+  options.vignetting = 0;
+  options.readout_s = 0.5;
+  const SceneAt scene_at = [](double t) {
+    Scene scene;
+    scene.background = Colour::Zero();
+    scene.lighting.ambient = 1.0f;
+    scene.lighting.diffuse = 0.0f;
+    scene.Add({"bar",
+               Rectangle{Eigen::Vector2d(2, 200)},
+               Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-21 + 100 * t, -100, 100)),
+               Uniform(Colour(1, 1, 1))});
+    return scene;
+  };
+  const cv::Mat image = Renderer(camera, options).Render(scene_at, 0.1, {}, 1);
+  for (int y : {0, 20, 40, 79}) {
+    // The bar's centre in this row, from its brightness: where the projection at the row's
+    // time puts it (its left edge at -21 + 100 t mm, 2 mm wide).
+    double sum = 0, weighted = 0;
+    for (int x = 0; x < image.cols; ++x) {
+      const double v = image.at<cv::Vec3b>(y, x)[0];
+      sum += v;
+      weighted += v * x;
+    }
+    ASSERT_GT(sum, 0) << "row " << y;
+    const double row_time = 0.1 + y * options.readout_s / camera.height();
+    const double expected = 49.5 + 100 * (-21 + 100 * row_time + 1) / 100;
+    EXPECT_NEAR(weighted / sum, expected, 0.15) << "row " << y;
+  }
+  // A global shutter sees the bar upright, at time 0.1 in every row.
+  options.readout_s = 0;
+  const cv::Mat upright = Renderer(camera, options).Render(scene_at, 0.1, {}, 1);
+  EXPECT_EQ(cv::norm(upright.row(0), upright.row(79), cv::NORM_L1), 0);
+}
+
 }  // namespace
 }  // namespace stereotrack::sim

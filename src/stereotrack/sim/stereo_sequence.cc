@@ -11,16 +11,21 @@ std::vector<StereoFrame> RenderStereoSequence(const StereoRig& rig,
                                               int frames,
                                               uint64_t seed,
                                               const RenderOptions& options) {
-  const Renderer left(rig.left(), options);
-  const Renderer right(rig.right(), options);
+  RenderOptions left_options = options, right_options = options;
+  left_options.readout_s = rig.timing().readout_left_s;
+  right_options.readout_s = rig.timing().readout_right_s;
+  const Renderer left(rig.left(), left_options);
+  const Renderer right(rig.right(), right_options);
   std::vector<StereoFrame> sequence;
   for (int frame = first_frame; frame < first_frame + frames; ++frame) {
     StereoFrame stereo;
     stereo.index = frame;
     stereo.time_s = frame / fps;
     stereo.left = left.Render(scene_at, stereo.time_s, Rigid3d(), Random::Mix(seed, 2 * frame));
-    stereo.right = right.Render(
-        scene_at, stereo.time_s, rig.left_from_right(), Random::Mix(seed, 2 * frame + 1));
+    stereo.right = right.Render(scene_at,
+                                stereo.time_s + rig.timing().time_offset_s,
+                                rig.left_from_right(),
+                                Random::Mix(seed, 2 * frame + 1));
     sequence.push_back(std::move(stereo));
   }
   return sequence;

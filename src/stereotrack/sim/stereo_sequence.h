@@ -2,7 +2,9 @@
 
 // Renders a stereo sequence into memory (for tests and benchmarks; `stereotrack simulate`
 // writes files instead): frame i at i / fps, left camera = rig frame, noise seeded per frame and
-// side exactly as the simulate command seeds it, so the images are the same bytes.
+// side exactly as the simulate command seeds it, so the images are the same bytes. The cameras
+// expose as the rig's timing says (the right one `time_offset_s` later, each row at its own time
+// under a rolling shutter); the frames carry the one nominal time i / fps, as a driver would.
 
 #include <functional>
 #include <vector>

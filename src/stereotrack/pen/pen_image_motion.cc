@@ -1,0 +1,122 @@
+#include "stereotrack/pen/pen_image_motion.h"
+
+#include <algorithm>
+
+namespace stereotrack {
+
+std::array<std::optional<Eigen::Vector2d>, 4> PenImageMotion::EdgePoints(
+    const PenImageMeasurement& m, const Camera& camera) {
+  // The axis line in (ideal) pixels: l·(x, y, 1) = 0 with x = (u - cx) / fx, y = (v - cy) / fy.
+  const Eigen::Vector3d& l = m.axis_line;
+  const Eigen::Vector3d line(
+      l.x() / camera.fx(),
+      l.y() / camera.fy(),
+      l.z() - l.x() * camera.cx() / camera.fx() - l.y() * camera.cy() / camera.fy());
+  const double norm = line.head<2>().norm();
+  std::array<std::optional<Eigen::Vector2d>, 4> points;
+  for (int k = 0; k < 4; ++k) {
+    if (m.edge_pixels[k].empty()) continue;
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& p : m.edge_pixels[k]) mean += p;
+    mean /= static_cast<double>(m.edge_pixels[k].size());
+    points[k] =
+        norm > 0
+            ? Eigen::Vector2d(mean - line.dot(mean.homogeneous()) / (norm * norm) * line.head<2>())
+            : mean;
+  }
+  return points;
+}
+
+double PenImageMotion::MeanRow(const PenImageMeasurement& m) {
+  double sum = 0;
+  int count = 0;
+  for (const auto& pixels : m.edge_pixels) {
+    for (const Eigen::Vector2d& p : pixels) sum += p.y(), ++count;
+  }
+  return count > 0 ? sum / count : m.seed.origin.y();
+}
+
+void PenImageMotion::Observe(const PenImageMeasurement& measurement,
+                             const Camera& camera,
+                             double seen_s,
+                             double max_gap_s) {
+  if (!history_.empty() &&
+      (seen_s <= history_.back().seen_s || seen_s - history_.back().seen_s > max_gap_s)) {
+    history_.clear();
+  }
+  history_.push_back({seen_s, EdgePoints(measurement, camera)});
+  while (history_.size() > kObservations) history_.pop_front();
+}
+
+std::vector<std::pair<double, Eigen::Vector2d>> PenImageMotion::CommonPoints() const {
+  std::vector<std::pair<double, Eigen::Vector2d>> points;
+  for (const Observation& o : history_) points.emplace_back(o.seen_s, Eigen::Vector2d::Zero());
+  int common = 0;
+  for (int k = 0; k < 4; ++k) {
+    const bool everywhere =
+        std::all_of(history_.begin(), history_.end(), [k](const Observation& o) {
+          return o.edges[k].has_value();
+        });
+    if (!everywhere) continue;
+    for (size_t i = 0; i < history_.size(); ++i) points[i].second += *history_[i].edges[k];
+    ++common;
+  }
+  if (common == 0) return {};
+  for (auto& [time_s, point] : points) point /= common;
+  return points;
+}
+
+Eigen::Vector2d PenImageMotion::Shift(double from_s, double to_s) const {
+  const std::vector<std::pair<double, Eigen::Vector2d>> p = CommonPoints();
+  if (p.size() < 2 || from_s == to_s) return Eigen::Vector2d::Zero();
+  // Lagrange's polynomial through the points, evaluated at a time.
+  auto at = [&](double t) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (size_t i = 0; i < p.size(); ++i) {
+      double weight = 1;
+      for (size_t j = 0; j < p.size(); ++j) {
+        if (j != i) weight *= (t - p[j].first) / (p[i].first - p[j].first);
+      }
+      sum += weight * p[i].second;
+    }
+    return sum;
+  };
+  return at(to_s) - at(from_s);
+}
+
+Eigen::Vector2d PenImageMotion::velocity_px_s() const {
+  if (history_.size() < 2) return Eigen::Vector2d::Zero();
+  const double t = history_.back().seen_s;
+  const double dt = 1e-3;
+  return (Shift(t - dt, t + dt)) / (2 * dt);
+}
+
+double PenImageMotion::DistanceTo(const PenImageMeasurement& measurement,
+                                  const Camera& camera) const {
+  if (history_.empty()) return 1e300;
+  const std::array<std::optional<Eigen::Vector2d>, 4> edges = EdgePoints(measurement, camera);
+  double sum = 0;
+  int common = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (!edges[k] || !history_.back().edges[k]) continue;
+    sum += (*edges[k] - *history_.back().edges[k]).norm();
+    ++common;
+  }
+  return common > 0 ? sum / common : 1e300;
+}
+
+PenImageMeasurement ShiftMeasurement(const PenImageMeasurement& m,
+                                     const std::function<Eigen::Vector2d(double)>& shift_at_row,
+                                     double fx,
+                                     double fy) {
+  PenImageMeasurement shifted = m;
+  for (auto& pixels : shifted.edge_pixels) {
+    for (Eigen::Vector2d& p : pixels) p += shift_at_row(p.y());
+  }
+  // Points x on l·(x, y, 1) = 0 moved by d: l·(x' - d, 1) = 0.
+  const Eigen::Vector2d d = shift_at_row(PenImageMotion::MeanRow(m));
+  shifted.axis_line.z() -= m.axis_line.x() * d.x() / fx + m.axis_line.y() * d.y() / fy;
+  return shifted;
+}
+
+}  // namespace stereotrack
