@@ -19,6 +19,7 @@ add_executable(stereotrack
   planes/planes_job.cc
   planes/planes_bench.cc
   calibrate/calibrate_command.cc
+  calibrate/calibrate_time_command.cc
   calibrate/calibration_job.cc
   calibrate/board_command.cc
   calibrate/rig_command.cc

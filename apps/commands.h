@@ -12,6 +12,7 @@ void AddBallCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddBoardCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
+void AddCalibrateTimeCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddGoalCommand(CLI::App& app);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   stereotrack::apps::AddBenchCommand(app);
   stereotrack::apps::AddBoardCommand(app);
   stereotrack::apps::AddCalibrateCommand(app);
+  stereotrack::apps::AddCalibrateTimeCommand(app);
   stereotrack::apps::AddDemoCommand(app);
   stereotrack::apps::AddEvalCommand(app);
   stereotrack::apps::AddGoalCommand(app);

@@ -75,3 +75,8 @@ add_test(NAME include_check
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/include_check.cmake)
 set_tests_properties(include_check PROPERTIES LABELS unit)
+
+stereotrack_add_test(calibrate_time_cli_test
+  SRCS calibrate_time_cli_test.cc
+  DEPS stereotrack::io nlohmann_json::nlohmann_json)
+add_dependencies(calibrate_time_cli_test stereotrack)

@@ -4,8 +4,8 @@
 stereotrack_add_library(ball
   SRCS goal_description.cc goal_file.cc goal_from_board.cc ball_detector.cc kick_detector.cc
        ballistic_model.cc ball_filter.cc goal_crossing.cc arm.cc ball_tracker.cc
-       ball_baseline.cc ball_pipeline.cc ball_scene.cc ball_overlay.cc ball_plot.cc
-       ball_evaluation.cc
+       ball_baseline.cc ball_pipeline.cc ball_time_tracks.cc ball_scene.cc ball_overlay.cc
+       ball_plot.cc ball_evaluation.cc
   DEPS stereotrack::detect stereotrack::estimate stereotrack::imgproc stereotrack::calib
        stereotrack::io stereotrack::sim stereotrack::viz stereotrack::eval opencv_video
        opencv_calib3d)

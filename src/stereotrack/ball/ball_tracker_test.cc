@@ -79,15 +79,8 @@ const BallResult* LatestBefore(const BallRun& run, const sim::Shot& truth, doubl
   return latest;
 }
 
-TEST(BallTracker, PredictsTheCrossingOfARenderedShot) {
-  const Shot& shot = RenderedShot();
-  const sim::Shot& truth = shot.scene->shots()[0];
-  const BallRun run = RunMethod("default", shot.frames, shot);
-  // Tracked within 5 frames of the kick (three to see it move), never before it.
-  const int kick_frame = static_cast<int>(std::ceil(truth.kick_time_s * 60));
-  EXPECT_GE(run.first_track_frame, kick_frame);
-  EXPECT_LE(run.first_track_frame, kick_frame + 5);
-  EXPECT_EQ(run.tracks, 1);
+// The latest predictions 150 and 100 ms before the crossing: within 2 cm and 5 ms of it.
+void ExpectCrossingPredicted(const BallRun& run, const sim::Shot& truth) {
   const double cross_time = truth.kick_time_s + truth.cross_time_s;
   for (double before : {0.15, 0.1}) {
     const BallResult* r = LatestBefore(run, truth, before);
@@ -97,6 +90,19 @@ TEST(BallTracker, PredictsTheCrossingOfARenderedShot) {
     EXPECT_LT(std::abs(r->cross_time_s - cross_time), 0.005) << before;
     EXPECT_TRUE(r->arm.valid);
   }
+}
+
+TEST(BallTracker, PredictsTheCrossingOfARenderedShot) {
+  const Shot& shot = RenderedShot();
+  const sim::Shot& truth = shot.scene->shots()[0];
+  const BallRun run = RunMethod("default", shot.frames, shot);
+  // Tracked within 5 frames of the kick (three to see it move), never before it.
+  const int kick_frame = static_cast<int>(std::ceil(truth.kick_time_s * 60));
+  EXPECT_GE(run.first_track_frame, kick_frame);
+  EXPECT_LE(run.first_track_frame, kick_frame + 5);
+  EXPECT_EQ(run.tracks, 1);
+  ExpectCrossingPredicted(run, truth);
+  const double cross_time = truth.kick_time_s + truth.cross_time_s;
   // Measured positions against the truth at each frame's time.
   int measured = 0;
   for (const BallResult& r : run.results) {
@@ -153,16 +159,9 @@ TEST(BallTracker, PredictsTheCrossingFromCamerasThatDoNotExposeTogether) {
   timing.readout_left_s = timing.readout_right_s = 0.011;
   const std::unique_ptr<Shot> shot = RenderShot(timing);
   const sim::Shot& truth = shot->scene->shots()[0];
-  const double cross_time = truth.kick_time_s + truth.cross_time_s;
   const BallRun run = RunMethod("default", shot->frames, *shot);
   EXPECT_EQ(run.tracks, 1);
-  for (double before : {0.15, 0.1}) {
-    const BallResult* r = LatestBefore(run, truth, before);
-    ASSERT_NE(r, nullptr) << before;
-    EXPECT_LT(std::hypot(r->cross_y_mm - truth.cross.y(), r->cross_z_mm - truth.cross.z()), 20)
-        << before;
-    EXPECT_LT(std::abs(r->cross_time_s - cross_time), 0.005) << before;
-  }
+  ExpectCrossingPredicted(run, truth);
   StereoRig untimed = shot->rig;
   untimed.set_timing(RigTiming());
   const BallRun blind = RunMethod("default", shot->frames, *shot, untimed);

@@ -1,8 +1,8 @@
 stereotrack_add_library(calib
   SRCS board.cc board_detector.cc board_render.cc calibration.cc coverage.cc
-       stereo_calibration.cc
+       stereo_calibration.cc temporal_calibration.cc
   DEPS stereotrack::core stereotrack::detect opencv_calib3d)
 
 stereotrack_add_test(calib_test
-  SRCS board_test.cc calibration_test.cc coverage_test.cc
+  SRCS board_test.cc calibration_test.cc coverage_test.cc temporal_calibration_test.cc
   DEPS stereotrack::calib opencv_imgcodecs)

@@ -3,10 +3,9 @@
 # and plots.
 stereotrack_add_library(pen
   SRCS pen_description.cc pen_file.cc pen_image.cc pen_image_motion.cc pen_acquisition.cc
-       pen_tracker.cc
-       pen_baseline.cc pen_pipeline.cc pen_colour_tuning.cc writing_surface.cc stroke_files.cc
-       svc_file.cc hershey_font.cc text_handwriting.cc pen_scene.cc pen_overlay.cc
-       handwriting_plot.cc
+       pen_tracker.cc pen_baseline.cc pen_pipeline.cc pen_colour_tuning.cc writing_surface.cc
+       stroke_files.cc svc_file.cc hershey_font.cc text_handwriting.cc pen_scene.cc
+       pen_overlay.cc handwriting_plot.cc
   DEPS stereotrack::detect stereotrack::estimate stereotrack::imgproc stereotrack::io
        stereotrack::sim stereotrack::viz opencv_calib3d)
 

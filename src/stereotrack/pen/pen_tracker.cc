@@ -250,7 +250,7 @@ std::optional<PenTracker::Solution> PenTracker::Track(const StereoFrame& frame, 
     if (measured[side].found && FarFromSeed(seed, measured[side].seed)) {
       measured[side] = MeasurePen(image, camera, lut_, measured[side].seed, options_.measure);
     }
-    if (measured[side].found) Observe(frame, side, measured[side]);
+    if (measured[side].found && !together) Observe(frame, side, measured[side]);
   });
   if (!measured[0].found || !measured[1].found) return std::nullopt;
   return Solve(AtFrameTime(frame, 0, measured[0]), AtFrameTime(frame, 1, measured[1]));
@@ -283,7 +283,10 @@ std::optional<PenTracker::Solution> PenTracker::Acquire(const StereoFrame& frame
     }
     // The candidate nearest to where this camera last saw the pen carries its image motion on
     // (unless a track already took this frame's measurement).
-    if (candidates[side].empty() || observed_frame_[side] == frame.index) return;
+    if (candidates[side].empty() || observed_frame_[side] == frame.index ||
+        frame.SeenTogether(rig_.timing())) {
+      return;
+    }
     const auto nearest =
         std::min_element(candidates[side].begin(),
                          candidates[side].end(),

@@ -138,29 +138,46 @@ TEST(Renderer, SensorEffectsDoWhatTheySay) {
   EXPECT_THROW(Renderer(camera, options), Error);
 }
 
-TEST(Renderer, MotionBlurAveragesTheExposure) {
-  // A white bar sweeping across a dark background during the exposure becomes a grey smear.
-  const Camera camera(100, 20, {100, 100, 49.5, 9.5, 0, 0, 0, 0, 0, 0, 0, 0});
+// A camera of `width` x `height` px with a 100 px focal length, centred, no distortion, and
+// options that leave every pixel its exact radiance (no noise, no vignetting).
+Camera PlainCamera(int width, int height) {
+  return Camera(
+      width, height, {100, 100, 0.5 * (width - 1), 0.5 * (height - 1), 0, 0, 0, 0, 0, 0, 0, 0});
+}
+RenderOptions ExactOptions(int supersampling) {
   RenderOptions options;
-  options.supersampling = 1;
+  options.supersampling = supersampling;
   options.read_noise_dn = 0;
   options.shot_noise = 0;
   options.vignetting = 0;
-  options.exposure_s = 1.0;
-  options.motion_samples = 10;
-  const SceneAt scene_at = [](double t) {
+  return options;
+}
+
+// A white bar `height_mm` tall and 2 mm wide, 100 mm away on a black background, its left edge
+// at x = x0_mm + speed_mm_s * t, its top at y = top_mm.
+SceneAt MovingBar(double x0_mm, double speed_mm_s, double top_mm, double height_mm) {
+  return [=](double t) {
     Scene scene;
     scene.background = Colour::Zero();
     scene.lighting.ambient = 1.0f;
     scene.lighting.diffuse = 0.0f;
-    // A 2 mm wide bar at 100 mm, moving 20 mm during the second.
     scene.Add({"bar",
-               Rectangle{Eigen::Vector2d(2, 50)},
-               Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-10 + 20 * t, -25, 100)),
+               Rectangle{Eigen::Vector2d(2, height_mm)},
+               Rigid3d(Eigen::Quaterniond::Identity(),
+                       Eigen::Vector3d(x0_mm + speed_mm_s * t, top_mm, 100)),
                Uniform(Colour(1, 1, 1))});
     return scene;
   };
-  const cv::Mat image = Renderer(camera, options).Render(scene_at, 0, {}, 1);
+}
+
+TEST(Renderer, MotionBlurAveragesTheExposure) {
+  // A white bar sweeping across a dark background during the exposure becomes a grey smear:
+  // 2 mm wide at 100 mm, moving 20 mm during the second.
+  RenderOptions options = ExactOptions(1);
+  options.exposure_s = 1.0;
+  options.motion_samples = 10;
+  const cv::Mat image =
+      Renderer(PlainCamera(100, 20), options).Render(MovingBar(-10, 20, -25, 50), 0, {}, 1);
   // Pixels inside the sweep get about 2 / 20 of the light, the ones outside none.
   EXPECT_NEAR(image.at<cv::Vec3b>(10, 50)[0], 0.1 * 235, 6);
   EXPECT_EQ(image.at<cv::Vec3b>(10, 5)[0], 0);
@@ -169,25 +186,11 @@ TEST(Renderer, MotionBlurAveragesTheExposure) {
 TEST(Renderer, ARollingShutterExposesEachRowAtItsOwnTime) {
   // A vertical bar moving right at 100 mm/s, 100 mm away: 100 px/s in a 100 px focal image. Read
   // out top to bottom in 0.5 s, the bar leans: row y sees it where it is at y * 0.5 / height.
-  const Camera camera(100, 80, {100, 100, 49.5, 39.5, 0, 0, 0, 0, 0, 0, 0, 0});
-  RenderOptions options;
-  options.supersampling = 4;
+  const Camera camera = PlainCamera(100, 80);
+  RenderOptions options = ExactOptions(4);
   options.adaptive = false;
-  options.read_noise_dn = 0;
-  options.shot_noise = 0;
-  options.vignetting = 0;
   options.readout_s = 0.5;
-  const SceneAt scene_at = [](double t) {
-    Scene scene;
-    scene.background = Colour::Zero();
-    scene.lighting.ambient = 1.0f;
-    scene.lighting.diffuse = 0.0f;
-    scene.Add({"bar",
-               Rectangle{Eigen::Vector2d(2, 200)},
-               Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-21 + 100 * t, -100, 100)),
-               Uniform(Colour(1, 1, 1))});
-    return scene;
-  };
+  const SceneAt scene_at = MovingBar(-21, 100, -100, 200);
   const cv::Mat image = Renderer(camera, options).Render(scene_at, 0.1, {}, 1);
   for (int y : {0, 20, 40, 79}) {
     // The bar's centre in this row, from its brightness: where the projection at the row's

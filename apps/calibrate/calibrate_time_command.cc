@@ -1,0 +1,141 @@
+// stereotrack calibrate-time: the rig's time offset (and, with --rolling, the cameras'
+// readout) from footage of kicked balls (calib/temporal_calibration.h), written into a copy of
+// the rig file.
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "stereotrack/ball/ball_time_tracks.h"
+#include "stereotrack/calib/temporal_calibration.h"
+#include "stereotrack/io/rig_file.h"
+#include "stereotrack/io/stereo_source.h"
+#include "stereotrack/util/error.h"
+
+namespace stereotrack::apps {
+namespace {
+
+struct CalibrateTimeArgs {
+  std::string input;
+  std::string rig;
+  std::string left;
+  std::string right;
+  std::string pipeline = "ball";
+  std::string out;
+  double fps = 30;
+  bool json = false;
+  TemporalCalibrationOptions options;
+};
+
+void RunCalibrateTime(CalibrateTimeArgs args) {
+  if (args.pipeline != "ball") {
+    // Measured: the pen's band edges, where each crosses the axis's image, are not one
+    // physical point in both views (each camera sees the near rim of the band): on a rendered
+    // pen 16 ms late the epipolar fit said 29 ms.
+    throw UsageError(fmt::format(
+        "calibrate-time: --pipeline {} is not built yet; only ball footage is measured so far "
+        "(the pen's band edges need a fit that models the rim, as the tracker's does)",
+        args.pipeline));
+  }
+  if (!args.input.empty()) {
+    const std::filesystem::path input(args.input);
+    if (args.rig.empty()) args.rig = (input / "rig.yaml").string();
+    if (args.left.empty()) args.left = (input / "left").string();
+    if (args.right.empty()) args.right = (input / "right").string();
+  }
+  if (args.rig.empty() || args.left.empty() || args.right.empty()) {
+    throw UsageError("calibrate-time: give --input DIR, or --rig, --left and --right");
+  }
+  StereoRig rig = ReadRig(args.rig);
+  args.options.readout_s = rig.timing().readout_left_s;
+  FrameSourceOptions source_options;
+  source_options.fps = args.fps;
+  source_options.deliver_unpaired = true;
+  std::unique_ptr<StereoSource> source = OpenStereoSource(args.left, args.right, source_options);
+  const BallTimeTracks tracks = MeasureBallTimeTracks(*source, rig);
+  const TemporalCalibrationResult r = CalibrateTime(rig, tracks.left, tracks.right, args.options);
+  if (!r.success) {
+    throw Error(
+        fmt::format("calibrate-time: {} (a moving ball in {} left and {} right of {} "
+                    "frames); {} not written",
+                    r.message,
+                    tracks.found_left,
+                    tracks.found_right,
+                    tracks.frames,
+                    args.out));
+  }
+  rig.set_timing(r.timing);
+  WriteRig(args.out, rig);
+  const nlohmann::json summary = {{"time_offset_s", r.timing.time_offset_s},
+                                  {"time_offset_sigma_s", r.offset_sigma_s},
+                                  {"readout_s", r.timing.readout_left_s},
+                                  {"readout_sigma_s", r.readout_sigma_s},
+                                  {"rolling", args.options.rolling},
+                                  {"epipolar_rms_before_px", r.rms_before_px},
+                                  {"epipolar_rms_after_px", r.rms_after_px},
+                                  {"points", r.points},
+                                  {"frames", tracks.frames},
+                                  {"found_left", tracks.found_left},
+                                  {"found_right", tracks.found_right},
+                                  {"output", args.out}};
+  if (args.json) {
+    std::cout << summary.dump(2) << std::endl;
+    return;
+  }
+  std::cout << fmt::format(
+      "the right camera exposes {:.3f} +- {:.3f} ms after the left{}; epipolar RMS {:.3f} -> "
+      "{:.3f} px over {} points of {} frames; wrote {}\n",
+      1e3 * r.timing.time_offset_s,
+      1e3 * r.offset_sigma_s,
+      args.options.rolling ? fmt::format("; readout {:.2f} +- {:.2f} ms",
+                                         1e3 * r.timing.readout_left_s,
+                                         1e3 * r.readout_sigma_s)
+                           : "",
+      r.rms_before_px,
+      r.rms_after_px,
+      r.points,
+      tracks.frames,
+      args.out);
+}
+
+}  // namespace
+
+void AddCalibrateTimeCommand(CLI::App& app) {
+  auto args = std::make_shared<CalibrateTimeArgs>();
+  CLI::App* command = app.add_subcommand(
+      "calibrate-time",
+      "The right camera's time offset (and readout) from footage of something moving");
+  command->add_option("--input", args->input, "Folder with rig.yaml, left/, right/");
+  command->add_option("--rig", args->rig, "Rig file (default: DIR/rig.yaml)");
+  command->add_option("--left", args->left, "Left frames (default: DIR/left)");
+  command->add_option("--right", args->right, "Right frames (default: DIR/right)");
+  command
+      ->add_option(
+          "--pipeline", args->pipeline, "What the footage shows: ball (pen, board: not yet)")
+      ->check(CLI::IsMember({"ball", "pen", "board"}))
+      ->capture_default_str();
+  command->add_flag(
+      "--rolling", args->options.rolling, "Also estimate the rolling-shutter readout");
+  command
+      ->add_option(
+          "--max-offset-s", args->options.max_offset_s, "Search the offset within +-this (s)")
+      ->check(CLI::Range(0.001, 0.5))
+      ->capture_default_str();
+  command
+      ->add_option("--max-readout-s", args->options.max_readout_s, "Largest readout searched (s)")
+      ->check(CLI::Range(0.001, 0.5))
+      ->capture_default_str();
+  command->add_option("--fps", args->fps, "Frame rate of image sequences without timestamps.csv")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--out", args->out, "Rig file to write: the input rig with the timing")
+      ->required();
+  command->add_flag("--json", args->json, "Print the summary as JSON on stdout");
+  command->callback([args] { RunCalibrateTime(*args); });
+}
+
+}  // namespace stereotrack::apps

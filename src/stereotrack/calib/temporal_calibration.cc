@@ -1,0 +1,265 @@
+#include "stereotrack/calib/temporal_calibration.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "stereotrack/util/error.h"
+
+namespace stereotrack {
+namespace {
+
+// A camera's samples of one track in ideal (undistorted) pixels, with their raw rows.
+struct Samples {
+  std::vector<double> stamp_s;
+  std::vector<double> row;
+  std::vector<Eigen::Vector2d> ideal;
+};
+
+Samples Undistorted(const Camera& camera, const ImageTrack& track) {
+  Samples s;
+  for (size_t i = 0; i < track.pixel.size(); ++i) {
+    s.stamp_s.push_back(track.stamp_s[i]);
+    s.row.push_back(track.pixel[i].y());
+    s.ideal.push_back(camera.UndistortPixel(track.pixel[i]));
+  }
+  return s;
+}
+
+// The track's ideal pixel at exposure time `t`, by the cubic through the four samples around
+// it (the two on each side; a line where only one is on a side); nullopt outside the samples or
+// across a gap. `times` are the samples' exposure times, rising.
+std::optional<Eigen::Vector2d> At(const std::vector<double>& times,
+                                  const std::vector<Eigen::Vector2d>& ideal,
+                                  double t,
+                                  double max_gap_s) {
+  const auto after = std::upper_bound(times.begin(), times.end(), t);
+  if (after == times.begin() || after == times.end()) return std::nullopt;
+  const int j = static_cast<int>(after - times.begin());  // times[j - 1] <= t < times[j]
+  if (times[j] - times[j - 1] > max_gap_s) return std::nullopt;
+  int first = j - 1, last = j;
+  if (first > 0 && times[first] - times[first - 1] <= max_gap_s) --first;
+  if (last + 1 < static_cast<int>(times.size()) && times[last + 1] - times[last] <= max_gap_s) {
+    ++last;
+  }
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (int a = first; a <= last; ++a) {
+    double weight = 1;
+    for (int b = first; b <= last; ++b) {
+      if (b != a) weight *= (t - times[b]) / (times[a] - times[b]);
+    }
+    sum += weight * ideal[a];
+  }
+  return sum;
+}
+
+class EpipolarCost {
+ public:
+  EpipolarCost(const StereoRig& rig,
+               const std::vector<ImageTrack>& left,
+               const std::vector<ImageTrack>& right,
+               const TemporalCalibrationOptions& options)
+      : rig_(rig), options_(options), f_(rig.FundamentalMatrix()) {
+    for (size_t k = 0; k < left.size(); ++k) {
+      left_.push_back(Undistorted(rig.left(), left[k]));
+      right_.push_back(Undistorted(rig.right(), right[k]));
+    }
+  }
+
+  // Signed epipolar distances (px, right image) of every left point that pairs under the timing
+  // (offset, readout), each tagged with its index so that two evaluations line up.
+  std::vector<std::pair<int, double>> Residuals(double offset_s, double readout_s) const {
+    const double height = rig_.image_size().height;
+    std::vector<std::pair<int, double>> residuals;
+    int index = 0;
+    for (size_t k = 0; k < left_.size(); ++k) {
+      const Samples& l = left_[k];
+      const Samples& r = right_[k];
+      std::vector<double> right_times(r.stamp_s.size());
+      for (size_t j = 0; j < r.stamp_s.size(); ++j) {
+        right_times[j] = r.stamp_s[j] + offset_s + r.row[j] * readout_s / height;
+      }
+      for (size_t i = 0; i < l.stamp_s.size(); ++i, ++index) {
+        const double t = l.stamp_s[i] + l.row[i] * readout_s / height;
+        const std::optional<Eigen::Vector2d> partner =
+            At(right_times, r.ideal, t, options_.max_gap_s);
+        if (!partner) continue;
+        const Eigen::Vector3d line = f_ * l.ideal[i].homogeneous();
+        residuals.emplace_back(index, partner->homogeneous().dot(line) / line.head<2>().norm());
+      }
+    }
+    return residuals;
+  }
+
+  // RMS of the inliers (|r| < kInlierPx).
+  static double Rms(const std::vector<std::pair<int, double>>& residuals) {
+    double sum = 0;
+    int n = 0;
+    for (const auto& [index, r] : residuals) {
+      if (std::abs(r) < kInlierPx) sum += r * r, ++n;
+    }
+    return n > 0 ? std::sqrt(sum / n) : std::numeric_limits<double>::infinity();
+  }
+  // Cauchy's robust cost, mean per point: a wrong blob taken for the target (a ghost, a shadow)
+  // far off its epipolar line counts little.
+  static double RobustCost(const std::vector<std::pair<int, double>>& residuals) {
+    double sum = 0;
+    for (const auto& [index, r] : residuals) sum += std::log1p((r / kScalePx) * (r / kScalePx));
+    return sum / residuals.size();
+  }
+  static constexpr double kScalePx = 1.0;
+  static constexpr double kInlierPx = 3.0;
+
+ private:
+  const StereoRig& rig_;
+  TemporalCalibrationOptions options_;
+  Eigen::Matrix3d f_;
+  std::vector<Samples> left_;
+  std::vector<Samples> right_;
+};
+
+}  // namespace
+
+void TemporalCalibrationOptions::Check() const {
+  THROW_CHECK(max_offset_s > 0 && max_offset_s < 1 && max_readout_s > 0 && max_readout_s < 1,
+              "calibrate-time: the offset and readout ranges must be in (0, 1) s");
+  THROW_CHECK(readout_s >= 0 && readout_s < 1, "calibrate-time: the readout must be in [0, 1) s");
+  THROW_CHECK(max_gap_s > 0 && min_points >= 3 && min_speed_across_px_s >= 0,
+              "calibrate-time: max gap, fewest points and least speed must be positive");
+}
+
+TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
+                                        const std::vector<ImageTrack>& left,
+                                        const std::vector<ImageTrack>& right,
+                                        const TemporalCalibrationOptions& options) {
+  options.Check();
+  THROW_CHECK(left.size() == right.size(),
+              "calibrate-time: {} left tracks but {} right ones",
+              left.size(),
+              right.size());
+  const EpipolarCost cost(rig, left, right, options);
+  TemporalCalibrationResult result;
+  result.rms_before_px = EpipolarCost::Rms(cost.Residuals(0, options.readout_s));
+
+  // The basin: a search over the offsets (and readouts) in steps of half a millisecond.
+  const double step = 0.0005;
+  double best_offset = 0, best_readout = options.readout_s;
+  double best_rms = std::numeric_limits<double>::infinity();
+  const double first_readout = options.rolling ? 0.0 : options.readout_s;
+  const double last_readout = options.rolling ? options.max_readout_s : options.readout_s;
+  for (double readout = first_readout; readout <= last_readout + 1e-12; readout += 2 * step) {
+    for (double offset = -options.max_offset_s; offset <= options.max_offset_s + 1e-12;
+         offset += step) {
+      const std::vector<std::pair<int, double>> r = cost.Residuals(offset, readout);
+      if (static_cast<int>(r.size()) < options.min_points) continue;
+      const double robust = EpipolarCost::RobustCost(r);
+      if (robust < best_rms) best_rms = robust, best_offset = offset, best_readout = readout;
+    }
+  }
+  if (!std::isfinite(best_rms)) {
+    result.message = fmt::format(
+        "too few points that both cameras saw at nearby times (fewer than {}); film longer, or "
+        "the motion both cameras measure",
+        options.min_points);
+    return result;
+  }
+
+  // Gauss-Newton on (offset[, readout]) with central differences, over the inliers that pair at
+  // every trial value.
+  const int n_params = options.rolling ? 2 : 1;
+  Eigen::Vector2d x(best_offset, best_readout);
+  Eigen::MatrixXd jtj;
+  double variance = 0;
+  int used = 0;
+  for (int iteration = 0; iteration < 10; ++iteration) {
+    const double h = 1e-4;
+    const std::vector<std::pair<int, double>> r0 = cost.Residuals(x[0], x[1]);
+    std::vector<std::vector<std::pair<int, double>>> plus(n_params), minus(n_params);
+    for (int p = 0; p < n_params; ++p) {
+      Eigen::Vector2d d = Eigen::Vector2d::Zero();
+      d[p] = h;
+      plus[p] = cost.Residuals(x[0] + d[0], x[1] + d[1]);
+      minus[p] = cost.Residuals(x[0] - d[0], x[1] - d[1]);
+    }
+    // Points present in every evaluation.
+    std::vector<int> indices;
+    std::vector<double> r;
+    std::vector<Eigen::Vector2d> gradient;
+    for (const auto& [index, value] : r0) {
+      Eigen::Vector2d g = Eigen::Vector2d::Zero();
+      bool everywhere = true;
+      for (int p = 0; p < n_params && everywhere; ++p) {
+        auto find = [index = index](const std::vector<std::pair<int, double>>& v) {
+          const auto it = std::lower_bound(v.begin(), v.end(), std::make_pair(index, -1e300));
+          return it != v.end() && it->first == index ? std::optional(it->second) : std::nullopt;
+        };
+        const std::optional<double> a = find(plus[p]), b = find(minus[p]);
+        if (!a || !b)
+          everywhere = false;
+        else
+          g[p] = (*a - *b) / (2 * h);
+      }
+      if (!everywhere || std::abs(value) >= EpipolarCost::kInlierPx) continue;
+      r.push_back(value);
+      gradient.push_back(g);
+    }
+    used = static_cast<int>(r.size());
+    if (used < options.min_points) break;
+    jtj = Eigen::MatrixXd::Zero(n_params, n_params);
+    Eigen::VectorXd jtr = Eigen::VectorXd::Zero(n_params);
+    double sum = 0;
+    for (int i = 0; i < used; ++i) {
+      const Eigen::VectorXd g = gradient[i].head(n_params);
+      jtj += g * g.transpose();
+      jtr += g * r[i];
+      sum += r[i] * r[i];
+    }
+    variance = sum / std::max(1, used - n_params);
+    const Eigen::VectorXd delta = -jtj.ldlt().solve(jtr);
+    x.head(n_params) += delta;
+    x[0] = std::clamp(x[0], -options.max_offset_s, options.max_offset_s);
+    x[1] = std::clamp(x[1], 0.0, options.max_readout_s);
+    if (delta.norm() < 1e-7) break;
+  }
+  result.points = used;
+  if (used < options.min_points || jtj.size() == 0) {
+    result.message = fmt::format(
+        "too few points pair up around the estimate ({} of {} needed)", used, options.min_points);
+    return result;
+  }
+  result.speed_across_px_s = std::sqrt(jtj(0, 0) / used);
+  if (result.speed_across_px_s < options.min_speed_across_px_s) {
+    result.message = fmt::format(
+        "too little motion across the epipolar lines ({:.1f} px/s RMS, {} needed): the offset is "
+        "not determined; move the target up and down as well as sideways",
+        result.speed_across_px_s,
+        options.min_speed_across_px_s);
+    return result;
+  }
+  const Eigen::MatrixXd covariance = variance * jtj.inverse();
+  result.timing.time_offset_s = x[0];
+  result.offset_sigma_s = std::sqrt(covariance(0, 0));
+  result.timing.readout_left_s = result.timing.readout_right_s = x[1];
+  if (options.rolling) {
+    result.readout_sigma_s = std::sqrt(covariance(1, 1));
+    // Equal readouts delay the same rows of both images alike: a rig whose epipolar lines run
+    // along the rows (a ZED, a rectified pair) cannot see them.
+    if (result.readout_sigma_s > 0.25 * std::max(x[1], 0.005)) {
+      result.message = fmt::format(
+          "the readout is not determined by this footage ({:.1f} +- {:.1f} ms): cameras whose "
+          "epipolar lines run along the rows see a shared readout alike; take it from the "
+          "camera's data sheet and leave out --rolling",
+          1e3 * x[1],
+          1e3 * result.readout_sigma_s);
+      return result;
+    }
+  }
+  result.rms_after_px = EpipolarCost::Rms(cost.Residuals(x[0], x[1]));
+  result.success = true;
+  return result;
+}
+
+}  // namespace stereotrack

@@ -1,0 +1,83 @@
+// stereotrack calibrate-time end to end: a ball run whose right camera is 6 ms late (its
+// timestamps jittering by 0.2 ms), its offset found from the footage alone, and the ball tracked
+// with the calibrated rig (which a rig without the timing cannot do at all); footage that cannot
+// say is refused and nothing is written.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "run_binary.h"
+#include "stereotrack/io/rig_file.h"
+#include "stereotrack/io/test_folder.h"
+
+namespace stereotrack {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(CalibrateTimeCli, FindsTheOffsetOfABallRunAndTheTrackerUsesIt) {
+  TestFolder folder;
+  const std::string scene = folder / "shots";
+  ASSERT_EQ(RunStereotrack("simulate ball --shots 3 --seed 33 --time-offset-s 0.006 "
+                           "--timestamp-jitter-s 0.0002 --out " +
+                           scene)
+                .exit_code,
+            0);
+  const RunResult r = RunStereotrack("calibrate-time --input " + scene + " --out " +
+                                     (folder / "rig.yaml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["time_offset_s"].get<double>(), 0.006, 0.0003) << r.out;
+  EXPECT_LT(j["time_offset_sigma_s"].get<double>(), 0.0003);
+  EXPECT_LT(j["epipolar_rms_after_px"].get<double>(),
+            0.5 * j["epipolar_rms_before_px"].get<double>());
+  // The written rig is the input's with the timing keys.
+  const StereoRig calibrated = ReadRig(folder / "rig.yaml");
+  EXPECT_NEAR(calibrated.timing().time_offset_s, 0.006, 0.0003);
+  EXPECT_NEAR(calibrated.BaselineMm(), ReadRig(scene + "/rig.yaml").BaselineMm(), 1e-9);
+  // The ball tracked with it: every shot predicted 100 ms ahead, within 10 cm. (Not within the
+  // 2 cm a synchronised rig gets: README "Camera timing" says what a tenth of a millisecond
+  // costs at 8 m.)
+  const RunResult tracked =
+      RunStereotrack("ball --input " + scene + " --rig " + (folder / "rig.yaml") + " --out " +
+                     (folder / "balls.csv") + " --json");
+  ASSERT_EQ(tracked.exit_code, 0) << tracked.err;
+  const RunResult scored = RunStereotrack("eval --truth " + scene + "/truth.csv --estimate " +
+                                          (folder / "balls.csv") + " --json");
+  ASSERT_EQ(scored.exit_code, 0) << scored.err;
+  const nlohmann::json eval = nlohmann::json::parse(scored.out);
+  EXPECT_EQ(eval["ball"]["shots"].get<int>(), 3) << scored.out;
+  bool seen = false;
+  for (const nlohmann::json& h : eval["ball"]["horizons"]) {
+    if (std::abs(h["before_crossing_s"].get<double>() - 0.1) > 1e-9) continue;
+    seen = true;
+    EXPECT_EQ(h["predicted"].get<int>(), 3) << h.dump();
+    EXPECT_LT(h["point_p95_mm"].get<double>(), 100) << h.dump();
+  }
+  EXPECT_TRUE(seen);
+}
+
+TEST(CalibrateTimeCli, FootageThatCannotSayIsRefusedAndNothingIsWritten) {
+  TestFolder folder;
+  const std::string scene = folder / "still";
+  // The ball only lies on its spot: nothing moves.
+  ASSERT_EQ(
+      RunStereotrack("simulate ball --shots 1 --rest-s 5 --frames 20 --out " + scene).exit_code, 0);
+  RunResult r =
+      RunStereotrack("calibrate-time --input " + scene + " --out " + (folder / "rig.yaml"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("too few"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not written"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder / "rig.yaml"));
+  r = RunStereotrack("calibrate-time --input " + scene + " --pipeline board --out " +
+                     (folder / "rig.yaml"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not built yet"), std::string::npos) << r.err;
+  EXPECT_EQ(RunStereotrack("calibrate-time --input " + scene).exit_code, 2);  // no --out
+}
+
+}  // namespace
+}  // namespace stereotrack
