@@ -145,6 +145,7 @@ nlohmann::json RunBall(const BallJob& given) {
   source_options.fps = job.fps;
   // A frame missing on one side is a row with found = 0, at its own number and time.
   source_options.deliver_unpaired = true;
+  source_options.steady_times = true;
   std::unique_ptr<StereoSource> source =
       MaybePreload(OpenStereoSource(job.left, job.right, source_options), job.preload);
   LineOutputs outputs(job.outputs);

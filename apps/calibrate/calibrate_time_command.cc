@@ -55,6 +55,7 @@ void RunCalibrateTime(CalibrateTimeArgs args) {
   FrameSourceOptions source_options;
   source_options.fps = args.fps;
   source_options.deliver_unpaired = true;
+  source_options.steady_times = true;
   std::unique_ptr<StereoSource> source = OpenStereoSource(args.left, args.right, source_options);
   const BallTimeTracks tracks = MeasureBallTimeTracks(*source, rig);
   const TemporalCalibrationResult r = CalibrateTime(rig, tracks.left, tracks.right, args.options);

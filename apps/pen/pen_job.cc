@@ -80,6 +80,7 @@ std::unique_ptr<StereoSource> OpenFrames(const PenJob& job) {
   source_options.fps = job.fps;
   // A frame missing on one side is a row with found = 0, at its own number and time.
   source_options.deliver_unpaired = true;
+  source_options.steady_times = true;
   return MaybePreload(OpenStereoSource(job.left, job.right, source_options), job.preload);
 }
 

@@ -82,19 +82,34 @@ class EpipolarCost {
       for (size_t j = 0; j < r.stamp_s.size(); ++j) {
         right_times[j] = r.stamp_s[j] + offset_s + r.row[j] * readout_s / height;
       }
+      std::vector<double> left_times(l.stamp_s.size());
+      for (size_t i = 0; i < l.stamp_s.size(); ++i) {
+        left_times[i] = l.stamp_s[i] + l.row[i] * readout_s / height;
+      }
+      // Both ways: each left point with the right track at its time, and each right point with
+      // the left track at its time, so that the interpolation's own error (an approaching
+      // ball's image speeds up) pulls the two halves apart instead of biasing the offset.
       for (size_t i = 0; i < l.stamp_s.size(); ++i, ++index) {
-        const double t = l.stamp_s[i] + l.row[i] * readout_s / height;
         const std::optional<Eigen::Vector2d> partner =
-            At(right_times, r.ideal, t, options_.max_gap_s);
-        if (!partner) continue;
-        const Eigen::Vector3d line = f_ * l.ideal[i].homogeneous();
-        residuals.emplace_back(index, partner->homogeneous().dot(line) / line.head<2>().norm());
+            At(right_times, r.ideal, left_times[i], options_.max_gap_s);
+        if (partner) residuals.emplace_back(index, Distance(l.ideal[i], *partner));
+      }
+      for (size_t j = 0; j < r.stamp_s.size(); ++j, ++index) {
+        const std::optional<Eigen::Vector2d> partner =
+            At(left_times, l.ideal, right_times[j], options_.max_gap_s);
+        if (partner) residuals.emplace_back(index, Distance(*partner, r.ideal[j]));
       }
     }
     return residuals;
   }
 
   // RMS of the inliers (|r| < kInlierPx).
+  // Signed distance (px) of a right ideal pixel from the epipolar line of a left one.
+  double Distance(const Eigen::Vector2d& left, const Eigen::Vector2d& right) const {
+    const Eigen::Vector3d line = f_ * left.homogeneous();
+    return right.homogeneous().dot(line) / line.head<2>().norm();
+  }
+
   static double Rms(const std::vector<std::pair<int, double>>& residuals) {
     double sum = 0;
     int n = 0;

@@ -29,6 +29,10 @@ struct FrameSourceOptions {
   /// Stereo image sets: deliver a frame that has no partner on the other side, with that side's
   /// image empty (a pipeline reports it as not found), instead of leaving it out.
   bool deliver_unpaired = false;
+  /// Image folders with a timestamps.csv: give each frame the time of the camera's steady frame
+  /// clock that the driver's stamps jitter around (SteadyTimes in frame_timestamps.h), not the
+  /// stamp itself.
+  bool steady_times = false;
 
   // Throws Error unless fps > 0.
   void Check() const;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -65,6 +66,50 @@ std::optional<double> FrameTimestamps::TimeOf(long long frame, std::string* why)
   *why = reason != dropped.end() ? reason->second
                                  : fmt::format("{}: no row for frame {}", path, frame);
   return std::nullopt;
+}
+
+std::map<long long, double> SteadyTimes(const std::map<long long, double>& stamps) {
+  std::map<long long, double> steady = stamps;
+  if (stamps.size() < 8) return steady;
+  std::vector<std::pair<long long, double>> rows(stamps.begin(), stamps.end());
+  std::vector<double> steps;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    steps.push_back((rows[i].second - rows[i - 1].second) / (rows[i].first - rows[i - 1].first));
+  }
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  const double period = steps[steps.size() / 2];
+  if (!(period > 0)) return steady;
+  size_t start = 0;
+  for (size_t end = 1; end <= rows.size(); ++end) {
+    const bool stall =
+        end < rows.size() && rows[end].second - rows[end - 1].second >
+                                 1.5 * period * (rows[end].first - rows[end - 1].first);
+    if (end < rows.size() && !stall) continue;
+    const size_t n = end - start;
+    if (n >= 8) {
+      double mean_frame = 0, mean_time = 0;
+      for (size_t i = start; i < end; ++i) mean_frame += rows[i].first, mean_time += rows[i].second;
+      mean_frame /= n, mean_time /= n;
+      double sxy = 0, sxx = 0;
+      for (size_t i = start; i < end; ++i) {
+        sxy += (rows[i].first - mean_frame) * (rows[i].second - mean_time);
+        sxx += (rows[i].first - mean_frame) * (rows[i].first - mean_frame);
+      }
+      const double slope = sxy / sxx;
+      double scatter = 0;
+      for (size_t i = start; i < end; ++i) {
+        const double fitted = mean_time + slope * (rows[i].first - mean_frame);
+        scatter += (rows[i].second - fitted) * (rows[i].second - fitted);
+      }
+      if (std::sqrt(scatter / n) <= 0.25 * period) {
+        for (size_t i = start; i < end; ++i) {
+          steady[rows[i].first] = mean_time + slope * (rows[i].first - mean_frame);
+        }
+      }
+    }
+    start = end;
+  }
+  return steady;
 }
 
 std::optional<FrameTimestamps> TimestampsBeside(const std::vector<std::string>& files) {

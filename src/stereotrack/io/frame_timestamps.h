@@ -31,6 +31,12 @@ struct FrameTimestamps {
 // dropped and listed in `dropped`.
 FrameTimestamps ReadFrameTimestamps(const std::string& path);
 
+// The times of a camera's steady frame clock that the driver's stamps jitter around: for each
+// run of frames without a stall (a step of more than 1.5 frame periods, the median step), the
+// least-squares line through frame number and time. A run whose stamps scatter by more than a
+// quarter of a period about its line, or that has fewer than 8 frames, keeps its stamps.
+std::map<long long, double> SteadyTimes(const std::map<long long, double>& stamps);
+
 // The timestamps.csv in the folder of `files` (that of the first), if there is one.
 std::optional<FrameTimestamps> TimestampsBeside(const std::vector<std::string>& files);
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
@@ -9,6 +10,7 @@
 #include "stereotrack/io/stereo_source.h"
 #include "stereotrack/io/test_folder.h"
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/random.h"
 
 namespace stereotrack {
 namespace {
@@ -49,6 +51,29 @@ TEST(FrameTimestamps, DropsTimesThatGoBackOrRepeatAndRefusesBadRows) {
       EXPECT_NE(std::string(e.what()).find("bad.csv"), std::string::npos) << e.what();
     }
   }
+}
+
+// A 30 fps camera whose driver stamps jitter by 1 ms and that stalls for a second after frame 39:
+// the steady clock is off the truth by a third of the stamps' error or less (a line through 40
+// stamps: about sqrt(2 / 40) of it), the stall stays; a run whose stamps scatter by half a period
+// is left as it is.
+TEST(FrameTimestamps, SteadyTimesFollowTheFrameClockThroughAStall) {
+  Random random(9);
+  std::map<long long, double> stamps, truth;
+  for (int k = 0; k < 80; ++k) {
+    truth[k] = 5.0 + k / 30.0 + (k >= 40 ? 1.0 : 0.0);
+    stamps[k] = truth[k] + 0.001 * random.Gaussian();
+  }
+  const std::map<long long, double> steady = SteadyTimes(stamps);
+  double steady_error = 0, stamp_error = 0;
+  for (const auto& [k, t] : steady) {
+    steady_error += (t - truth[k]) * (t - truth[k]);
+    stamp_error += (stamps[k] - truth[k]) * (stamps[k] - truth[k]);
+  }
+  EXPECT_LT(std::sqrt(steady_error / 80), std::sqrt(stamp_error / 80) / 3);
+  EXPECT_NEAR(steady.at(40) - steady.at(39), 1.0 + 1 / 30.0, 0.001);
+  for (auto& [k, t] : stamps) t = truth[k] + (k % 2 ? 0.017 : -0.017);
+  EXPECT_EQ(SteadyTimes(stamps), stamps);
 }
 
 TEST(FrameTimestamps, FramesAreNumberedAsTheirFilesAre) {

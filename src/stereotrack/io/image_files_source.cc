@@ -29,7 +29,8 @@ ImageFilesSource::ImageFilesSource(std::vector<std::string> paths,
     : description_(std::move(description)), options_(options) {
   options_.Check();
   const std::vector<long long> numbers = FrameNumbers(paths);
-  const std::optional<FrameTimestamps> times = TimestampsBeside(paths);
+  std::optional<FrameTimestamps> times = TimestampsBeside(paths);
+  if (times && options_.steady_times) times->time_s = SteadyTimes(times->time_s);
   for (size_t i = 0; i < paths.size(); ++i) {
     const int index = static_cast<int>(numbers[i]);
     std::string why;

@@ -310,8 +310,11 @@ std::unique_ptr<StereoSource> OpenStereoSource(const std::string& left,
                    options.deliver_unpaired ? "come with the other side missing" : "are skipped",
                    fmt::join(pairing.unpaired, ", "));
     }
-    const std::optional<FrameTimestamps> left_times = TimestampsBeside(*left_files);
-    const std::optional<FrameTimestamps> right_times = TimestampsBeside(*right_files);
+    std::optional<FrameTimestamps> left_times = TimestampsBeside(*left_files);
+    std::optional<FrameTimestamps> right_times = TimestampsBeside(*right_files);
+    for (std::optional<FrameTimestamps>* times : {&left_times, &right_times}) {
+      if (*times && options.steady_times) (*times)->time_s = SteadyTimes((*times)->time_s);
+    }
     THROW_CHECK(left_times.has_value() == right_times.has_value(),
                 "stereo images: {} has a timestamps.csv but {} has none; give both cameras' "
                 "timestamps or neither",
