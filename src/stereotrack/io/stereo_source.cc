@@ -73,9 +73,8 @@ class PairedFilesSource : public StereoSource {
     // A frame is numbered as its files are, so one missing on a side, or the first frames
     // trimmed from both, moves no other frame's number or time.
     for (Entry& entry : entries) {
-      entry.index = static_cast<int>(entry.number);
       if (!left_times) {
-        entry.time_s = entry.index / options_.fps;
+        entry.time_s = entry.number / options_.fps;
         entries_.push_back(std::move(entry));
         continue;
       }
@@ -97,7 +96,7 @@ class PairedFilesSource : public StereoSource {
   bool ReadPair(StereoFrame* frame, const BothSides& both) override {
     if (next_ >= entries_.size()) return false;
     const Entry& entry = entries_[next_++];
-    frame->index = entry.index;
+    frame->index = static_cast<int>(entry.number);
     frame->time_s = entry.time_s;
     frame->right_time_s = entry.right_time_s;
     frame->left_name = entry.left.empty() ? "(no left image)" : entry.left;
@@ -124,11 +123,11 @@ class PairedFilesSource : public StereoSource {
 
  private:
   struct Entry {
+    /// The frame's number (its files').
     long long number = 0;
     /// The files; one is empty for a frame without a partner.
     std::string left;
     std::string right;
-    int index = 0;
     double time_s = 0;
     std::optional<double> right_time_s;
   };
@@ -209,6 +208,7 @@ class SideBySideSource : public StereoSource {
     const int half = whole.image.cols / 2;
     frame->index = whole.index;
     frame->time_s = whole.time_s;
+    frame->right_time_s.reset();
     // Copies, so that each half is continuous in memory for the kernels downstream.
     frame->left = whole.image.colRange(0, half).clone();
     frame->right = whole.image.colRange(half, whole.image.cols).clone();
