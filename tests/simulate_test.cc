@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
@@ -219,6 +220,40 @@ TEST(Simulate, BallSceneWritesTheGoalAndTheFlightInTheGoalFrame) {
   EXPECT_EQ(goal_from_rig.size(), cv::Size(4, 4));
   EXPECT_DOUBLE_EQ(static_cast<double>(goal["goal_width_mm"]), 7320.0);
   EXPECT_NEAR(ReadRig(out + "/rig.yaml").BaselineMm(), 120.0, 1e-9);
+  fs::remove_all(out);
+}
+
+// The rig on a pole behind the goal (the held-out placement of issue 21): where the flags put
+// it, pitched down at the kick zone, and every camera effect of the timing written down.
+TEST(Simulate, BallRigBehindTheGoalAndTheTimingTruth) {
+  const std::string out =
+      (fs::temp_directory_path() / ("stereotrack_pole_" + std::to_string(::getpid()))).string();
+  const RunResult r = RunStereotrack(
+      "simulate ball --shots 1 --frames 3 --supersampling 1 --rig-behind-m 3 --rig-height-m 3.2 "
+      "--time-offset-s 0.004 --readout-s 0.011 --timestamp-jitter-s 0.0005 --out " +
+      out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  cv::FileStorage goal(out + "/goal.yaml", cv::FileStorage::READ);
+  cv::Mat goal_from_rig;
+  goal["goal_from_rig"] >> goal_from_rig;
+  // The left camera, half the 120 mm baseline to the side of the rig's centre.
+  EXPECT_NEAR(goal_from_rig.at<double>(0, 3), -3000, 1);
+  EXPECT_NEAR(std::abs(goal_from_rig.at<double>(1, 3)), 60, 1);
+  EXPECT_NEAR(goal_from_rig.at<double>(2, 3), 3200, 1);
+  // The optical axis (the rig's z) points into the field and down at the zone's middle, 1 m up.
+  const double pitch = std::atan2(3200 - 1000, 8500 + 3000);
+  EXPECT_NEAR(goal_from_rig.at<double>(0, 2), std::cos(pitch), 1e-6);
+  EXPECT_NEAR(goal_from_rig.at<double>(2, 2), -std::sin(pitch), 1e-6);
+  // The truth of the timing is in scene.yaml, not in rig.yaml (no --timing-in-rig); each
+  // camera's folder has the stamps a driver would report.
+  cv::FileStorage scene(out + "/scene.yaml", cv::FileStorage::READ);
+  EXPECT_DOUBLE_EQ(static_cast<double>(scene["right_time_offset_s"]), 0.004);
+  EXPECT_DOUBLE_EQ(static_cast<double>(scene["readout_right_s"]), 0.011);
+  EXPECT_TRUE(ReadRig(out + "/rig.yaml").timing().Synchronised());
+  const CsvTable stamps = CsvTable::Read(out + "/right/timestamps.csv");
+  ASSERT_EQ(stamps.NumRows(), 3);
+  EXPECT_NEAR(stamps.Number(2, "time_s"), 2 / 60.0, 0.003);
+  EXPECT_NE(stamps.Number(2, "time_s"), 2 / 60.0);
   fs::remove_all(out);
 }
 

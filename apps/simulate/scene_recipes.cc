@@ -197,6 +197,14 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
 SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64_t seed) {
   sim::BallSceneOptions options = args.options;
   options.seed = seed;
+  if (args.rig_behind_m || args.rig_height_m) {
+    const double behind_mm = 1000 * args.rig_behind_m.value_or(-options.rig_position_mm.x() / 1000);
+    const double height_mm = 1000 * args.rig_height_m.value_or(options.rig_position_mm.z() / 1000);
+    options.rig_position_mm = Eigen::Vector3d(-behind_mm, 0, height_mm);
+    // Looking at the middle of the kick zone, a metre up.
+    const double zone_mm = 0.5 * (options.min_distance_mm + options.max_distance_mm);
+    options.rig_pitch_deg = std::atan2(height_mm - 1000, zone_mm + behind_mm) * 180 / M_PI;
+  }
   const StereoRig rig = sim::ZedLikeRig();
   auto scene = std::make_shared<sim::BallScene>(options, rig);
   SceneRecipe recipe;

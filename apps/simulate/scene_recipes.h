@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,11 @@ struct PenSceneArgs {
 
 struct BallSceneArgs {
   sim::BallSceneOptions options;
+  /// The rig this far behind the goal line and this high (m), on the goal's centre line and
+  /// pitched down at the middle of the kick zone, a metre above the grass; absent: the
+  /// options' own placement.
+  std::optional<double> rig_behind_m;
+  std::optional<double> rig_height_m;
 };
 
 struct MarkerPenSceneArgs {

@@ -98,6 +98,16 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_flag(
       "--magnus", b.magnus, "The spin bends the flight (Magnus lift); off: it only turns (ball)");
+  command
+      ->add_option("--rig-behind-m",
+                   args->ball.rig_behind_m,
+                   "The rig this far behind the goal line, looking at the kick zone (ball; "
+                   "default 0.5, the rig at the goal)")
+      ->check(CLI::Range(0.0, 20.0));
+  command
+      ->add_option(
+          "--rig-height-m", args->ball.rig_height_m, "The rig this high (ball; default 1.3)")
+      ->check(CLI::Range(0.2, 20.0));
   command->add_flag("--second-ball", b.second_ball, "A still ball on the grass (ball)");
   command->add_flag("--walker", b.walker, "A person walking across the background (ball)");
   // marker pen scene
