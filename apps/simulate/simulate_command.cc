@@ -155,6 +155,12 @@ void AddSimulateCommand(CLI::App& app) {
                    "The right camera's clock runs this much fast, so the offset grows (ppm)")
       ->capture_default_str();
   command
+      ->add_option("--right-fps",
+                   args->right_fps,
+                   "The right camera runs free at this rate, numbering its own frames (fps; "
+                   "default: frame for frame with the left)")
+      ->check(CLI::PositiveNumber);
+  command
       ->add_option("--timestamp-jitter-s",
                    args->timestamp_jitter_s,
                    "Jitter of the timestamps.csv each camera's folder gets (s)")

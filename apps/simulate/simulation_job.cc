@@ -59,7 +59,14 @@ std::string RunSimulation(const SimulationJob& args) {
   THROW_CHECK(std::abs(args.clock_drift_ppm) <= 1e4,
               "--clock-drift-ppm: expected at most 10000 ppm either way, got {}",
               args.clock_drift_ppm);
+  THROW_CHECK(args.right_fps >= 0, "--right-fps: expected a positive rate, got {}", args.right_fps);
+  THROW_CHECK(args.right_fps == 0 || args.clock_drift_ppm == 0,
+              "--right-fps and --clock-drift-ppm: give one (a free-running right camera has its "
+              "own rate already)");
   const SceneRecipe recipe = MakeRecipe(args);
+  THROW_CHECK(
+      args.right_fps == 0 || !recipe.mono, "--right-fps: the {} scene has one camera", args.scene);
+  const double right_fps = args.right_fps > 0 ? args.right_fps : recipe.fps;
   StereoRig rig = recipe.rig;
   RigTiming timing;
   timing.time_offset_s = args.right_time_offset_s;
@@ -107,7 +114,7 @@ std::string RunSimulation(const SimulationJob& args) {
     const std::string path = (out / (view.folder + ".avi")).string();
     view.video.open(path,
                     cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
-                    recipe.fps,
+                    view.folder == "right" ? right_fps : recipe.fps,
                     view.renderer->camera().size());
     THROW_CHECK(view.video.isOpened(), "{}: cannot be written", path);
   }
@@ -124,23 +131,33 @@ std::string RunSimulation(const SimulationJob& args) {
                                  ? drop.UniformInt(0, static_cast<int>(views.size()) - 1)
                                  : -1;
     for (size_t v = 0; v < views.size(); ++v) {
-      if (static_cast<int>(v) == dropped_view) {
-        dropped.push_back(fmt::format("{}/{:06d}.png", views[v].folder, frame));
-        continue;
+      // The camera's own frames that start within this left frame's period: this one for the
+      // left camera (and a right one at the same rate), none, one or two for a free-running one.
+      const double fps = v == 1 ? right_fps : recipe.fps;
+      const double first = std::ceil(time_s * fps - 1e-6);
+      const double end = (frame + 1) / recipe.fps * fps - 1e-6;
+      for (int own = static_cast<int>(first); own < end; ++own) {
+        const std::string name = fmt::format("{}/{:06d}.png", views[v].folder, own);
+        if (static_cast<int>(v) == dropped_view) {
+          dropped.push_back(name);
+          continue;
+        }
+        const double own_time_s = own / fps;
+        // The right camera may expose later than the left (unsynchronised triggers), and drift
+        // from it when its clock runs at another rate; the driver reports the nominal time.
+        const double exposure_time =
+            own_time_s +
+            (v == 1 ? args.right_time_offset_s + args.clock_drift_ppm * 1e-6 * own_time_s : 0.0);
+        Random jitter(Random::Mix(args.seed, 2000003 + own * 2 + v));
+        views[v].timestamps->Row(std::vector<double>{
+            double(own), own_time_s + args.timestamp_jitter_s * jitter.Gaussian()});
+        const cv::Mat image = views[v].renderer->Render(scene_at,
+                                                        exposure_time,
+                                                        views[v].world_from_camera,
+                                                        Random::Mix(args.seed, own * 2 + v));
+        WriteImageFile((out / name).string(), image);
+        if (views[v].video.isOpened()) views[v].video.write(image);
       }
-      // The right camera may expose later than the left (unsynchronised triggers), and drift
-      // from it when its clock runs at another rate; the driver reports the nominal time.
-      const double exposure_time =
-          time_s + (v == 1 ? args.right_time_offset_s + args.clock_drift_ppm * 1e-6 * time_s : 0.0);
-      Random jitter(Random::Mix(args.seed, 2000003 + frame * 2 + v));
-      views[v].timestamps->Row(
-          std::vector<double>{double(frame), time_s + args.timestamp_jitter_s * jitter.Gaussian()});
-      const cv::Mat image = views[v].renderer->Render(scene_at,
-                                                      exposure_time,
-                                                      views[v].world_from_camera,
-                                                      Random::Mix(args.seed, frame * 2 + v));
-      WriteImageFile((out / views[v].folder / fmt::format("{:06d}.png", frame)).string(), image);
-      if (views[v].video.isOpened()) views[v].video.write(image);
     }
     for (const std::vector<std::string>& row : recipe.truth_rows(frame, time_s)) truth.Row(row);
     progress.Step();
@@ -158,9 +175,10 @@ std::string RunSimulation(const SimulationJob& args) {
   WriteRenderOptions(fs, args.render);
   fs << "clutter" << args.clutter << "right_time_offset_s" << args.right_time_offset_s
      << "readout_left_s" << args.readout_left_s << "readout_right_s" << args.readout_right_s
-     << "clock_drift_ppm" << args.clock_drift_ppm << "timestamp_jitter_s" << args.timestamp_jitter_s
-     << "timing_in_rig" << static_cast<int>(args.timing_in_rig) << "drop_rate" << args.drop_rate
-     << "dropped" << dropped;
+     << "clock_drift_ppm" << args.clock_drift_ppm << "right_fps" << right_fps
+     << "timestamp_jitter_s" << args.timestamp_jitter_s << "timing_in_rig"
+     << static_cast<int>(args.timing_in_rig) << "drop_rate" << args.drop_rate << "dropped"
+     << dropped;
   file.Commit();
   return fmt::format("{}: {} frames of the {} scene ({}), {}",
                      args.out,

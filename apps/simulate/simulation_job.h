@@ -38,6 +38,11 @@ struct SimulationJob {
   /// The right camera's clock runs this much fast (ppm; negative: slow), so its exposures drift
   /// from the left's: the offset grows by clock_drift_ppm * 1e-6 s every second.
   double clock_drift_ppm = 0;
+  /// The right camera runs free at this rate (frames/s; 0: the left's rate, frame for frame):
+  /// it numbers its own frames, right frame j exposes at j / right_fps plus the offset, and its
+  /// timestamps.csv says j / right_fps (plus jitter) on the clock the left's stamps use, as two
+  /// webcams on one computer are stamped. Its frames and the left's pair only by time.
+  double right_fps = 0;
   /// Gaussian jitter of the timestamps a driver would report (s): each camera's
   /// timestamps.csv holds the nominal frame times plus this jitter, never the true offset.
   double timestamp_jitter_s = 0;

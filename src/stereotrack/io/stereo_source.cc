@@ -8,6 +8,7 @@
 #include "stereotrack/io/frame_timestamps.h"
 #include "stereotrack/io/image_files_source.h"
 #include "stereotrack/io/image_list.h"
+#include "stereotrack/io/pair_by_time.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/natural_sort.h"
 #include "stereotrack/util/parse.h"
@@ -39,8 +40,8 @@ bool StereoSource::Skip() {
 namespace {
 
 // Pairs of image files, each frame numbered as its files are (the number in both names, or the
-// pair's position), timed by the timestamps.csv beside each side's images (both or neither) or
-// by its number over the frame rate.
+// pair's position; the left's when paired by time), timed by the timestamps.csv beside each
+// side's images (both or neither) or by its number over the frame rate.
 class PairedFilesSource : public StereoSource {
  public:
   PairedFilesSource(FilePairing pairing,
@@ -54,18 +55,31 @@ class PairedFilesSource : public StereoSource {
     for (size_t i = 0; i < pairing.pairs.size(); ++i) {
       Entry entry;
       entry.number = pairing.numbers[i];
+      entry.right_number = pairing.right_numbers.empty() ? entry.number : pairing.right_numbers[i];
       entry.left = pairing.pairs[i].first;
       entry.right = pairing.pairs[i].second;
       entries.push_back(std::move(entry));
     }
-    if (options_.deliver_unpaired) {
-      for (size_t i = 0; i < pairing.unpaired.size(); ++i) {
-        Entry entry;
-        entry.number = pairing.unpaired_numbers[i];
-        (pairing.unpaired_sides[i] == RigSide::kLeft ? entry.left : entry.right) =
-            pairing.unpaired[i];
-        entries.push_back(std::move(entry));
+    const bool by_time = !pairing.right_numbers.empty();
+    // Cameras in step number their frames alike, and a right frame alone is numbered as its
+    // file; a free-running one's numbers are its own, and it has no left frame to be numbered by.
+    const bool in_step = pairing.numbers == pairing.right_numbers;
+    for (size_t i = 0; i < pairing.unpaired.size(); ++i) {
+      const bool right_side = pairing.unpaired_sides[i] == RigSide::kRight;
+      if (by_time) {
+        // A frame without a time could not be paired: say why.
+        std::string why;
+        if (!(right_side ? right_times : left_times)->TimeOf(pairing.unpaired_numbers[i], &why)) {
+          dropped_.push_back(why);
+          continue;
+        }
+        if (right_side && !in_step) continue;
       }
+      if (!options_.deliver_unpaired) continue;
+      Entry entry;
+      entry.number = entry.right_number = pairing.unpaired_numbers[i];
+      (right_side ? entry.right : entry.left) = pairing.unpaired[i];
+      entries.push_back(std::move(entry));
     }
     std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
       return a.number < b.number;
@@ -81,7 +95,9 @@ class PairedFilesSource : public StereoSource {
       std::string why;
       std::optional<double> left_time, right_time;
       if (!entry.left.empty()) left_time = left_times->TimeOf(entry.number, &why);
-      if (!entry.right.empty() && why.empty()) right_time = right_times->TimeOf(entry.number, &why);
+      if (!entry.right.empty() && why.empty()) {
+        right_time = right_times->TimeOf(entry.right_number, &why);
+      }
       if (!why.empty()) {
         dropped_.push_back(why);
         continue;
@@ -123,8 +139,9 @@ class PairedFilesSource : public StereoSource {
 
  private:
   struct Entry {
-    /// The frame's number (its files').
+    /// The frame's number (its files', the left's when paired by time), and the right file's.
     long long number = 0;
+    long long right_number = 0;
     /// The files; one is empty for a frame without a partner.
     std::string left;
     std::string right;
@@ -303,13 +320,6 @@ std::unique_ptr<StereoSource> OpenStereoSource(const std::string& left,
   std::optional<std::vector<std::string>> left_files = ListImageFiles(left);
   std::optional<std::vector<std::string>> right_files = ListImageFiles(right);
   if (left_files && right_files) {
-    FilePairing pairing = PairByNumber(*left_files, *right_files);
-    if (!pairing.unpaired.empty()) {
-      spdlog::warn("stereo images: {} file(s) have no partner and {}: {}",
-                   pairing.unpaired.size(),
-                   options.deliver_unpaired ? "come with the other side missing" : "are skipped",
-                   fmt::join(pairing.unpaired, ", "));
-    }
     std::optional<FrameTimestamps> left_times = TimestampsBeside(*left_files);
     std::optional<FrameTimestamps> right_times = TimestampsBeside(*right_files);
     for (std::optional<FrameTimestamps>* times : {&left_times, &right_times}) {
@@ -320,6 +330,21 @@ std::unique_ptr<StereoSource> OpenStereoSource(const std::string& left,
                 "timestamps or neither",
                 left_times ? left : right,
                 left_times ? right : left);
+    // Stamps say which frames were taken together, also of cameras that number their frames
+    // each on its own (free-running); without them, the numbers do.
+    FilePairing pairing =
+        left_times ? PairByTime({*left_files, FrameNumbers(*left_files), left_times->time_s},
+                                {*right_files, FrameNumbers(*right_files), right_times->time_s})
+                   : PairByNumber(*left_files, *right_files);
+    if (!pairing.unpaired.empty()) {
+      spdlog::warn("stereo images: {} file(s) have no partner{} and {}: {}",
+                   pairing.unpaired.size(),
+                   left_times ? " within half a frame period" : "",
+                   !options.deliver_unpaired ? "are skipped"
+                   : left_times ? "come alone (right ones of free-running cameras are skipped)"
+                                : "come with the other side missing",
+                   fmt::join(pairing.unpaired, ", "));
+    }
     THROW_CHECK(!pairing.pairs.empty(),
                 "stereo images: no left image in {} has a right partner "
                 "with the same number in {}",

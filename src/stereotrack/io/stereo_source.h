@@ -1,8 +1,9 @@
 #pragma once
 
 // Stereo frame sources: two sources read in step, two image sets paired by the number in the
-// file names, one image list alternating left/right, or one side-by-side stream split in
-// halves (`sbs:SRC`, as a ZED camera delivers it). Every pair is checked to be of one size.
+// file names (or by their stamps, where both have a timestamps.csv: pair_by_time.h), one image
+// list alternating left/right, or one side-by-side stream split in halves (`sbs:SRC`, as a ZED
+// camera delivers it). Every pair is checked to be of one size.
 
 #include <functional>
 #include <memory>
@@ -50,15 +51,20 @@ class StereoSource {
 
 // Opens a stereo source. With `right` empty, `left` must be `sbs:SRC` or an image list holding
 // left/right alternately (OpenCV's stereo_calib.xml). With both, two image sets are paired by
-// the number in their names (left07.jpg with right07.jpg), and anything else is read in step.
+// their timestamps.csv where both have one (PairByTime), else by the number in their names
+// (left07.jpg with right07.jpg), and anything else is read in step.
 std::unique_ptr<StereoSource> OpenStereoSource(const std::string& left,
                                                const std::string& right,
                                                const FrameSourceOptions& options = {});
 
 struct FilePairing {
   std::vector<std::pair<std::string, std::string>> pairs;
-  /// Each pair's frame number: the number both names carry, or the position.
+  /// Each pair's frame number: the number both names carry, or the position (the left
+  /// frame's number when paired by time).
   std::vector<long long> numbers;
+  /// Paired by time (pair_by_time.h): each pair's right frame's own number; empty when the
+  /// right's numbers are the pairs'.
+  std::vector<long long> right_numbers;
   /// Files with no partner on the other side, their numbers and their sides.
   std::vector<std::string> unpaired;
   std::vector<long long> unpaired_numbers;
