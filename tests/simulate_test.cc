@@ -153,10 +153,11 @@ TEST(Simulate, PenSceneFromTheRealTabletRecording) {
                              "pen_down"}) {
     EXPECT_TRUE(truth.Has(column)) << column;
   }
-  // signal.svc starts with the pen down at altitude 52 degrees, 320 mm from the rig.
+  // signal.svc starts with the pen down at altitude 52 degrees (whole degrees, smoothed over
+  // 40 ms: it stays within a hundredth of a degree), 320 mm from the rig.
   EXPECT_EQ(truth.Number(0, "found"), 1.0);
   EXPECT_EQ(truth.Number(0, "pen_down"), 1.0);
-  EXPECT_NEAR(truth.Number(0, "altitude_deg"), 52.0, 1e-9);
+  EXPECT_NEAR(truth.Number(0, "altitude_deg"), 52.0, 0.01);
   const Eigen::Vector3d tip(
       truth.Number(0, "x_mm"), truth.Number(0, "y_mm"), truth.Number(0, "z_mm"));
   EXPECT_GT(tip.norm(), 250);

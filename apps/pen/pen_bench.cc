@@ -79,7 +79,7 @@ RunTimes TimePipeline(PenPipeline& pipeline,
     for (const StereoFrame& original : frames) {
       StereoFrame f = original;
       f.index += pass * static_cast<int>(frames.size());
-      f.time_s += pass * duration_s;
+      f.Restamp(f.time_s + pass * duration_s);
       const auto frame_start = Clock::now();
       if (reset_each_frame) pipeline.Reset();
       const PenResult result = pipeline.Process(f);

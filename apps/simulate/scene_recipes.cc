@@ -183,7 +183,8 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
            : args.trajectory.empty() ? std::string("built-in loops")
                                      : args.trajectory)
        << "distance_mm" << options.distance_mm << "elevation_deg" << options.elevation_deg
-       << "hover_mm" << options.hover_mm << "lift_s" << options.lift_s << "distractors"
+       << "hover_mm" << options.hover_mm << "lift_s" << options.lift_s << "angle_smoothing_s"
+       << options.angle_smoothing_s << "distractors"
        << options.distractors << "pen_clutter" << options.clutter << "rig_from_desk"
        << rig_from_desk << "angles"
        << "altitude: pen axis above the desk plane; azimuth: in the desk plane, "

@@ -68,6 +68,13 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--hover-mm", p.hover_mm, "Tip height while the pen is up (pen)")
       ->capture_default_str();
+  command
+      ->add_option("--angle-smoothing-s",
+                   p.angle_smoothing_s,
+                   "The recording's whole-degree tilt steps smoothed over this (s; 0 renders "
+                   "the steps) (pen)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   command->add_flag("--ruler",
                     args->pen.ruler,
                     "The ruler test: 50 mm lines along x and y (pen; vary --distance-mm)");

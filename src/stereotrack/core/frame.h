@@ -46,6 +46,11 @@ struct StereoFrame {
   bool SeenTogether(const RigTiming& timing) const {
     return timing.Synchronised() && Stamp(RigSide::kRight) == time_s;
   }
+  // Restamps the frame at `time` (a replay running on), the right camera's stamp with it.
+  void Restamp(double time) {
+    if (right_time_s) *right_time_s += time - time_s;
+    time_s = time;
+  }
 };
 
 // Reads every byte of both images once and returns their sum: what merely reading a pair

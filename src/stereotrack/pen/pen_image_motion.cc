@@ -48,11 +48,12 @@ void PenImageMotion::Observe(const PenImageMeasurement& measurement,
   while (history_.size() > kObservations) history_.pop_front();
 }
 
-std::vector<std::pair<double, Eigen::Vector2d>> PenImageMotion::CommonPoints() const {
+std::vector<std::pair<double, Eigen::Vector2d>> PenImageMotion::CommonPoints(int edge) const {
   std::vector<std::pair<double, Eigen::Vector2d>> points;
   for (const Observation& o : history_) points.emplace_back(o.seen_s, Eigen::Vector2d::Zero());
   int common = 0;
   for (int k = 0; k < 4; ++k) {
+    if (edge >= 0 && k != edge) continue;
     const bool everywhere =
         std::all_of(history_.begin(), history_.end(), [k](const Observation& o) {
           return o.edges[k].has_value();
@@ -66,15 +67,30 @@ std::vector<std::pair<double, Eigen::Vector2d>> PenImageMotion::CommonPoints() c
   return points;
 }
 
-Eigen::Vector2d PenImageMotion::Shift(double from_s, double to_s) const {
-  const std::vector<std::pair<double, Eigen::Vector2d>> p = CommonPoints();
-  if (p.size() < 2 || from_s == to_s) return Eigen::Vector2d::Zero();
-  // Lagrange's polynomial through the points, evaluated at a time.
+namespace {
+
+// How far the points (time, point; oldest first) move from one time to another: along the
+// parabola through the last three where both times lie between the second last and half a step
+// past the last, else along the line through the last two; zero with fewer than two points.
+// On rendered handwriting 16 ms early (150 frames), the parabola's half-step extrapolation
+// took the tip RMS from 0.41 to 0.34 mm (from 2.0 to 0.64 mm where the tablet's tilt steps in
+// whole degrees); further out it throws tips far off.
+Eigen::Vector2d PolynomialShift(const std::vector<std::pair<double, Eigen::Vector2d>>& points,
+                                double from_s,
+                                double to_s) {
+  const size_t n = points.size();
+  if (n < 2 || from_s == to_s) return Eigen::Vector2d::Zero();
+  const double step = points[n - 1].first - points[n - 2].first;
+  auto near = [&](double t) {
+    return t >= points[n - 2].first - 1e-9 && t <= points[n - 1].first + 0.5 * step;
+  };
+  const size_t used = n >= 3 && near(from_s) && near(to_s) ? 3 : 2;
+  const std::pair<double, Eigen::Vector2d>* p = points.data() + (n - used);
   auto at = [&](double t) {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    for (size_t i = 0; i < p.size(); ++i) {
+    for (size_t i = 0; i < used; ++i) {
       double weight = 1;
-      for (size_t j = 0; j < p.size(); ++j) {
+      for (size_t j = 0; j < used; ++j) {
         if (j != i) weight *= (t - p[j].first) / (p[i].first - p[j].first);
       }
       sum += weight * p[i].second;
@@ -82,6 +98,17 @@ Eigen::Vector2d PenImageMotion::Shift(double from_s, double to_s) const {
     return sum;
   };
   return at(to_s) - at(from_s);
+}
+
+}  // namespace
+
+Eigen::Vector2d PenImageMotion::Shift(double from_s, double to_s) const {
+  return PolynomialShift(CommonPoints(), from_s, to_s);
+}
+
+Eigen::Vector2d PenImageMotion::EdgeShift(int edge, double from_s, double to_s) const {
+  const std::vector<std::pair<double, Eigen::Vector2d>> own = CommonPoints(edge);
+  return own.empty() ? Shift(from_s, to_s) : PolynomialShift(own, from_s, to_s);
 }
 
 Eigen::Vector2d PenImageMotion::velocity_px_s() const {
@@ -105,17 +132,42 @@ double PenImageMotion::DistanceTo(const PenImageMeasurement& measurement,
   return common > 0 ? sum / common : 1e300;
 }
 
-PenImageMeasurement ShiftMeasurement(const PenImageMeasurement& m,
-                                     const std::function<Eigen::Vector2d(double)>& shift_at_row,
-                                     double fx,
-                                     double fy) {
+PenImageMeasurement ShiftMeasurement(
+    const PenImageMeasurement& m,
+    const Camera& camera,
+    const std::function<Eigen::Vector2d(int edge, double row)>& shift) {
   PenImageMeasurement shifted = m;
-  for (auto& pixels : shifted.edge_pixels) {
-    for (Eigen::Vector2d& p : pixels) p += shift_at_row(p.y());
+  for (int k = 0; k < 4; ++k) {
+    for (Eigen::Vector2d& p : shifted.edge_pixels[k]) p += shift(k, p.y());
   }
-  // Points x on l·(x, y, 1) = 0 moved by d: l·(x' - d, 1) = 0.
-  const Eigen::Vector2d d = shift_at_row(PenImageMotion::MeanRow(m));
-  shifted.axis_line.z() -= m.axis_line.x() * d.x() / fx + m.axis_line.y() * d.y() / fy;
+  // The axis line in ideal pixels (x = (u - cx) / fx, y = (v - cy) / fy) through the outermost
+  // crossings after their shifts, back to normalised coordinates with its sign kept.
+  const std::array<std::optional<Eigen::Vector2d>, 4> crossings =
+      PenImageMotion::EdgePoints(m, camera);
+  int first = -1, last = -1;
+  for (int k = 0; k < 4; ++k) {
+    if (!crossings[k]) continue;
+    if (first < 0) first = k;
+    last = k;
+  }
+  if (first < 0) return shifted;
+  const Eigen::Vector2d a = *crossings[first] + shift(first, crossings[first]->y());
+  const Eigen::Vector2d b = *crossings[last] + shift(last, crossings[last]->y());
+  const double fx = camera.fx(), fy = camera.fy();
+  constexpr double kMinSpanPx = 10;
+  if ((*crossings[last] - *crossings[first]).norm() < kMinSpanPx) {
+    // Points x on l·(x, y, 1) = 0 moved by d: l·(x' - d, 1) = 0.
+    const Eigen::Vector2d d = 0.5 * (a - *crossings[first] + b - *crossings[last]);
+    shifted.axis_line.z() -= m.axis_line.x() * d.x() / fx + m.axis_line.y() * d.y() / fy;
+    return shifted;
+  }
+  const Eigen::Vector3d in_pixels = a.homogeneous().cross(b.homogeneous());
+  Eigen::Vector3d line(in_pixels.x() * fx,
+                       in_pixels.y() * fy,
+                       in_pixels.x() * camera.cx() + in_pixels.y() * camera.cy() + in_pixels.z());
+  line /= line.head<2>().norm();
+  if (line.head<2>().dot(m.axis_line.head<2>()) < 0) line = -line;
+  shifted.axis_line = line;
   return shifted;
 }
 

@@ -23,6 +23,39 @@ Eigen::Quaterniond FrameAlong(const Eigen::Vector3d& axis) {
   return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis);
 }
 
+// The pen's axis (desk frame) for an altitude and azimuth, and back.
+Eigen::Vector3d AxisFromAngles(double altitude_deg, double azimuth_deg) {
+  const double altitude = altitude_deg * kDegToRad;
+  const double azimuth = azimuth_deg * kDegToRad;
+  return Eigen::Vector3d(std::cos(altitude) * std::sin(azimuth),
+                         std::cos(altitude) * std::cos(azimuth),
+                         std::sin(altitude));
+}
+
+// Each sample's altitude and azimuth replaced by those of the Gaussian-weighted mean axis over
+// the samples within three sigmas in time: the axis, not the angles, because a tablet's
+// azimuth swings wildly while the pen stands near upright, where it means little.
+void SmoothAngles(double sigma_s, std::vector<HandwritingSample>& samples) {
+  if (sigma_s <= 0) return;
+  const std::vector<HandwritingSample> raw = samples;
+  size_t first = 0;
+  for (size_t i = 0; i < raw.size(); ++i) {
+    while (raw[first].time_s < raw[i].time_s - 3 * sigma_s) ++first;
+    Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+    for (size_t j = first; j < raw.size() && raw[j].time_s <= raw[i].time_s + 3 * sigma_s; ++j) {
+      const double dt = (raw[j].time_s - raw[i].time_s) / sigma_s;
+      axis += std::exp(-0.5 * dt * dt) * AxisFromAngles(raw[j].altitude_deg, raw[j].azimuth_deg);
+    }
+    if (axis.norm() < 1e-9) continue;
+    axis.normalize();
+    samples[i].altitude_deg = std::asin(std::clamp(axis.z(), -1.0, 1.0)) / kDegToRad;
+    // Upright, the azimuth is the tablet's (any value is as good).
+    if (axis.head<2>().norm() > 1e-9) {
+      samples[i].azimuth_deg = std::atan2(axis.x(), axis.y()) / kDegToRad;
+    }
+  }
+}
+
 }  // namespace
 
 void PenModel::Check() const {
@@ -48,6 +81,9 @@ void PenSceneOptions::Check() const {
               elevation_deg);
   THROW_CHECK(hover_mm >= 0 && lift_s > 0, "pen scene: hover must be >= 0 and lift time > 0");
   THROW_CHECK(distractors >= 0 && clutter >= 0, "pen scene: distractors and clutter must be >= 0");
+  THROW_CHECK(angle_smoothing_s >= 0 && angle_smoothing_s <= 1,
+              "pen scene: angle smoothing must be 0..1 s, got {}",
+              angle_smoothing_s);
 }
 
 std::vector<HandwritingSample> BuiltInHandwriting() {
@@ -127,6 +163,7 @@ PenScene::PenScene(const StereoRig& rig,
     s.x_mm -= 0.5 * (x0 + x1);
     s.y_mm -= 0.5 * (y0 + y1);
   }
+  SmoothAngles(options_.angle_smoothing_s, recording_);
   // The rig looks at the desk origin from in front and above; its baseline is along desk x.
   const double elevation = options_.elevation_deg * kDegToRad;
   const Eigen::Vector3d z_cam(0, std::cos(elevation), -std::sin(elevation));
@@ -191,11 +228,7 @@ PenState PenScene::StateAt(double time_s) const {
   const double height = options_.hover_mm * Smoothstep(from_down / options_.lift_s);
   state.tip_in_desk =
       Eigen::Vector3d(a.x_mm + w * (b.x_mm - a.x_mm), a.y_mm + w * (b.y_mm - a.y_mm), height);
-  const double altitude = state.altitude_deg * kDegToRad;
-  const double azimuth = state.azimuth_deg * kDegToRad;
-  state.axis_in_desk = Eigen::Vector3d(std::cos(altitude) * std::sin(azimuth),
-                                       std::cos(altitude) * std::cos(azimuth),
-                                       std::sin(altitude));
+  state.axis_in_desk = AxisFromAngles(state.altitude_deg, state.azimuth_deg);
   return state;
 }
 
@@ -230,10 +263,11 @@ Scene PenScene::SceneAt(double time_s) const {
   clutter.min_size_mm = 20;
   clutter.max_size_mm = 80;
   clutter.distractor_colours = {options_.pen.green, options_.pen.yellow};
-  AddClutter(clutter,
-             rig_from_desk_ * Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-300, 115, 0)),
-             Eigen::Vector3d(600, 200, 40),
-             &scene);
+  AddClutter(
+      clutter,
+      rig_from_desk_ * Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(-300, 115, 0)),
+      Eigen::Vector3d(600, 200, 40),
+      &scene);
   const PenModel& pen = options_.pen;
   const Rigid3d desk_from_pen(FrameAlong(state.axis_in_desk), state.tip_in_desk);
   const Rigid3d rig_from_pen = rig_from_desk_ * desk_from_pen;

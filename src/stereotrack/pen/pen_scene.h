@@ -59,6 +59,10 @@ struct PenSceneOptions {
   int clutter = 0;
   /// Seed of the paper and desk textures and of the distractors' places.
   uint64_t seed = 1;
+  /// The recording's altitude and azimuth are smoothed over this (s, a Gaussian's sigma):
+  /// tablets report them in whole degrees, and a pen rendered at those steps turns by a degree
+  /// within one sample (8 ms) and then stops, which no hand does. 0 renders the steps.
+  double angle_smoothing_s = 0.04;
 
   void Check() const;
 };

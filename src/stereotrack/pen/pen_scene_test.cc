@@ -106,6 +106,41 @@ TEST(PenScene, DistractorsLieOnTheDeskBesideTheWriting) {
   EXPECT_TRUE(scene.BandsInView(scene.StateAt(0.0)));
 }
 
+// A tablet's altitude in whole degrees, stepping from 55 to 56 at 1 s (125 Hz): smoothed, the
+// rendered pen turns through the step over a few tens of milliseconds (never faster than a
+// Gaussian of 40 ms allows: 1 / (0.04 sqrt(2 pi)) = 10 degrees/s) and keeps its level away
+// from it; with no smoothing, it turns the whole degree within one sample.
+TEST(PenScene, TheTabletsWholeDegreeStepsAreSmoothed) {
+  std::vector<HandwritingSample> steps;
+  for (int i = 0; i < 250; ++i) {
+    HandwritingSample s;
+    s.time_s = i / 125.0;
+    s.altitude_deg = s.time_s < 1.0 ? 55 : 56;
+    s.azimuth_deg = 45;
+    s.pen_down = true;
+    steps.push_back(s);
+  }
+  PenSceneOptions options;
+  const StereoRig rig = DefaultStereoRig();
+  const PenScene smooth(rig, steps, options);
+  options.angle_smoothing_s = 0;
+  const PenScene raw(rig, steps, options);
+  double fastest_smooth = 0, fastest_raw = 0;
+  for (double t = 0.5; t < 1.5; t += 0.002) {
+    fastest_smooth = std::max(
+        fastest_smooth,
+        std::abs(smooth.StateAt(t + 0.002).altitude_deg - smooth.StateAt(t).altitude_deg) / 0.002);
+    fastest_raw = std::max(
+        fastest_raw,
+        std::abs(raw.StateAt(t + 0.002).altitude_deg - raw.StateAt(t).altitude_deg) / 0.002);
+  }
+  EXPECT_LT(fastest_smooth, 10.5);
+  EXPECT_GT(fastest_raw, 100);
+  EXPECT_NEAR(smooth.StateAt(0.5).altitude_deg, 55, 1e-6);
+  EXPECT_NEAR(smooth.StateAt(1.5).altitude_deg, 56, 1e-6);
+  EXPECT_NEAR(smooth.StateAt(0.5).azimuth_deg, 45, 1e-9);
+}
+
 TEST(PenModel, ChecksTheOrderOfTheBands) {
   PenModel pen;
   pen.green_end_mm = 50;  // past the yellow start

@@ -95,13 +95,9 @@ PenImageMeasurement PenTracker::AtFrameTime(const StereoFrame& frame,
                                             const PenImageMeasurement& measurement) const {
   if (frame.SeenTogether(rig_.timing())) return measurement;
   const Camera& camera = side == 0 ? rig_.left() : rig_.right();
-  return ShiftMeasurement(
-      measurement,
-      [&](double row) -> Eigen::Vector2d {
-        return image_motion_[side].Shift(SeenAt(frame, side, row), frame.time_s);
-      },
-      camera.fx(),
-      camera.fy());
+  return ShiftMeasurement(measurement, camera, [&](int edge, double row) -> Eigen::Vector2d {
+    return image_motion_[side].EdgeShift(edge, SeenAt(frame, side, row), frame.time_s);
+  });
 }
 
 void PenTracker::Observe(const StereoFrame& frame,
@@ -327,6 +323,28 @@ PenResult PenTracker::Process(const StereoFrame& frame) {
     result.message = "pen not found";
     return result;
   }
+  before_last_ = last_;
+  last_ = State{frame.time_s,
+                solution->tip,
+                solution->axis,
+                {solution->seeds[0].half_width_px, solution->seeds[1].half_width_px}};
+  // An image taken at another time than the frame's that could not be moved to it (its
+  // camera's image motion is not known before a second frame) may put the tip millimetres off
+  // however well the two images agree (3 mm on the first frame of rendered handwriting 12 ms
+  // apart): it seeds the track and is not reported.
+  for (int side = 0; side < 2; ++side) {
+    const RigSide rig_side = side == 0 ? RigSide::kLeft : RigSide::kRight;
+    const bool at_frame_time = rig_.timing().Readout(rig_side) == 0 &&
+                               rig_.timing().Offset(rig_side) == 0 &&
+                               frame.Stamp(rig_side) == frame.time_s;
+    if (!at_frame_time && !image_motion_[side].has_velocity()) {
+      result.message = fmt::format(
+          "pen seen but not reported: the {} camera's image was taken at another time, and "
+          "the pen's motion to the frame's time is known from the second frame on",
+          side == 0 ? "left" : "right");
+      return result;
+    }
+  }
   result.found = true;
   result.tip_mm = solution->tip;
   result.axis = solution->axis;
@@ -334,11 +352,6 @@ PenResult PenTracker::Process(const StereoFrame& frame) {
   result.edges_used = solution->edges_used;
   result.stereo_disagreement_mm = solution->disagreement_mm;
   result.image_seeds = solution->seeds;
-  before_last_ = last_;
-  last_ = State{frame.time_s,
-                solution->tip,
-                solution->axis,
-                {solution->seeds[0].half_width_px, solution->seeds[1].half_width_px}};
   return result;
 }
 

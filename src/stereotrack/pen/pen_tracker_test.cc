@@ -99,9 +99,10 @@ TEST(PenTracker, MeetsTheIssueFiguresOnHandwritingAt320mm) {
 }
 
 // Two cameras 12 ms apart, each reading its rows out over 20 ms (webcams): told the timing, the
-// tracker moves each image's measurement along that camera's image motion to the frame's time.
-// It finds the pen in more frames and nearer the truth than without; it does not reach a
-// synchronised rig's figures (README: "Camera timing").
+// tracker moves each image's measurement, band edge by band edge, along that camera's image
+// motion to the frame's time, and meets the synchronised rig's figures (the issue's 0.3 mm RMS,
+// 0.6 mm p95) in every frame but the first, which it withholds: no image motion is known
+// before a second frame. Not told, it is 1.6 mm off.
 TEST(PenTracker, MovesEachImageToTheFramesTimeWhenTheCamerasDoNotExposeTogether) {
   sim::PenSceneOptions options;
   options.seed = 11;
@@ -112,14 +113,14 @@ TEST(PenTracker, MovesEachImageToTheFramesTimeWhenTheCamerasDoNotExposeTogether)
   const PenRun blind = RunPen("default", options, 30, 0, std::nullopt, timing, false);
   RecordProperty("told_found", told.found);
   RecordProperty("told_tip_rms_mm", std::to_string(told.tip_mm.rms));
-  RecordProperty("told_tip_median_mm", std::to_string(told.tip_mm.median));
+  RecordProperty("told_tip_p95_mm", std::to_string(told.tip_mm.p95));
   RecordProperty("blind_found", blind.found);
   RecordProperty("blind_tip_rms_mm", std::to_string(blind.tip_mm.rms));
-  RecordProperty("blind_tip_median_mm", std::to_string(blind.tip_mm.median));
   EXPECT_EQ(told.false_reports, 0);
-  EXPECT_GE(told.found, blind.found);
-  EXPECT_LT(told.tip_mm.median, blind.tip_mm.median);
-  EXPECT_LT(told.tip_mm.rms, 0.6 * blind.tip_mm.rms);
+  EXPECT_EQ(told.found, told.truth_frames - 1);
+  EXPECT_LE(told.tip_mm.rms, 0.3);
+  EXPECT_LE(told.tip_mm.p95, 0.6);
+  EXPECT_GT(blind.tip_mm.rms, 1.0);
 }
 
 TEST(PenTracker, HoldsTheTipAtTheNearAndFarEndsOfTheRange) {

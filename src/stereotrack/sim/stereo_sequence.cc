@@ -36,7 +36,7 @@ std::vector<StereoFrame> ForwardsAndBack(const std::vector<StereoFrame>& frames,
   for (int i = static_cast<int>(frames.size()) - 1; i >= 0; --i) {
     StereoFrame f = frames[i];
     f.index = static_cast<int>(all.size());
-    f.time_s = f.index / fps;
+    f.Restamp(f.index / fps);
     all.push_back(f);
   }
   return all;
