@@ -1,7 +1,7 @@
 // stereotrack calibrate-time end to end: a ball run whose right camera is 6 ms late (its
 // timestamps jittering by 0.2 ms), its offset found from the footage alone, and the ball tracked
-// with the calibrated rig (which a rig without the timing cannot do at all); footage that cannot
-// say is refused and nothing is written.
+// with the calibrated rig (which a rig without the timing cannot do at all); the same for the
+// pen writing; footage that cannot say is refused and nothing is written.
 
 #include <gtest/gtest.h>
 
@@ -58,6 +58,38 @@ TEST(CalibrateTimeCli, FindsTheOffsetOfABallRunAndTheTrackerUsesIt) {
     EXPECT_LT(h["point_p95_mm"].get<double>(), 100) << h.dump();
   }
   EXPECT_TRUE(seen);
+}
+
+// The pen writing (four seconds of a real signature), the right camera 16 ms late: the scene's
+// pen.yaml is used, the offset found (the library's test measures how well; this one the
+// command), and the pen tracked with the written rig in more frames than without it.
+TEST(CalibrateTimeCli, FindsTheOffsetOfThePenWritingAndThePenUsesIt) {
+  TestFolder folder;
+  const std::string scene = folder / "writing";
+  const std::string svc = std::string(STEREOTRACK_DATA_DIR) + "/bdalab_handwriting_svc/signal.svc";
+  ASSERT_EQ(RunStereotrack("simulate pen --trajectory " + svc +
+                           " --frames 120 --seed 2 --time-offset-s 0.016 --out " + scene)
+                .exit_code,
+            0);
+  const RunResult r = RunStereotrack("calibrate-time --pipeline pen --input " + scene + " --out " +
+                                     (folder / "rig.yaml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["time_offset_s"].get<double>(), 0.016, 0.00045) << r.out;
+  EXPECT_LT(j["disagreement_rms_after_mm"].get<double>(),
+            j["disagreement_rms_before_mm"].get<double>());
+  EXPECT_GT(j["found_after"].get<int>(), j["found_before"].get<int>());
+  EXPECT_NEAR(
+      ReadRig(folder / "rig.yaml").timing().time_offset_s, j["time_offset_s"].get<double>(), 1e-9);
+  const RunResult untimed =
+      RunStereotrack("pen --input " + scene + " --out " + (folder / "untimed.csv") + " --json");
+  const RunResult timed =
+      RunStereotrack("pen --input " + scene + " --rig " + (folder / "rig.yaml") + " --out " +
+                     (folder / "timed.csv") + " --json");
+  ASSERT_EQ(untimed.exit_code, 0) << untimed.err;
+  ASSERT_EQ(timed.exit_code, 0) << timed.err;
+  EXPECT_GT(nlohmann::json::parse(timed.out)["found"].get<int>(),
+            nlohmann::json::parse(untimed.out)["found"].get<int>());
 }
 
 TEST(CalibrateTimeCli, FootageThatCannotSayIsRefusedAndNothingIsWritten) {

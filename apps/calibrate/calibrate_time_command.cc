@@ -1,6 +1,6 @@
 // stereotrack calibrate-time: the rig's time offset (and, with --rolling, the cameras'
-// readout) from footage of kicked balls (calib/temporal_calibration.h), written into a copy of
-// the rig file.
+// readout) from footage of kicked balls (calib/temporal_calibration.h) or of the pen writing
+// (pen/pen_time_calibration.h), written into a copy of the rig file.
 
 #include <fmt/format.h>
 
@@ -14,10 +14,26 @@
 #include "stereotrack/calib/temporal_calibration.h"
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/stereo_source.h"
+#include "stereotrack/pen/pen_file.h"
+#include "stereotrack/pen/pen_time_calibration.h"
 #include "stereotrack/util/error.h"
 
 namespace stereotrack::apps {
 namespace {
+
+// "x.xxx +- y.yyy ms after the left[; readout ...]".
+std::string Exposes(const RigTiming& timing,
+                    double offset_sigma_s,
+                    double readout_sigma_s,
+                    bool rolling) {
+  return fmt::format("{:.3f} +- {:.3f} ms after the left{}",
+                     1e3 * timing.time_offset_s,
+                     1e3 * offset_sigma_s,
+                     rolling ? fmt::format("; readout {:.2f} +- {:.2f} ms",
+                                           1e3 * timing.readout_left_s,
+                                           1e3 * readout_sigma_s)
+                             : "");
+}
 
 struct CalibrateTimeArgs {
   std::string input;
@@ -25,40 +41,19 @@ struct CalibrateTimeArgs {
   std::string left;
   std::string right;
   std::string pipeline = "ball";
+  std::string pen;
   std::string out;
   double fps = 30;
   bool json = false;
   TemporalCalibrationOptions options;
 };
 
-void RunCalibrateTime(CalibrateTimeArgs args) {
-  if (args.pipeline != "ball") {
-    // Measured: the pen's band edges, where each crosses the axis's image, are not one
-    // physical point in both views (each camera sees the near rim of the band): on a rendered
-    // pen 16 ms late the epipolar fit said 29 ms.
-    throw UsageError(fmt::format(
-        "calibrate-time: --pipeline {} is not built yet; only ball footage is measured so far "
-        "(the pen's band edges need a fit that models the rim, as the tracker's does)",
-        args.pipeline));
-  }
-  if (!args.input.empty()) {
-    const std::filesystem::path input(args.input);
-    if (args.rig.empty()) args.rig = (input / "rig.yaml").string();
-    if (args.left.empty()) args.left = (input / "left").string();
-    if (args.right.empty()) args.right = (input / "right").string();
-  }
-  if (args.rig.empty() || args.left.empty() || args.right.empty()) {
-    throw UsageError("calibrate-time: give --input DIR, or --rig, --left and --right");
-  }
-  StereoRig rig = ReadRig(args.rig);
-  args.options.readout_s = rig.timing().readout_left_s;
-  FrameSourceOptions source_options;
-  source_options.fps = args.fps;
-  source_options.deliver_unpaired = true;
-  source_options.steady_times = true;
-  std::unique_ptr<StereoSource> source = OpenStereoSource(args.left, args.right, source_options);
-  const BallTimeTracks tracks = MeasureBallTimeTracks(*source, rig);
-  const TemporalCalibrationResult r = CalibrateTime(rig, tracks.left, tracks.right, args.options);
+// The ball's tracks fitted by their epipolar distances (calib/temporal_calibration.h).
+void CalibrateFromBall(const CalibrateTimeArgs& args, StereoSource& source, StereoRig rig) {
+  TemporalCalibrationOptions options = args.options;
+  options.readout_s = rig.timing().readout_left_s;
+  const BallTimeTracks tracks = MeasureBallTimeTracks(source, rig);
+  const TemporalCalibrationResult r = CalibrateTime(rig, tracks.left, tracks.right, options);
   if (!r.success) {
     throw Error(
         fmt::format("calibrate-time: {} (a moving ball in {} left and {} right of {} "
@@ -75,7 +70,7 @@ void RunCalibrateTime(CalibrateTimeArgs args) {
                                   {"time_offset_sigma_s", r.offset_sigma_s},
                                   {"readout_s", r.timing.readout_left_s},
                                   {"readout_sigma_s", r.readout_sigma_s},
-                                  {"rolling", args.options.rolling},
+                                  {"rolling", options.rolling},
                                   {"epipolar_rms_before_px", r.rms_before_px},
                                   {"epipolar_rms_after_px", r.rms_after_px},
                                   {"points", r.points},
@@ -88,19 +83,92 @@ void RunCalibrateTime(CalibrateTimeArgs args) {
     return;
   }
   std::cout << fmt::format(
-      "the right camera exposes {:.3f} +- {:.3f} ms after the left{}; epipolar RMS {:.3f} -> "
-      "{:.3f} px over {} points of {} frames; wrote {}\n",
-      1e3 * r.timing.time_offset_s,
-      1e3 * r.offset_sigma_s,
-      args.options.rolling ? fmt::format("; readout {:.2f} +- {:.2f} ms",
-                                         1e3 * r.timing.readout_left_s,
-                                         1e3 * r.readout_sigma_s)
-                           : "",
+      "the right camera exposes {}; epipolar RMS {:.3f} -> {:.3f} px over {} points of {} "
+      "frames; wrote {}\n",
+      Exposes(r.timing, r.offset_sigma_s, r.readout_sigma_s, options.rolling),
       r.rms_before_px,
       r.rms_after_px,
       r.points,
       tracks.frames,
       args.out);
+}
+
+// The pen tracked under trial timings, scored by how well the two cameras' band edges agree
+// (pen/pen_time_calibration.h). The footage is held in memory for the trials.
+void CalibrateFromPen(const CalibrateTimeArgs& args, StereoSource& source, StereoRig rig) {
+  const PenDescription pen = args.pen.empty() ? PenDescription() : ReadPenFile(args.pen);
+  std::vector<StereoFrame> frames;
+  StereoFrame frame;
+  while (source.Read(&frame)) frames.push_back(frame);
+  PenTimeCalibrationOptions options;
+  options.max_offset_s = args.options.max_offset_s;
+  options.rolling = args.options.rolling;
+  options.max_readout_s = args.options.max_readout_s;
+  options.readout_s = rig.timing().readout_left_s;
+  const PenTimeCalibrationResult r = CalibratePenTime(rig, pen, frames, options);
+  if (!r.success) {
+    throw Error(fmt::format("calibrate-time: {}; {} not written", r.message, args.out));
+  }
+  rig.set_timing(r.timing);
+  WriteRig(args.out, rig);
+  const nlohmann::json summary = {{"time_offset_s", r.timing.time_offset_s},
+                                  {"time_offset_sigma_s", r.offset_sigma_s},
+                                  {"readout_s", r.timing.readout_left_s},
+                                  {"readout_sigma_s", r.readout_sigma_s},
+                                  {"rolling", options.rolling},
+                                  {"disagreement_rms_before_mm", r.rms_before_mm},
+                                  {"disagreement_rms_after_mm", r.rms_after_mm},
+                                  {"found_before", r.frames_before},
+                                  {"found_after", r.frames_found},
+                                  {"frames", r.frames},
+                                  {"trials", r.trials},
+                                  {"output", args.out}};
+  if (args.json) {
+    std::cout << summary.dump(2) << std::endl;
+    return;
+  }
+  std::cout << fmt::format(
+      "the right camera exposes {}; the pen found in {} -> {} of {} frames, the two cameras' "
+      "disagreement RMS {:.3f} -> {:.3f} mm ({} timings tracked); wrote {}\n",
+      Exposes(r.timing, r.offset_sigma_s, r.readout_sigma_s, options.rolling),
+      r.frames_before,
+      r.frames_found,
+      r.frames,
+      r.rms_before_mm,
+      r.rms_after_mm,
+      r.trials,
+      args.out);
+}
+
+void RunCalibrateTime(CalibrateTimeArgs args) {
+  if (args.pipeline == "board") {
+    throw UsageError(
+        "calibrate-time: --pipeline board is not built yet; film the ball in flight or the pen "
+        "writing (--pipeline ball or pen)");
+  }
+  if (!args.input.empty()) {
+    const std::filesystem::path input(args.input);
+    if (args.rig.empty()) args.rig = (input / "rig.yaml").string();
+    if (args.left.empty()) args.left = (input / "left").string();
+    if (args.right.empty()) args.right = (input / "right").string();
+    if (args.pen.empty() && args.pipeline == "pen" && std::filesystem::exists(input / "pen.yaml")) {
+      args.pen = (input / "pen.yaml").string();
+    }
+  }
+  if (args.rig.empty() || args.left.empty() || args.right.empty()) {
+    throw UsageError("calibrate-time: give --input DIR, or --rig, --left and --right");
+  }
+  const StereoRig rig = ReadRig(args.rig);
+  FrameSourceOptions source_options;
+  source_options.fps = args.fps;
+  source_options.deliver_unpaired = true;
+  source_options.steady_times = true;
+  std::unique_ptr<StereoSource> source = OpenStereoSource(args.left, args.right, source_options);
+  if (args.pipeline == "pen") {
+    CalibrateFromPen(args, *source, rig);
+  } else {
+    CalibrateFromBall(args, *source, rig);
+  }
 }
 
 }  // namespace
@@ -115,10 +183,13 @@ void AddCalibrateTimeCommand(CLI::App& app) {
   command->add_option("--left", args->left, "Left frames (default: DIR/left)");
   command->add_option("--right", args->right, "Right frames (default: DIR/right)");
   command
-      ->add_option(
-          "--pipeline", args->pipeline, "What the footage shows: ball (pen, board: not yet)")
+      ->add_option("--pipeline",
+                   args->pipeline,
+                   "What the footage shows: ball (kicked), pen (writing on paper; the footage "
+                   "is held in memory) (board: not yet)")
       ->check(CLI::IsMember({"ball", "pen", "board"}))
       ->capture_default_str();
+  command->add_option("--pen", args->pen, "The pen's pen.yaml (default: DIR/pen.yaml if any)");
   command->add_flag(
       "--rolling", args->options.rolling, "Also estimate the rolling-shutter readout");
   command

@@ -146,6 +146,15 @@ void TemporalCalibrationOptions::Check() const {
               "calibrate-time: max gap, fewest points and least speed must be positive");
 }
 
+std::string ReadoutNotDetermined(double readout_s, double sigma_s) {
+  return fmt::format(
+      "the readout is not determined by this footage ({:.1f} +- {:.1f} ms): cameras whose "
+      "epipolar lines run along the rows see a shared readout alike; take it from the "
+      "camera's data sheet and leave out --rolling",
+      1e3 * readout_s,
+      1e3 * sigma_s);
+}
+
 TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
                                         const std::vector<ImageTrack>& left,
                                         const std::vector<ImageTrack>& right,
@@ -263,12 +272,7 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
     // Equal readouts delay the same rows of both images alike: a rig whose epipolar lines run
     // along the rows (a ZED, a rectified pair) cannot see them.
     if (result.readout_sigma_s > 0.25 * std::max(x[1], 0.005)) {
-      result.message = fmt::format(
-          "the readout is not determined by this footage ({:.1f} +- {:.1f} ms): cameras whose "
-          "epipolar lines run along the rows see a shared readout alike; take it from the "
-          "camera's data sheet and leave out --rolling",
-          1e3 * x[1],
-          1e3 * result.readout_sigma_s);
+      result.message = ReadoutNotDetermined(x[1], result.readout_sigma_s);
       return result;
     }
   }

@@ -8,9 +8,10 @@
 // (cubic interpolation through the right samples around it, never extrapolated) and the two
 // are scored by their epipolar distance; the offset (and readout) that makes the cameras agree
 // is found by a search over a whole frame period under Cauchy's robust loss (1 px: a ghost or a
-// shadow taken for the target counts little), then Gauss-Newton over the points within 3 px. The uncertainty is the
-// Gauss-Newton covariance scaled by the residuals' own variance. Kalibr (line delay) and Oth et
-// al. 2013 (rolling-shutter calibration) estimate the same quantities from a calibration target.
+// shadow taken for the target counts little), then Gauss-Newton over the points within 3 px. The
+// uncertainty is the Gauss-Newton covariance scaled by the residuals' own variance. Kalibr (line
+// delay) and Oth et al. 2013 (rolling-shutter calibration) estimate the same quantities from a
+// calibration target.
 //
 // Only motion across the epipolar lines carries the offset (a point sliding along its epipolar
 // line looks the same at any offset); footage without enough of it is refused, not guessed.
@@ -64,6 +65,10 @@ struct TemporalCalibrationResult {
   int points = 0;
   double speed_across_px_s = 0;
 };
+
+// Why a readout estimated with `sigma_s` is refused (a shared readout on a rig whose epipolar
+// lines run along the rows), for every pipeline's calibrate-time.
+std::string ReadoutNotDetermined(double readout_s, double sigma_s);
 
 // `left[k]` and `right[k]` are the same physical point's tracks in the two cameras.
 TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
