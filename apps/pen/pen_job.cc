@@ -75,13 +75,24 @@ PenDescription ReadPenOrDefault(const PenJob& job) {
   return PenDescription();
 }
 
-std::unique_ptr<StereoSource> OpenFrames(const PenJob& job) {
+std::unique_ptr<StereoSource> OpenFrames(const PenJob& job, const StereoRig& rig) {
   FrameSourceOptions source_options;
   source_options.fps = job.fps;
   // A frame missing on one side is a row with found = 0, at its own number and time.
   source_options.deliver_unpaired = true;
   source_options.steady_times = true;
-  return MaybePreload(OpenStereoSource(job.left, job.right, source_options), job.preload);
+  std::unique_ptr<StereoSource> source =
+      MaybePreload(OpenStereoSource(job.left, job.right, source_options), job.preload);
+  // A right camera that exposes before the left is taken with the left's next frame, after it:
+  // on handwriting 16 ms early (10 s) the tip RMS went from 0.40 to 0.2 mm.
+  if (rig.timing().time_offset_s < 0) {
+    spdlog::info(
+        "the right camera exposes {:.1f} ms before the left: each left frame is paired "
+        "with the right camera's next",
+        -1e3 * rig.timing().time_offset_s);
+    source = PairWithNextRight(std::move(source));
+  }
+  return source;
 }
 
 // The plane z = 0 of the first found board pose in a pose CSV (rig frame).
@@ -147,7 +158,7 @@ nlohmann::json RunPenTune(const PenJob& given, int frames) {
   const PenJob job = ResolveInput(given);
   const StereoRig rig = ReadRig(job.rig);
   const PenDescription pen = ReadPenOrDefault(job);
-  std::unique_ptr<StereoSource> source = OpenFrames(job);
+  std::unique_ptr<StereoSource> source = OpenFrames(job, rig);
   std::vector<StereoFrame> pairs;
   StereoFrame frame;
   while (static_cast<int>(pairs.size()) < frames && source->Read(&frame)) pairs.push_back(frame);
@@ -168,7 +179,7 @@ nlohmann::json RunPenPivot(const PenJob& given) {
   const StereoRig rig = ReadRig(job.rig);
   PenDescription pen = ReadPenOrDefault(job);
   std::unique_ptr<PenPipeline> pipeline = CreatePenPipeline("default", rig, pen);
-  std::unique_ptr<StereoSource> source = OpenFrames(job);
+  std::unique_ptr<StereoSource> source = OpenFrames(job, rig);
   std::vector<Eigen::Vector3d> tips, axes;
   int frames = 0;
   StereoFrame frame;
@@ -202,7 +213,7 @@ nlohmann::json RunPen(const PenJob& given) {
   const StereoRig rig = ReadRig(job.rig);
   const PenDescription pen = ReadPenOrDefault(job);
   std::unique_ptr<PenPipeline> pipeline = CreatePenPipeline(job.method, rig, pen);
-  std::unique_ptr<StereoSource> source = OpenFrames(job);
+  std::unique_ptr<StereoSource> source = OpenFrames(job, rig);
 
   WritingSurfaceOptions surface_options;
   if (!job.surface.empty()) surface_options.fixed_plane = SurfaceFromBoard(job.surface);

@@ -46,6 +46,16 @@ struct StereoFrame {
   bool SeenTogether(const RigTiming& timing) const {
     return timing.Synchronised() && Stamp(RigSide::kRight) == time_s;
   }
+  // The pair of this frame's left image and `next`'s right image (with its stamp, or next's
+  // time where it has none): for a right camera that exposes before the left, the pair in which
+  // it exposes after it.
+  StereoFrame WithRightOf(const StereoFrame& next) const {
+    StereoFrame pair = *this;
+    pair.right = next.right;
+    pair.right_name = next.right_name;
+    pair.right_time_s = next.Stamp(RigSide::kRight);
+    return pair;
+  }
   // Restamps the frame at `time` (a replay running on), the right camera's stamp with it.
   void Restamp(double time) {
     if (right_time_s) *right_time_s += time - time_s;

@@ -240,7 +240,52 @@ class SideBySideSource : public StereoSource {
   std::unique_ptr<FrameSource> source_;
 };
 
+class NextRightSource : public StereoSource {
+ public:
+  explicit NextRightSource(std::unique_ptr<StereoSource> source) : source_(std::move(source)) {
+    TakeLists();
+  }
+
+  bool ReadPair(StereoFrame* frame, const BothSides& both) override {
+    if (!have_) {
+      if (!source_->ReadPair(&held_, both)) return false;
+      have_ = true;
+    }
+    StereoFrame next;
+    if (source_->ReadPair(&next, both)) {
+      *frame = held_.WithRightOf(next);
+      held_ = std::move(next);
+    } else {
+      *frame = std::move(held_);
+      frame->right.release();
+      frame->right_name = "(no right image: the right camera's next frame)";
+      have_ = false;
+      TakeLists();
+    }
+    return true;
+  }
+  std::string Describe() const override {
+    return source_->Describe() + ", each left with the next right";
+  }
+  std::optional<int> NumFrames() const override { return source_->NumFrames(); }
+
+ private:
+  // The wrapped source's unpaired and dropped frames as this one's.
+  void TakeLists() {
+    unpaired_ = source_->unpaired();
+    dropped_ = source_->dropped();
+  }
+
+  std::unique_ptr<StereoSource> source_;
+  StereoFrame held_;
+  bool have_ = false;
+};
+
 }  // namespace
+
+std::unique_ptr<StereoSource> PairWithNextRight(std::unique_ptr<StereoSource> source) {
+  return std::make_unique<NextRightSource>(std::move(source));
+}
 
 void CheckSameSize(const StereoFrame& frame) {
   THROW_CHECK(frame.left.size() == frame.right.size(),

@@ -57,6 +57,12 @@ std::unique_ptr<StereoSource> OpenStereoSource(const std::string& left,
                                                const std::string& right,
                                                const FrameSourceOptions& options = {});
 
+// The source's pairs with each left image taken with the next pair's right image (and its
+// stamp): a right camera that exposes before the left (a negative time offset) then exposes
+// after it, so that a tracker moves its image back between two it has seen rather than on past
+// the last. The last left image comes without a right one.
+std::unique_ptr<StereoSource> PairWithNextRight(std::unique_ptr<StereoSource> source);
+
 struct FilePairing {
   std::vector<std::pair<std::string, std::string>> pairs;
   /// Each pair's frame number: the number both names carry, or the position (the left

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "stereotrack/io/memory_stereo_source.h"
 #include "stereotrack/io/test_folder.h"
 #include "stereotrack/util/error.h"
 
@@ -64,6 +65,35 @@ TEST(StereoSource, ReportsUnpairedFilesAndSizeMismatch) {
   StereoFrame frame;
   EXPECT_THROW(source->Read(&frame), Error);
   EXPECT_THROW(OpenStereoSource(folder / "l", ""), Error);  // a folder alone is not stereo
+}
+
+// Each left image taken with the next pair's right image: its right image and stamp are the
+// next pair's, frame numbers and left times stay, and the last left image comes alone.
+TEST(StereoSource, PairWithNextRightTakesTheNextRightImageAndItsStamp) {
+  std::vector<StereoFrame> frames(3);
+  for (int i = 0; i < 3; ++i) {
+    frames[i].index = 10 + i;
+    frames[i].time_s = i / 30.0;
+    frames[i].right_time_s = i / 30.0 - 0.001;
+    frames[i].left = cv::Mat(2, 2, CV_8UC3, cv::Scalar::all(i));
+    frames[i].right = cv::Mat(2, 2, CV_8UC3, cv::Scalar::all(100 + i));
+  }
+  const std::unique_ptr<StereoSource> source =
+      PairWithNextRight(std::make_unique<MemoryStereoSource>(frames));
+  StereoFrame frame;
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(source->Read(&frame));
+    EXPECT_EQ(frame.index, 10 + i);
+    EXPECT_EQ(frame.time_s, i / 30.0);
+    EXPECT_EQ(frame.left.at<cv::Vec3b>(0, 0)[0], i);
+    if (i < 2) {
+      EXPECT_EQ(frame.right.at<cv::Vec3b>(0, 0)[0], 101 + i);
+      EXPECT_DOUBLE_EQ(*frame.right_time_s, (i + 1) / 30.0 - 0.001);
+    } else {
+      EXPECT_TRUE(frame.right.empty());
+    }
+  }
+  EXPECT_FALSE(source->Read(&frame));
 }
 
 TEST(StereoSource, SideBySideAndTwoVideos) {

@@ -30,11 +30,7 @@ struct Trial {
 std::vector<StereoFrame> RightFromNext(const std::vector<StereoFrame>& frames) {
   std::vector<StereoFrame> shifted;
   for (size_t i = 0; i + 1 < frames.size(); ++i) {
-    StereoFrame frame = frames[i];
-    frame.right = frames[i + 1].right;
-    frame.right_name = frames[i + 1].right_name;
-    frame.right_time_s = frames[i + 1].Stamp(RigSide::kRight);
-    shifted.push_back(std::move(frame));
+    shifted.push_back(frames[i].WithRightOf(frames[i + 1]));
   }
   return shifted;
 }
