@@ -21,20 +21,6 @@
 namespace stereotrack::apps {
 namespace {
 
-// "x.xxx +- y.yyy ms after the left[; readout ...]".
-std::string Exposes(const RigTiming& timing,
-                    double offset_sigma_s,
-                    double readout_sigma_s,
-                    bool rolling) {
-  return fmt::format("{:.3f} +- {:.3f} ms after the left{}",
-                     1e3 * timing.time_offset_s,
-                     1e3 * offset_sigma_s,
-                     rolling ? fmt::format("; readout {:.2f} +- {:.2f} ms",
-                                           1e3 * timing.readout_left_s,
-                                           1e3 * readout_sigma_s)
-                             : "");
-}
-
 struct CalibrateTimeArgs {
   std::string input;
   std::string rig;
@@ -48,8 +34,43 @@ struct CalibrateTimeArgs {
   TemporalCalibrationOptions options;
 };
 
+// Writes the input rig with the timing found, and reports it: the timing with its standard
+// deviations and the pipeline's own `figures` as JSON with --json, else one line, "the right
+// camera exposes ..." and then `text`.
+void WriteAndReport(const CalibrateTimeArgs& args,
+                    StereoRig rig,
+                    const RigTiming& timing,
+                    double offset_sigma_s,
+                    double readout_sigma_s,
+                    nlohmann::json figures,
+                    const std::string& text) {
+  rig.set_timing(timing);
+  WriteRig(args.out, rig);
+  figures["time_offset_s"] = timing.time_offset_s;
+  figures["time_offset_sigma_s"] = offset_sigma_s;
+  figures["readout_s"] = timing.readout_left_s;
+  figures["readout_sigma_s"] = readout_sigma_s;
+  figures["rolling"] = args.options.rolling;
+  figures["output"] = args.out;
+  if (args.json) {
+    std::cout << figures.dump(2) << std::endl;
+    return;
+  }
+  std::cout << fmt::format(
+      "the right camera exposes {:.3f} +- {:.3f} ms after the left{}; {}; "
+      "wrote {}\n",
+      1e3 * timing.time_offset_s,
+      1e3 * offset_sigma_s,
+      args.options.rolling
+          ? fmt::format(
+                "; readout {:.2f} +- {:.2f} ms", 1e3 * timing.readout_left_s, 1e3 * readout_sigma_s)
+          : "",
+      text,
+      args.out);
+}
+
 // The ball's tracks fitted by their epipolar distances (calib/temporal_calibration.h).
-void CalibrateFromBall(const CalibrateTimeArgs& args, StereoSource& source, StereoRig rig) {
+void CalibrateFromBall(const CalibrateTimeArgs& args, StereoSource& source, const StereoRig& rig) {
   TemporalCalibrationOptions options = args.options;
   options.readout_s = rig.timing().readout_left_s;
   const BallTimeTracks tracks = MeasureBallTimeTracks(source, rig);
@@ -64,38 +85,27 @@ void CalibrateFromBall(const CalibrateTimeArgs& args, StereoSource& source, Ster
                     tracks.frames,
                     args.out));
   }
-  rig.set_timing(r.timing);
-  WriteRig(args.out, rig);
-  const nlohmann::json summary = {{"time_offset_s", r.timing.time_offset_s},
-                                  {"time_offset_sigma_s", r.offset_sigma_s},
-                                  {"readout_s", r.timing.readout_left_s},
-                                  {"readout_sigma_s", r.readout_sigma_s},
-                                  {"rolling", options.rolling},
-                                  {"epipolar_rms_before_px", r.rms_before_px},
-                                  {"epipolar_rms_after_px", r.rms_after_px},
-                                  {"points", r.points},
-                                  {"frames", tracks.frames},
-                                  {"found_left", tracks.found_left},
-                                  {"found_right", tracks.found_right},
-                                  {"output", args.out}};
-  if (args.json) {
-    std::cout << summary.dump(2) << std::endl;
-    return;
-  }
-  std::cout << fmt::format(
-      "the right camera exposes {}; epipolar RMS {:.3f} -> {:.3f} px over {} points of {} "
-      "frames; wrote {}\n",
-      Exposes(r.timing, r.offset_sigma_s, r.readout_sigma_s, options.rolling),
-      r.rms_before_px,
-      r.rms_after_px,
-      r.points,
-      tracks.frames,
-      args.out);
+  WriteAndReport(args,
+                 rig,
+                 r.timing,
+                 r.offset_sigma_s,
+                 r.readout_sigma_s,
+                 {{"epipolar_rms_before_px", r.rms_before_px},
+                  {"epipolar_rms_after_px", r.rms_after_px},
+                  {"points", r.points},
+                  {"frames", tracks.frames},
+                  {"found_left", tracks.found_left},
+                  {"found_right", tracks.found_right}},
+                 fmt::format("epipolar RMS {:.3f} -> {:.3f} px over {} points of {} frames",
+                             r.rms_before_px,
+                             r.rms_after_px,
+                             r.points,
+                             tracks.frames));
 }
 
 // The pen tracked under trial timings, scored by how well the two cameras' band edges agree
 // (pen/pen_time_calibration.h). The footage is held in memory for the trials.
-void CalibrateFromPen(const CalibrateTimeArgs& args, StereoSource& source, StereoRig rig) {
+void CalibrateFromPen(const CalibrateTimeArgs& args, StereoSource& source, const StereoRig& rig) {
   const PenDescription pen = args.pen.empty() ? PenDescription() : ReadPenFile(args.pen);
   std::vector<StereoFrame> frames;
   StereoFrame frame;
@@ -109,35 +119,25 @@ void CalibrateFromPen(const CalibrateTimeArgs& args, StereoSource& source, Stere
   if (!r.success) {
     throw Error(fmt::format("calibrate-time: {}; {} not written", r.message, args.out));
   }
-  rig.set_timing(r.timing);
-  WriteRig(args.out, rig);
-  const nlohmann::json summary = {{"time_offset_s", r.timing.time_offset_s},
-                                  {"time_offset_sigma_s", r.offset_sigma_s},
-                                  {"readout_s", r.timing.readout_left_s},
-                                  {"readout_sigma_s", r.readout_sigma_s},
-                                  {"rolling", options.rolling},
-                                  {"disagreement_rms_before_mm", r.rms_before_mm},
-                                  {"disagreement_rms_after_mm", r.rms_after_mm},
-                                  {"found_before", r.frames_before},
-                                  {"found_after", r.frames_found},
-                                  {"frames", r.frames},
-                                  {"trials", r.trials},
-                                  {"output", args.out}};
-  if (args.json) {
-    std::cout << summary.dump(2) << std::endl;
-    return;
-  }
-  std::cout << fmt::format(
-      "the right camera exposes {}; the pen found in {} -> {} of {} frames, the two cameras' "
-      "disagreement RMS {:.3f} -> {:.3f} mm ({} timings tracked); wrote {}\n",
-      Exposes(r.timing, r.offset_sigma_s, r.readout_sigma_s, options.rolling),
-      r.frames_before,
-      r.frames_found,
-      r.frames,
-      r.rms_before_mm,
-      r.rms_after_mm,
-      r.trials,
-      args.out);
+  WriteAndReport(args,
+                 rig,
+                 r.timing,
+                 r.offset_sigma_s,
+                 r.readout_sigma_s,
+                 {{"disagreement_rms_before_mm", r.rms_before_mm},
+                  {"disagreement_rms_after_mm", r.rms_after_mm},
+                  {"found_before", r.frames_before},
+                  {"found_after", r.frames_found},
+                  {"frames", r.frames},
+                  {"trials", r.trials}},
+                 fmt::format("the pen found in {} -> {} of {} frames, the two cameras' "
+                             "disagreement RMS {:.3f} -> {:.3f} mm ({} timings tracked)",
+                             r.frames_before,
+                             r.frames_found,
+                             r.frames,
+                             r.rms_before_mm,
+                             r.rms_after_mm,
+                             r.trials));
 }
 
 void RunCalibrateTime(CalibrateTimeArgs args) {

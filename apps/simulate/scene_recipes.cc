@@ -23,13 +23,7 @@ namespace {
 
 // pen.yaml from the simulated pen: its true band positions, the reference's colour rule.
 void WritePenYaml(const std::string& path, const sim::PenModel& model) {
-  PenDescription pen;
-  pen.diameter_mm = model.diameter_mm;
-  pen.green_start_mm = model.green_start_mm;
-  pen.green_end_mm = model.green_end_mm;
-  pen.yellow_start_mm = model.yellow_start_mm;
-  pen.yellow_end_mm = model.yellow_end_mm;
-  WritePenFile(path, pen);
+  WritePenFile(path, model.Description());
 }
 
 cv::Mat Matrix4(const Rigid3d& pose) {
@@ -184,9 +178,8 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
                                      : args.trajectory)
        << "distance_mm" << options.distance_mm << "elevation_deg" << options.elevation_deg
        << "hover_mm" << options.hover_mm << "lift_s" << options.lift_s << "angle_smoothing_s"
-       << options.angle_smoothing_s << "distractors"
-       << options.distractors << "pen_clutter" << options.clutter << "rig_from_desk"
-       << rig_from_desk << "angles"
+       << options.angle_smoothing_s << "distractors" << options.distractors << "pen_clutter"
+       << options.clutter << "rig_from_desk" << rig_from_desk << "angles"
        << "altitude: pen axis above the desk plane; azimuth: in the desk plane, "
           "0 towards desk +y, clockwise towards +x (the tablet's convention)";
   };

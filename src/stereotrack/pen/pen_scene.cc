@@ -73,6 +73,16 @@ void PenModel::Check() const {
               length_mm);
 }
 
+PenDescription PenModel::Description() const {
+  PenDescription pen;
+  pen.diameter_mm = diameter_mm;
+  pen.green_start_mm = green_start_mm;
+  pen.green_end_mm = green_end_mm;
+  pen.yellow_start_mm = yellow_start_mm;
+  pen.yellow_end_mm = yellow_end_mm;
+  return pen;
+}
+
 void PenSceneOptions::Check() const {
   pen.Check();
   THROW_CHECK(distance_mm > 50, "pen scene: distance must be > 50 mm, got {}", distance_mm);

@@ -12,6 +12,7 @@
 
 #include "stereotrack/core/stereo_rig.h"
 #include "stereotrack/pen/handwriting_sample.h"
+#include "stereotrack/pen/pen_description.h"
 #include "stereotrack/sim/scene.h"
 
 namespace stereotrack::sim {
@@ -39,6 +40,9 @@ struct PenModel {
 
   // Throws Error unless 0 < cone < green start < green end < yellow start < yellow end < length.
   void Check() const;
+  // What the pen.yaml of this pen says: its diameter and band positions (the colour boxes are
+  // the reference's rule).
+  PenDescription Description() const;
 };
 
 struct PenSceneOptions {

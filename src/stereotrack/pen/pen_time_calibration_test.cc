@@ -12,16 +12,6 @@
 namespace stereotrack {
 namespace {
 
-PenDescription DescriptionOf(const sim::PenModel& model) {
-  PenDescription pen;
-  pen.diameter_mm = model.diameter_mm;
-  pen.green_start_mm = model.green_start_mm;
-  pen.green_end_mm = model.green_end_mm;
-  pen.yellow_start_mm = model.yellow_start_mm;
-  pen.yellow_end_mm = model.yellow_end_mm;
-  return pen;
-}
-
 // `frames` frames at 30 fps of the pen writing `recording`, the cameras exposing as `timing`
 // says; the rig handed back knows nothing of the timing.
 std::vector<StereoFrame> Render(const RigTiming& timing,
@@ -52,8 +42,7 @@ TEST(PenTimeCalibration, FindsTheOffsetFromThePenWriting) {
     timing.time_offset_s = offset;
     StereoRig rig;
     const std::vector<StereoFrame> frames = Render(timing, 120, signature, &rig);
-    const PenTimeCalibrationResult r =
-        CalibratePenTime(rig, DescriptionOf(sim::PenModel()), frames);
+    const PenTimeCalibrationResult r = CalibratePenTime(rig, sim::PenModel().Description(), frames);
     ASSERT_TRUE(r.success) << r.message;
     EXPECT_NEAR(r.timing.time_offset_s, offset, 0.00045);
     EXPECT_LT(r.offset_sigma_s, 0.0005);
@@ -79,7 +68,7 @@ TEST(PenTimeCalibration, APenStandingStillIsRefused) {
   timing.time_offset_s = 0.010;
   StereoRig rig;
   const std::vector<StereoFrame> frames = Render(timing, 70, still, &rig);
-  const PenTimeCalibrationResult r = CalibratePenTime(rig, DescriptionOf(sim::PenModel()), frames);
+  const PenTimeCalibrationResult r = CalibratePenTime(rig, sim::PenModel().Description(), frames);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.message.find("film the pen writing"), std::string::npos) << r.message;
 }

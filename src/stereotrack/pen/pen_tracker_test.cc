@@ -28,16 +28,6 @@ struct PenRun {
   int false_reports = 0;
 };
 
-PenDescription DescriptionOf(const sim::PenModel& model) {
-  PenDescription pen;
-  pen.diameter_mm = model.diameter_mm;
-  pen.green_start_mm = model.green_start_mm;
-  pen.green_end_mm = model.green_end_mm;
-  pen.yellow_start_mm = model.yellow_start_mm;
-  pen.yellow_end_mm = model.yellow_end_mm;
-  return pen;
-}
-
 // Renders `frames` frames at 30 fps of the pen scene, the cameras exposing as `timing` says,
 // and runs `method` over them, told the timing or not.
 PenRun RunPen(const std::string& method,
@@ -53,7 +43,7 @@ PenRun RunPen(const std::string& method,
   StereoRig tracker_rig = rig;
   if (!told) tracker_rig.set_timing(RigTiming());
   std::unique_ptr<PenPipeline> pipeline =
-      CreatePenPipeline(method, tracker_rig, description.value_or(DescriptionOf(options.pen)));
+      CreatePenPipeline(method, tracker_rig, description.value_or(options.pen.Description()));
   WritingSurface surface;
   std::vector<HandwritingRow> rows;
   std::vector<sim::PenState> truth;
@@ -169,7 +159,7 @@ TEST(PenColourTuning, LearnsTapeColoursTheReferenceRuleMisses) {
   const sim::PenScene scene(rig, sim::BuiltInHandwriting(), options);
   const std::vector<StereoFrame> frames = sim::RenderStereoSequence(
       rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 100, 4, options.seed);
-  const PenColourTuning tuning = TunePenColours(rig, DescriptionOf(options.pen), frames);
+  const PenColourTuning tuning = TunePenColours(rig, options.pen.Description(), frames);
   EXPECT_EQ(tuning.frames_used, 4);
   EXPECT_LT(tuning.pen.yellow.min[0], 20);
   // The learned boxes find the pen in other frames, as accurately as the reference colours do.
@@ -198,7 +188,7 @@ TEST(PenTracker, NothingIsReportedWhileThePenIsGoneAndItIsFoundAgain) {
   };
   const std::vector<StereoFrame> frames =
       sim::RenderStereoSequence(rig, scene_at, 30.0, 0, 11, options.seed);
-  PenTracker tracker(rig, DescriptionOf(options.pen));
+  PenTracker tracker(rig, options.pen.Description());
   for (const StereoFrame& frame : frames) {
     const PenResult result = tracker.Process(frame);
     if (frame.index >= 4 && frame.index <= 6) {
