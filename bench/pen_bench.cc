@@ -2,6 +2,9 @@
 // default realism), played forwards and backwards so tracking never jumps:
 //  - BM_ReadFrames: touching every byte of both frames once (the memory floor);
 //  - BM_DefaultTracking: the default method, tracking around the prediction;
+//  - BM_DefaultTrackingWebcams: the same on frames of two webcams (the right 12 ms late, 20 ms
+//    rolling readouts), the tracker told the timing: what moving each image to the frame's
+//    time costs (the same scene rendered so);
 //  - BM_DefaultAcquisition: the default method searching the whole frame every time;
 //  - BM_Baseline: the reference algorithm (full-frame remap, HSV, morphology, centroids).
 // Run: build/bench/pen_bench. Compare ratios within one run (items/s = stereo pairs/s).
@@ -20,16 +23,34 @@
 namespace stereotrack {
 namespace {
 
-const std::vector<StereoFrame>& Frames() {
-  static const std::vector<StereoFrame> frames = [] {
-    const sim::PenScene scene(
-        sim::DefaultStereoRig(), sim::BuiltInHandwriting(), sim::PenSceneOptions());
-    return sim::ForwardsAndBack(
-        sim::RenderStereoSequence(
-            sim::DefaultStereoRig(), [&](double t) { return scene.SceneAt(t); }, 30.0, 0, 30, 1),
-        30.0);
-  }();
-  return frames;
+// Two webcams: the right 12 ms late, each reading its rows out over 20 ms.
+RigTiming Webcams() {
+  RigTiming timing;
+  timing.time_offset_s = 0.012;
+  timing.readout_left_s = timing.readout_right_s = 0.020;
+  return timing;
+}
+
+StereoRig RigWith(const RigTiming& timing) {
+  StereoRig rig = sim::DefaultStereoRig();
+  rig.set_timing(timing);
+  return rig;
+}
+
+std::vector<StereoFrame> Render(const RigTiming& timing, int frames) {
+  const StereoRig rig = RigWith(timing);
+  const sim::PenScene scene(rig, sim::BuiltInHandwriting(), sim::PenSceneOptions());
+  return sim::RenderStereoSequence(
+      rig, [&](double t) { return scene.SceneAt(t); }, 30.0, 0, frames, 1);
+}
+
+// 30 frames played forwards and back; the webcams' 60 forwards only (played back, a late
+// camera would be an early one): one acquisition in 60 frames either way.
+const std::vector<StereoFrame>& Frames(bool webcams = false) {
+  static const std::vector<StereoFrame> synchronised =
+      sim::ForwardsAndBack(Render(RigTiming(), 30), 30.0);
+  static const std::vector<StereoFrame> unsynchronised = Render(Webcams(), 60);
+  return webcams ? unsynchronised : synchronised;
 }
 
 void BM_ReadFrames(benchmark::State& state) {
@@ -41,16 +62,19 @@ void BM_ReadFrames(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void RunPipeline(benchmark::State& state, PenPipeline& pipeline, bool reset_each_frame) {
+void RunPipeline(benchmark::State& state,
+                 PenPipeline& pipeline,
+                 bool reset_each_frame,
+                 bool webcams = false) {
   cv::setNumThreads(1);
-  const std::vector<StereoFrame>& frames = Frames();
+  const std::vector<StereoFrame>& frames = Frames(webcams);
   size_t i = 0;
   int found = 0, acquired = 0;
   for (auto _ : state) {
     if (reset_each_frame) pipeline.Reset();
     // Times keep growing over repeats of the sequence, as a live stream's do.
     StereoFrame f = frames[i % frames.size()];
-    f.time_s += (i / frames.size()) * frames.size() / 30.0;
+    f.Restamp(f.time_s + (i / frames.size()) * frames.size() / 30.0);
     f.index = static_cast<int>(i++);
     const PenResult result = pipeline.Process(f);
     found += result.found;
@@ -65,6 +89,10 @@ void BM_DefaultTracking(benchmark::State& state) {
   PenTracker tracker(sim::DefaultStereoRig(), PenDescription());
   RunPipeline(state, tracker, false);
 }
+void BM_DefaultTrackingWebcams(benchmark::State& state) {
+  PenTracker tracker(RigWith(Webcams()), PenDescription());
+  RunPipeline(state, tracker, false, true);
+}
 void BM_DefaultAcquisition(benchmark::State& state) {
   PenTracker tracker(sim::DefaultStereoRig(), PenDescription());
   RunPipeline(state, tracker, true);
@@ -76,6 +104,7 @@ void BM_Baseline(benchmark::State& state) {
 
 BENCHMARK(BM_ReadFrames);
 BENCHMARK(BM_DefaultTracking);
+BENCHMARK(BM_DefaultTrackingWebcams);
 BENCHMARK(BM_DefaultAcquisition);
 BENCHMARK(BM_Baseline)->Unit(benchmark::kMillisecond);
 
