@@ -41,6 +41,12 @@ void AddMarkerPenCommand(CLI::App& app) {
                    "dense refinement)")
       ->check(CLI::IsMember({"default", "baseline", "baseline-ape"}))
       ->capture_default_str();
+  track
+      ->add_option("--readout-s",
+                   job->options.readout_s,
+                   "The camera's rolling-shutter readout, top to bottom row (s; 0: global)")
+      ->check(CLI::Range(0.0, 0.999))
+      ->capture_default_str();
   track->add_option("--fps", job->fps, "Frame rate of image sequences (they carry no times)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

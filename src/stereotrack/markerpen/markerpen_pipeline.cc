@@ -29,6 +29,9 @@ class MarkerPenTracker final : public MarkerPenPipeline {
 void MarkerPenOptions::Check() const {
   THROW_CHECK(outlier_factor > 0 && min_outlier_px > 0 && window_margin >= 0,
               "marker pen: expected outlier_factor > 0, min_outlier_px > 0, window_margin >= 0");
+  THROW_CHECK(readout_s >= 0 && readout_s < 1,
+              "marker pen: the readout must be in [0, 1) s, got {}",
+              readout_s);
 }
 
 void CheckFrameSize(const Frame& frame, const Camera& camera) {

@@ -53,6 +53,11 @@ struct MarkerPenOptions {
   /// Corners from the markers' border lines (RefineMarkerCorners) rather than OpenCV's
   /// subpixel corners alone.
   bool edge_refinement = true;
+  /// The cameras' rolling-shutter readout, top row to bottom row (s; 0: global shutter). A
+  /// corner in row v was seen v / height x readout after the frame's time; it is moved back
+  /// along the pen's motion over the last two poses before the pose is fitted, so the pose holds
+  /// for the frame's time (its first row).
+  double readout_s = 0;
 
   void Check() const;
 };

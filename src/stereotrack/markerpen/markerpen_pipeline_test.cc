@@ -74,14 +74,22 @@ Frame RenderFrame(const sim::MarkerPenScene& scene,
   return frame;
 }
 
+// `frames` frames of the scene through `method`; the camera reads its rows out over
+// `readout_s` (0: a global shutter), the tracker told `told_readout_s`.
 PenRun RunMarkerPen(const std::string& method,
                     const sim::MarkerPenSceneOptions& options,
-                    int frames) {
+                    int frames,
+                    double readout_s = 0,
+                    double told_readout_s = 0) {
   const Camera camera = sim::MarkerPenCamera();
   const sim::MarkerPenScene scene(camera, options);
+  MarkerPenOptions tracker_options;
+  tracker_options.readout_s = told_readout_s;
   std::unique_ptr<MarkerPenPipeline> pipeline =
-      CreateMarkerPenPipeline(method, camera, scene.glued().Model());
-  const sim::Renderer renderer(camera, sim::RenderOptions());
+      CreateMarkerPenPipeline(method, camera, scene.glued().Model(), tracker_options);
+  sim::RenderOptions render;
+  render.readout_s = readout_s;
+  const sim::Renderer renderer(camera, render);
   std::vector<MarkerPenResult> results;
   for (int f = 0; f < frames; ++f) {
     results.push_back(pipeline->Process(RenderFrame(scene, renderer, {}, options.seed, f)));
@@ -153,6 +161,22 @@ TEST(MarkerPenPipeline, FreeMotion) {
   // Issue targets: tip RMS <= 0.5 mm, rotation RMS <= 0.1 degrees.
   EXPECT_LE(d.tip_rms, 0.5);
   EXPECT_LE(d.rotation_rms_deg, 0.1);
+}
+
+// A rolling shutter reading the 1200 rows out over 30 ms (the issue's case): told the readout,
+// the tracker moves each corner back along its own image motion to the frame's time and meets
+// the free-motion targets as a global shutter does, in every frame but the first (withheld: no
+// motion yet); not told, the tip is 2 mm off.
+TEST(MarkerPenPipeline, FreeMotionWithARollingShutter) {
+  sim::MarkerPenSceneOptions options;
+  options.motion = "free";
+  const PenRun told = RunMarkerPen("default", options, 15, 0.030, 0.030);
+  const PenRun blind = RunMarkerPen("default", options, 15, 0.030, 0);
+  ASSERT_EQ(told.found, 14);
+  EXPECT_LE(told.tip_rms, 0.5);
+  EXPECT_LE(told.rotation_rms_deg, 0.1);
+  EXPECT_GT(blind.tip_rms, 1.0);
+  EXPECT_GT(blind.rotation_rms_deg, 0.2);
 }
 
 TEST(MarkerPenPipeline, TwoCamerasAtOneMetre) {

@@ -53,6 +53,13 @@ size_t CountPoints(const std::vector<PoseView>& views) {
 
 }  // namespace
 
+namespace {
+
+// A corner's previous sighting further back than this gives no motion (s).
+constexpr double kMaxMotionGapS = 0.2;
+
+}  // namespace
+
 MarkerPenRigTracker::MarkerPenRigTracker(std::vector<Camera> cameras,
                                          std::vector<Rigid3d> view_from_reference,
                                          const MarkerPenModel& model,
@@ -79,13 +86,18 @@ MarkerPenResult MarkerPenRigTracker::Process(const std::vector<Frame>& frames) {
   result.frame = frames[0].index;
   result.time_s = frames[0].time_s;
   std::vector<MarkerCorrespondences> seen(cameras_.size());
+  bool moved_all = true;
   std::set<int> markers;
   for (size_t v = 0; v < cameras_.size(); ++v) {
     CheckFrameSize(frames[v], cameras_[v]);
     cv::Mat grey = frames[v].image;
     if (grey.channels() == 3) cv::cvtColor(frames[v].image, grey, cv::COLOR_BGR2GRAY);
     bool whole = false;
-    seen[v] = See(static_cast<int>(v), grey, &whole);
+    const MarkerCorrespondences raw = See(static_cast<int>(v), grey, &whole);
+    bool at_time = false;
+    seen[v] = AtTime(static_cast<int>(v), raw, frames[v].time_s, frames[0].time_s, &at_time);
+    moved_all &= at_time;
+    Remember(static_cast<int>(v), raw, frames[v].time_s);
     result.acquired |= whole;
     markers.insert(seen[v].markers.begin(), seen[v].markers.end());
   }
@@ -127,7 +139,64 @@ MarkerPenResult MarkerPenRigTracker::Process(const std::vector<Frame>& frames) {
   result.rms_px = pose.rms_px;
   result.tip_sigma_mm = PointSigma(pose, model_.tip_mm);
   previous_ = pose.reference_from_object;
+  // A rolling-shutter image whose corners could not be moved to the frame's time (the first
+  // frame of a track: no motion yet) puts the pen millimetres off (3 mm at 0.6 m with a 30 ms
+  // readout): it starts the track and is not reported.
+  if (!moved_all) {
+    result.found = false;
+    result.message =
+        "pen seen but not reported: the rolling shutter's rows are moved to the frame's time "
+        "from the second frame on";
+  }
   return result;
+}
+
+double MarkerPenRigTracker::RowTime(int view, double stamp_s, double row) const {
+  return stamp_s + row / cameras_[view].height() * options_.readout_s;
+}
+
+void MarkerPenRigTracker::Remember(int view, const MarkerCorrespondences& seen, double stamp_s) {
+  if (options_.readout_s <= 0) return;
+  for (size_t i = 0; i < seen.image.size(); ++i) {
+    const Corner corner{view, seen.markers[i / 4], static_cast<int>(i % 4)};
+    sighting_[corner] = {RowTime(view, stamp_s, seen.image[i].y), seen.image[i]};
+  }
+}
+
+MarkerCorrespondences MarkerPenRigTracker::AtTime(int view,
+                                                  const MarkerCorrespondences& seen,
+                                                  double stamp_s,
+                                                  double time_s,
+                                                  bool* at_time) const {
+  *at_time = options_.readout_s <= 0;
+  if (options_.readout_s <= 0) return seen;
+  MarkerCorrespondences moved;
+  for (size_t k = 0; k < seen.markers.size(); ++k) {
+    bool all = true;
+    std::array<cv::Point2d, 4> corners;
+    for (int c = 0; c < 4 && all; ++c) {
+      const size_t i = 4 * k + c;
+      const auto before = sighting_.find({view, seen.markers[k], c});
+      const double seen_s = RowTime(view, stamp_s, seen.image[i].y);
+      const double dt = before == sighting_.end() ? 0 : seen_s - before->second.first;
+      all = dt > 0 && dt <= kMaxMotionGapS;
+      if (all) {
+        const cv::Point2d velocity = (seen.image[i] - before->second.second) / dt;
+        corners[c] = seen.image[i] - velocity * (seen_s - time_s);
+      }
+    }
+    if (!all) continue;
+    moved.markers.push_back(seen.markers[k]);
+    for (int c = 0; c < 4; ++c) {
+      moved.object.push_back(seen.object[4 * k + c]);
+      moved.image.push_back(corners[c]);
+    }
+  }
+  // Markers new to the view have no motion yet: left out while two others have theirs (mixed
+  // with moved ones, their corners pulled poses a degree off); with fewer, nothing is moved.
+  if (moved.markers.size() < 2) return seen;
+  *at_time = true;
+  return moved;
 }
 
 MarkerCorrespondences MarkerPenRigTracker::See(int view, const cv::Mat& grey, bool* whole) const {

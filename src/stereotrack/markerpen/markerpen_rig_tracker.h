@@ -7,7 +7,10 @@
 // first pose of a track is the best planar pose of a single marker in any camera, judged by
 // the reprojection of all corners in all cameras.
 
+#include <array>
+#include <map>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "stereotrack/core/camera.h"
@@ -33,7 +36,10 @@ class MarkerPenRigTracker {
   // throws Error). The result's pose and tip are in the first camera's frame; `markers` counts
   // the model's markers seen by any camera.
   MarkerPenResult Process(const std::vector<Frame>& frames);
-  void Reset() { previous_.reset(); }
+  void Reset() {
+    previous_.reset();
+    sighting_.clear();
+  }
 
  private:
   // The markers camera `view` shows in `grey`, around the previous pose where there is one;
@@ -48,7 +54,27 @@ class MarkerPenRigTracker {
   MarkerPenModel model_;
   MarkerPenOptions options_;
   ArucoDetector detector_;
+  // With a rolling shutter (options_.readout_s), the corners of `seen` (camera `view`, stamped
+  // `stamp_s`) moved back to `time_s` along their own image motion since their last sighting
+  // (a corner's image position is exact to a tenth of a pixel, so this motion is free of the
+  // depth noise that a velocity of consecutive poses carries: fed back into the next pose, that
+  // one swung between half and all of the true shift, frame to frame). Markers with a corner not
+  // seen in the last 0.2 s are left out while two others remain; with fewer, nothing is moved.
+  // *at_time says whether the corners now hold for `time_s` (moved, or no rolling shutter).
+  MarkerCorrespondences AtTime(int view,
+                               const MarkerCorrespondences& seen,
+                               double stamp_s,
+                               double time_s,
+                               bool* at_time) const;
+  // Keeps where and when camera `view` saw each corner of `seen` (raw, not moved).
+  void Remember(int view, const MarkerCorrespondences& seen, double stamp_s);
+  // When camera `view` exposed image row `row` of a frame stamped `stamp_s`.
+  double RowTime(int view, double stamp_s, double row) const;
+
   std::optional<Rigid3d> previous_;
+  /// Each corner's last sighting (its row's time, raw pixel), by camera, marker, corner.
+  using Corner = std::tuple<int, int, int>;
+  std::map<Corner, std::pair<double, cv::Point2d>> sighting_;
 };
 
 }  // namespace stereotrack
