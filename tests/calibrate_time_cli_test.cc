@@ -67,6 +67,7 @@ TEST(CalibrateTimeCli, FindsTheOffsetOfThePenWritingAndThePenUsesIt) {
   TestFolder folder;
   const std::string scene = folder / "writing";
   const std::string svc = std::string(STEREOTRACK_DATA_DIR) + "/bdalab_handwriting_svc/signal.svc";
+  if (!fs::exists(svc)) GTEST_SKIP() << "no data at " << svc;
   ASSERT_EQ(RunStereotrack("simulate pen --trajectory " + svc +
                            " --frames 120 --seed 2 --time-offset-s 0.016 --out " + scene)
                 .exit_code,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "stereotrack/pen/pen_scene.h"
 #include "stereotrack/pen/svc_file.h"
@@ -35,8 +36,9 @@ std::vector<StereoFrame> Render(const RigTiming& timing,
 // offset 0, in at least as many frames. (On the built-in loops, whose turns are sharper, the
 // estimate is 0.5-0.8 ms off: README, "Camera timing".)
 TEST(PenTimeCalibration, FindsTheOffsetFromThePenWriting) {
-  const std::vector<HandwritingSample> signature =
-      ReadSvc(std::string(STEREOTRACK_DATA_DIR) + "/bdalab_handwriting_svc/signal.svc");
+  const std::string svc = std::string(STEREOTRACK_DATA_DIR) + "/bdalab_handwriting_svc/signal.svc";
+  if (!std::filesystem::exists(svc)) GTEST_SKIP() << "no data at " << svc;
+  const std::vector<HandwritingSample> signature = ReadSvc(svc);
   for (const double offset : {0.016, -0.016}) {
     RigTiming timing;
     timing.time_offset_s = offset;
