@@ -12,7 +12,8 @@
 // the frame's time (the left camera's stamp, its first row). Each image saw the pen at its own
 // time (an offset, a rolling shutter's row); its measurement is moved along that camera's own
 // image motion of the pen (pen_image_motion.h) to the frame's time before the two are solved
-// together. A synchronised global-shutter rig moves nothing.
+// together; the first frame of a track, whose image motion is not known yet, seeds the track
+// and is not reported. A synchronised global-shutter rig moves nothing.
 
 #include <functional>
 #include <optional>
