@@ -230,7 +230,7 @@ SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64
       return OneRow(row);
     }
     const sim::Shot& shot = scene->shots()[state.shot];
-    const bool visible = scene->BallInView(state);
+    const bool visible = scene->BallInView(state) && !scene->BallHidden(time_s);
     row.insert(row.end(),
                {state.in_flight && visible ? 1.0 : 0.0,
                 state.position.x(),

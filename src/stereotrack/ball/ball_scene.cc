@@ -227,6 +227,36 @@ bool BallScene::BallInView(const BallState& state) const {
   return true;
 }
 
+bool BallScene::BallHidden(double time_s) const {
+  const BallState state = StateAt(time_s);
+  if (state.shot < 0) return false;
+  const Scene scene = SceneAt(time_s);
+  const Eigen::Vector3d centre = goal_from_rig_.Inverse() * state.position;
+  const double r = 0.5 * options_.ball_diameter_mm;
+  for (int side = 0; side < 2; ++side) {
+    const Rigid3d world_from_camera = side == 0 ? Rigid3d() : rig_.left_from_right();
+    const SceneView view(scene, world_from_camera);
+    const Eigen::Vector3d c = world_from_camera.Inverse() * centre;
+    int blocked = 0;
+    for (const Eigen::Vector3d& offset : {Eigen::Vector3d(0, 0, 0),
+                                          Eigen::Vector3d(0.7 * r, 0, 0),
+                                          Eigen::Vector3d(-0.7 * r, 0, 0),
+                                          Eigen::Vector3d(0, 0.7 * r, 0),
+                                          Eigen::Vector3d(0, -0.7 * r, 0)}) {
+      const Eigen::Vector3d ray = (c + offset).normalized();
+      // Where the ray enters the ball, and what it meets first.
+      const double along = ray.dot(c);
+      const double discriminant = along * along - (c.squaredNorm() - r * r);
+      if (discriminant < 0) continue;
+      const double entry = along - std::sqrt(discriminant);
+      double t = 0;
+      if (view.FirstHit(ray, &t) >= 0 && t < entry - 1.0) ++blocked;
+    }
+    if (blocked > 1) return true;
+  }
+  return false;
+}
+
 Scene BallScene::SceneAt(double time_s) const {
   const Rigid3d rig_from_goal = goal_from_rig_.Inverse();
   Scene scene;

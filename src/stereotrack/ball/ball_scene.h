@@ -101,6 +101,11 @@ class BallScene {
   Scene SceneAt(double time_s) const;
   // True if the whole ball is inside both images.
   bool BallInView(const BallState& state) const;
+  // True if, at `time_s`, something stands between a camera and the ball: more than one of five
+  // rays from that camera to points across the ball's disc (its centre, and 0.7 radii out
+  // along the image axes) hits the goal frame, the walker or clutter first. From a rig behind
+  // and above the goal, a shot can fly along the crossbar's image for much of its flight.
+  bool BallHidden(double time_s) const;
 
  private:
   BallSceneOptions options_;

@@ -82,6 +82,31 @@ TEST_F(BallSceneTest, TheRestingBallWaitsOnItsSpot) {
   EXPECT_TRUE(scene_.StateAt(first.kick_time_s + 0.02).in_flight);
 }
 
+// From a rig on a pole 3 m behind the goal line and 3.2 m up, the second of seed 33's shots
+// flies along the crossbar's image: in both images, yet behind the bar for many of its frames;
+// from the default place (0.5 m behind, 1.3 m up) the same shot is never hidden.
+TEST(BallScene, ABallBehindTheCrossbarIsHiddenThoughInView) {
+  BallSceneOptions options;
+  options.seed = 33;
+  options.shots = 6;
+  const BallScene at_goal(options, ZedLikeRig());
+  options.rig_position_mm = Eigen::Vector3d(-3000, 0, 3200);
+  const double zone_mm = 0.5 * (options.min_distance_mm + options.max_distance_mm);
+  options.rig_pitch_deg = std::atan2(3200 - 1000, zone_mm + 3000) * 180 / M_PI;
+  const BallScene on_pole(options, ZedLikeRig());
+  const Shot& shot = on_pole.shots()[1];
+  int in_view = 0, hidden = 0, hidden_at_goal = 0;
+  for (double t = shot.kick_time_s; t < shot.kick_time_s + shot.cross_time_s; t += 1 / 60.0) {
+    if (!on_pole.BallInView(on_pole.StateAt(t))) continue;
+    ++in_view;
+    hidden += on_pole.BallHidden(t);
+    hidden_at_goal += at_goal.BallHidden(t);
+  }
+  EXPECT_GE(in_view, 30);
+  EXPECT_GE(hidden, 10);
+  EXPECT_EQ(hidden_at_goal, 0);
+}
+
 TEST_F(BallSceneTest, TheBallIsRenderedWhereItsTruthProjects) {
   const Shot& shot = scene_.shots().front();
   const double t = shot.kick_time_s + 0.5 * shot.cross_time_s;
