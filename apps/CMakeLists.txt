@@ -32,6 +32,7 @@ add_executable(stereotrack
   demo/demo_command.cc
   demo/demo_pictures.cc
   common/overlay_sink.cc
+  common/number_checks.cc
   common/stop_signal.cc
   common/stream_flags.cc)
 target_include_directories(stereotrack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
 
 #include "commands.h"
 #include "stereotrack/util/error.h"
@@ -16,8 +17,15 @@ int main(int argc, char** argv) {
   app.add_option("-v,--verbosity", verbosity, "0 warnings only, 1 info (default), 2 debug")
       ->check(CLI::Range(0, 2));
   app.set_version_flag("--version", "stereotrack 0.1.0");
-  stereotrack::InitLogging(verbosity);
-  app.parse_complete_callback([&] { stereotrack::InitLogging(verbosity); });
+  // OpenCV's own log lines ("[ WARN:0@0.012] ... imread_(...): can't open/read file") come
+  // before, and say less than, our message about the same file: they show at -v 2 only.
+  auto init_logging = [&] {
+    stereotrack::InitLogging(verbosity);
+    cv::utils::logging::setLogLevel(verbosity >= 2 ? cv::utils::logging::LOG_LEVEL_INFO
+                                                   : cv::utils::logging::LOG_LEVEL_ERROR);
+  };
+  init_logging();
+  app.parse_complete_callback(init_logging);
 
   stereotrack::apps::AddBallCommand(app);
   stereotrack::apps::AddBenchCommand(app);

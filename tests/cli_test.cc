@@ -166,6 +166,32 @@ TEST(Cli, BadInputIsAnsweredClearly) {
   ExpectFailure("nosuchcommand", 2, {});
 }
 
+// Numbers out of range say what was expected (CLI11's own check printed the largest double,
+// 300 digits), and OpenCV's log lines stay under ours: a video that is no video gives our one
+// error line, OpenCV's "[ WARN:...]" lines only at -v 2.
+TEST(Cli, MessagesAreOursAndSayWhatWasExpected) {
+  TestFolder folder;
+  RunResult r = RunStereotrack("simulate pen --frames -3 --out " + (folder / "x"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--frames: expected a number >= 0, got -3"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("17976931"), std::string::npos) << r.err;
+  r = RunStereotrack("ball --fps 0 --input x --out y");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("expected a number > 0, got 0"), std::string::npos) << r.err;
+  std::ofstream(folder / "a.avi") << "not a video";
+  std::ofstream(folder / "b.avi") << "not a video";
+  ASSERT_EQ(RunStereotrack("simulate pen --frames 1 --out " + (folder / "scene")).exit_code, 0);
+  const std::string pen = "pen --left " + (folder / "a.avi") + " --right " + (folder / "b.avi") +
+                          " --rig " + (folder / "scene/rig.yaml") + " --out " +
+                          (folder / "trace.csv");
+  r = RunStereotrack(pen);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("cannot be opened"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("[ WARN"), std::string::npos) << r.err;
+  r = RunStereotrack("-v 2 " + pen);
+  EXPECT_NE(r.err.find("[ "), std::string::npos) << r.err;
+}
+
 TEST(Cli, BadImageSetsAreAnsweredClearly) {
   REQUIRE_SAMPLE();
   TestFolder folder;

@@ -8,6 +8,7 @@
 
 #include "ball/ball_job.h"
 #include "commands.h"
+#include "common/number_checks.h"
 #include "common/stop_signal.h"
 #include "common/stream_flags.h"
 
@@ -24,7 +25,7 @@ void AddBallCommand(CLI::App& app) {
   command->add_option("--left", job->left, "Left frames (folder, 'glob', video, v4l2:, gst:)");
   command->add_option("--right", job->right, "Right frames");
   command->add_option("--fps", job->fps, "Frame rate of image sequences (they carry no times)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_option("--method", job->method, "default or baseline (the reference algorithm)")
       ->check(CLI::IsMember({"default", "baseline"}))
@@ -34,7 +35,7 @@ void AddBallCommand(CLI::App& app) {
                    job->options.filter.lift_prior_mm_s2,
                    "Also estimate a constant lift (curling shots): its prior std, mm/s^2 (0 "
                    "off; 3000 suits footballs)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   command->add_option("--out", job->out, "CSV, one row per frame (required)");
   AddOutputFlags(command, &job->outputs, "arm commands");

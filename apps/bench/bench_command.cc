@@ -10,6 +10,7 @@
 
 #include "bench/bench_common.h"
 #include "commands.h"
+#include "common/number_checks.h"
 #include "stereotrack/util/error.h"
 
 namespace stereotrack::apps {
@@ -26,17 +27,17 @@ void AddBenchCommand(CLI::App& app) {
       ->add_option("--frames",
                    args->frames,
                    "Frames to use (pen: played forwards and back, default 30; ball: default all)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   command->add_option("--threads", args->threads, "Threads (2: one camera per thread)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   command->add_option("--repeats", args->repeats, "Runs per method; the median is reported")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command
       ->add_option("--min-seconds", args->min_seconds, "Shortest timed run of the default method")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   command->add_flag("--json", args->json, "Print one JSON object on stdout");
   command->callback([args] {

@@ -7,6 +7,7 @@
 
 #include "calibrate/board_validator.h"
 #include "commands.h"
+#include "common/number_checks.h"
 #include "stereotrack/calib/board_render.h"
 #include "stereotrack/io/atomic_file.h"
 
@@ -58,10 +59,10 @@ void AddBoardCommand(CLI::App& app) {
   command->add_option("--out", args->out, "Output path without extension (.png and .svg added)")
       ->capture_default_str();
   command->add_option("--dpi", args->render.dpi, "PNG resolution")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_option("--margin-mm", args->render.margin_mm, "White margin (mm)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   command->callback([args] { RunBoard(*args); });
 }

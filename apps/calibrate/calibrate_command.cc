@@ -6,6 +6,7 @@
 #include "calibrate/board_validator.h"
 #include "calibrate/calibration_job.h"
 #include "commands.h"
+#include "common/number_checks.h"
 
 namespace stereotrack::apps {
 
@@ -41,10 +42,10 @@ void AddCalibrateCommand(CLI::App& app) {
       ->add_option("--max-view-error",
                    job->calibration.mono.max_view_error_px,
                    "Reject views above this RMS (px), worst first; 0 keeps all")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   command->add_option("--min-views", job->calibration.mono.min_views, "Fewest views accepted")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_flag(
       "--rational", job->calibration.mono.rational_model, "Rational distortion model (k4 k5 k6)");

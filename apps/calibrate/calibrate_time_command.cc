@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "common/number_checks.h"
 #include "stereotrack/ball/ball_time_tracks.h"
 #include "stereotrack/calib/temporal_calibration.h"
 #include "stereotrack/io/rig_file.h"
@@ -202,7 +203,7 @@ void AddCalibrateTimeCommand(CLI::App& app) {
       ->check(CLI::Range(0.001, 0.5))
       ->capture_default_str();
   command->add_option("--fps", args->fps, "Frame rate of image sequences without timestamps.csv")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_option("--out", args->out, "Rig file to write: the input rig with the timing")
       ->required();

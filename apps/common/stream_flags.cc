@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "common/number_checks.h"
 #include "stereotrack/io/memory_stereo_source.h"
 #include "stereotrack/util/error.h"
 
@@ -24,10 +25,10 @@ void AddRunnerFlags(CLI::App* command, RunnerOptions* options, bool* preload) {
                     options->realtime,
                     "Replay at the frames' own rate, dropping what processing cannot keep up with");
   command->add_option("--speed", options->speed, "Replay speed with --realtime (2: twice as fast)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_option("--queue", options->queue_capacity, "Frames that may wait for processing")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_flag(
       "--preload", *preload, "Decode every frame before starting (replays that outrun decoding)");

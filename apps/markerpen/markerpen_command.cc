@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "common/number_checks.h"
 #include "common/stop_signal.h"
 #include "common/stream_flags.h"
 #include "markerpen/markerpen_job.h"
@@ -48,7 +49,7 @@ void AddMarkerPenCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 0.999))
       ->capture_default_str();
   track->add_option("--fps", job->fps, "Frame rate of image sequences (they carry no times)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   track->add_option("--out", job->out, "Pose CSV, one row per frame (required)");
   AddOutputFlags(track, &job->outputs, "each frame's pose");
@@ -78,12 +79,12 @@ void AddMarkerPenCommand(CLI::App& app) {
       ->check(CLI::IsMember({"truncated-icosahedron", "dodecahedron", "cube"}))
       ->capture_default_str();
   net_command->add_option("--edge-mm", net->edge_mm, "Edge length")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   net_command->add_option("--marker-mm", net->marker_mm, "Marker side (default: fits the faces)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   net_command->add_option("--shaft-length-mm", net->shaft_length_mm, "Shaft face to tip")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   net_command->add_option("--dictionary", net->dictionary, "ArUco dictionary")
       ->capture_default_str();
@@ -130,10 +131,10 @@ void AddMarkerPenCommand(CLI::App& app) {
   calibrate_tip->add_option("--model", tip->model, "markerpen.yaml to update");
   calibrate_tip->add_option("--out", tip->out, "Write the model with the calibrated tip here");
   calibrate_tip->add_option("--max-residual-mm", tip->max_residual_mm, "RANSAC inlier distance")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   calibrate_tip->add_option("--min-rotation-deg", tip->min_rotation_deg, "Least rotation accepted")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   calibrate_tip->add_flag("--json", tip->json, "Print the result as JSON on stdout");
   calibrate_tip->callback([tip] { RunCalibrateTip(*tip); });
@@ -153,7 +154,7 @@ void AddMarkerPenCommand(CLI::App& app) {
       "x_mm,y_mm,z_mm,qw,qx,qy,qz (pen in camera) and robot_x_mm..robot_qz (gripper in base)");
   calibrate_robot->add_option("--out", robot->out, "robot_from_camera.yaml to write (R, T in mm)");
   calibrate_robot->add_option("--max-residual-mm", robot->max_residual_mm, "RANSAC inlier distance")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   calibrate_robot->add_flag("--json", robot->json, "Print the result as JSON on stdout");
   calibrate_robot->callback([robot] { RunCalibrateRobot(*robot); });
@@ -168,16 +169,16 @@ void AddMarkerPenCommand(CLI::App& app) {
   teach_command->add_option("--out", teach->out, "Waypoints CSV (mm, quaternion, rotation vector)");
   teach_command->add_option("--urscript", teach->urscript, "Universal Robots script of movel");
   teach_command->add_option("--smooth-mm", teach->path.smooth_mm, "Smoothing length")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   teach_command->add_option("--step-mm", teach->path.step_mm, "Waypoint spacing")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   teach_command->add_option("--step-deg", teach->path.step_deg, "Waypoint turn")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   teach_command->add_option("--speed-m-s", teach->ur.speed_m_s, "Tool speed in the script")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   teach_command->callback([teach] { RunTeach(*teach); });
 }

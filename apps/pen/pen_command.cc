@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "common/number_checks.h"
 #include "common/stop_signal.h"
 #include "common/stream_flags.h"
 #include "pen/pen_job.h"
@@ -22,7 +23,7 @@ void AddInputOptions(CLI::App* command, PenJob* job) {
   command->add_option("--left", job->left, "Left frames (folder, 'glob', video, v4l2:, gst:)");
   command->add_option("--right", job->right, "Right frames");
   command->add_option("--fps", job->fps, "Frame rate of image sequences (they carry no times)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
 }
 
@@ -60,7 +61,7 @@ void AddPenCommand(CLI::App& app) {
       "tune", "Learn the bands' colour boxes from frames that show the pen; write pen.yaml");
   AddInputOptions(tune_command, tune.get());
   tune_command->add_option("--frames", *tune_frames, "Frames to learn from (the first N)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   tune_command->add_option("--out", tune->out, "pen.yaml to write")->required();
   tune_command->add_flag("--json", *tune_json, "Print the summary as JSON on stdout");

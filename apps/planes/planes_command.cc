@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "common/number_checks.h"
 #include "common/stop_signal.h"
 #include "common/stream_flags.h"
 #include "planes/planes_job.h"
@@ -32,11 +33,11 @@ void AddPlanesCommand(CLI::App& app) {
                     "The pair is rectified: match along rows (without --rig, give --focal-px "
                     "and --baseline-mm)");
   command->add_option("--focal-px", job->focal_px, "Focal length (px) of a --rectified pair")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   command->add_option("--baseline-mm", job->baseline_mm, "Baseline (mm) of a --rectified pair")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   command->add_option("--fps", job->fps, "Frame rate of image sequences (they carry no times)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_option("--method", job->method, "default or baseline (the reference algorithm)")
       ->check(CLI::IsMember({"default", "baseline"}))
@@ -46,19 +47,19 @@ void AddPlanesCommand(CLI::App& app) {
       ->check(CLI::IsMember({"optimal", "midpoint", "dlt", "iterative-dlt"}))
       ->capture_default_str();
   command->add_option("--features", job->options.features.max_features, "Corners per image")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_option("--band-px", job->options.band_px, "Half-width of the epipolar band (px)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_option("--min-depth-mm", job->options.min_depth_mm, "Nearest depth searched")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_option("--max-depth-mm", job->options.max_depth_mm, "Farthest depth searched")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_option("--max-planes", job->options.planes.max_planes, "Planes per frame at most")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_flag("--no-subpixel", *subpixel_off, "Keep matches on whole pixels");
   command

@@ -7,6 +7,7 @@
 
 #include "calibrate/board_validator.h"
 #include "commands.h"
+#include "common/number_checks.h"
 #include "simulate/simulation_job.h"
 #include "stereotrack/util/error.h"
 
@@ -26,7 +27,7 @@ void AddSimulateCommand(CLI::App& app) {
       ->add_option("--frames",
                    args->frames,
                    "Number of frames (default: calibration 20, pen the whole recording)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   command->add_option("--seed", args->seed, "Seed: the same seed gives the same bytes")
       ->capture_default_str();
   command->add_option("--fps", args->fps, "Frame rate (default: 30, the ball scene 60)");
@@ -83,12 +84,12 @@ void AddSimulateCommand(CLI::App& app) {
   command
       ->add_option(
           "--distractors", p.distractors, "Coloured patches on the desk, band colours first (pen)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   // ball scene
   sim::BallSceneOptions& b = args->ball.options;
   command->add_option("--shots", b.shots, "Number of shots (ball)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->capture_default_str();
   command->add_option("--min-speed", b.min_speed_m_s, "Slowest kick, m/s (ball)")
       ->capture_default_str();
@@ -136,7 +137,7 @@ void AddSimulateCommand(CLI::App& app) {
                                       args->clutter,
                                       "Random objects in the background, half in the target's "
                                       "colours (calibration, pen, ball, markerpen)");
-  clutter->check(CLI::NonNegativeNumber)->capture_default_str();
+  clutter->check(kNonNegative)->capture_default_str();
   // camera effects
   command
       ->add_option(
@@ -166,7 +167,7 @@ void AddSimulateCommand(CLI::App& app) {
                    args->right_fps,
                    "The right camera runs free at this rate, numbering its own frames (fps; "
                    "default: frame for frame with the left)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   command
       ->add_option("--timestamp-jitter-s",
                    args->timestamp_jitter_s,
