@@ -1,7 +1,8 @@
 // stereotrack calibrate-time end to end: a ball run whose right camera is 6 ms late (its
 // timestamps jittering by 0.2 ms), its offset found from the footage alone, and the ball tracked
 // with the calibrated rig (which a rig without the timing cannot do at all); the same for the
-// pen writing; footage that cannot say is refused and nothing is written.
+// pen writing; a waved board's offset and readouts; footage that cannot say is refused and
+// nothing is written.
 
 #include <gtest/gtest.h>
 
@@ -93,6 +94,33 @@ TEST(CalibrateTimeCli, FindsTheOffsetOfThePenWritingAndThePenUsesIt) {
             nlohmann::json::parse(untimed.out)["found"].get<int>());
 }
 
+// A board waved for three seconds in front of a rig whose right camera exposes 21 ms before
+// the left, the two reading out in 18 and 12 ms, the stamps jittering by 0.3 ms: the offset and
+// each readout found from the footage alone, within the 0.3 ms and 10 % (measured here:
+// README "Camera timing").
+TEST(CalibrateTimeCli, FindsTheOffsetAndReadoutsOfAWavedBoard) {
+  TestFolder folder;
+  const std::string scene = folder / "waved";
+  ASSERT_EQ(RunStereotrack("simulate calibration --wave-s 0.7 --frames 90 --seed 4 "
+                           "--time-offset-s -0.021 --readout-left-s 0.018 --readout-right-s 0.012 "
+                           "--timestamp-jitter-s 0.0003 --out " +
+                           scene)
+                .exit_code,
+            0);
+  const RunResult r = RunStereotrack("calibrate-time --pipeline board --rolling --input " + scene +
+                                     " --out " + (folder / "rig.yaml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["time_offset_s"].get<double>(), -0.021, 0.0003) << r.out;
+  EXPECT_NEAR(j["readout_left_s"].get<double>(), 0.018, 0.0018) << r.out;
+  EXPECT_NEAR(j["readout_right_s"].get<double>(), 0.012, 0.0012) << r.out;
+  EXPECT_LT(j["epipolar_rms_after_px"].get<double>(),
+            0.5 * j["epipolar_rms_before_px"].get<double>());
+  const RigTiming written = ReadRig(folder / "rig.yaml").timing();
+  EXPECT_NEAR(written.readout_left_s, j["readout_left_s"].get<double>(), 1e-9);
+  EXPECT_NEAR(written.readout_right_s, j["readout_right_s"].get<double>(), 1e-9);
+}
+
 TEST(CalibrateTimeCli, FootageThatCannotSayIsRefusedAndNothingIsWritten) {
   TestFolder folder;
   const std::string scene = folder / "still";
@@ -105,10 +133,28 @@ TEST(CalibrateTimeCli, FootageThatCannotSayIsRefusedAndNothingIsWritten) {
   EXPECT_NE(r.err.find("too few"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("not written"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(folder / "rig.yaml"));
+  // No board in it.
   r = RunStereotrack("calibrate-time --input " + scene + " --pipeline board --out " +
                      (folder / "rig.yaml"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("not built yet"), std::string::npos) << r.err;
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("found in 0 left and 0 right of 20 frames"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder / "rig.yaml"));
+  // A board held all but still: neither the readout nor the offset can be seen.
+  const std::string still = folder / "board";
+  ASSERT_EQ(RunStereotrack("simulate calibration --wave-s 1000 --frames 20 --time-offset-s 0.01 "
+                           "--readout-s 0.02 --out " +
+                           still)
+                .exit_code,
+            0);
+  r = RunStereotrack("calibrate-time --input " + still + " --pipeline board --rolling --out " +
+                     (folder / "rig.yaml"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("readout is not determined"), std::string::npos) << r.err;
+  r = RunStereotrack("calibrate-time --input " + still + " --pipeline board --out " +
+                     (folder / "rig.yaml"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("too little motion"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder / "rig.yaml"));
   EXPECT_EQ(RunStereotrack("calibrate-time --input " + scene).exit_code, 2);  // no --out
 }
 

@@ -1,5 +1,6 @@
 // stereotrack calibrate-time: the rig's time offset (and, with --rolling, the cameras'
-// readout) from footage of kicked balls (calib/temporal_calibration.h) or of the pen writing
+// readout) from footage of kicked balls or a waved board (calib/temporal_calibration.h; the
+// board's readouts calib/readout_calibration.h) or of the pen writing
 // (pen/pen_time_calibration.h), written into a copy of the rig file.
 
 #include <fmt/format.h>
@@ -9,9 +10,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "calibrate/board_validator.h"
 #include "commands.h"
 #include "common/number_checks.h"
 #include "stereotrack/ball/ball_time_tracks.h"
+#include "stereotrack/calib/board_time_tracks.h"
+#include "stereotrack/calib/readout_calibration.h"
 #include "stereotrack/calib/temporal_calibration.h"
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/stereo_source.h"
@@ -29,6 +33,7 @@ struct CalibrateTimeArgs {
   std::string right;
   std::string pipeline = "ball";
   std::string pen;
+  std::string board = "chessboard:9x6:25";
   std::string out;
   double fps = 30;
   bool json = false;
@@ -49,7 +54,8 @@ void WriteAndReport(const CalibrateTimeArgs& args,
   WriteRig(args.out, rig);
   figures["time_offset_s"] = timing.time_offset_s;
   figures["time_offset_sigma_s"] = offset_sigma_s;
-  figures["readout_s"] = timing.readout_left_s;
+  figures["readout_left_s"] = timing.readout_left_s;
+  figures["readout_right_s"] = timing.readout_right_s;
   figures["readout_sigma_s"] = readout_sigma_s;
   figures["rolling"] = args.options.rolling;
   figures["output"] = args.out;
@@ -62,10 +68,14 @@ void WriteAndReport(const CalibrateTimeArgs& args,
       "wrote {}\n",
       1e3 * timing.time_offset_s,
       1e3 * offset_sigma_s,
-      args.options.rolling
+      !args.options.rolling ? std::string()
+      : timing.readout_left_s == timing.readout_right_s
           ? fmt::format(
                 "; readout {:.2f} +- {:.2f} ms", 1e3 * timing.readout_left_s, 1e3 * readout_sigma_s)
-          : "",
+          : fmt::format("; readouts {:.2f} (left) and {:.2f} (right) +- {:.2f} ms",
+                        1e3 * timing.readout_left_s,
+                        1e3 * timing.readout_right_s,
+                        1e3 * readout_sigma_s),
       text,
       args.out);
 }
@@ -73,7 +83,8 @@ void WriteAndReport(const CalibrateTimeArgs& args,
 // The ball's tracks fitted by their epipolar distances (calib/temporal_calibration.h).
 void CalibrateFromBall(const CalibrateTimeArgs& args, StereoSource& source, const StereoRig& rig) {
   TemporalCalibrationOptions options = args.options;
-  options.readout_s = rig.timing().readout_left_s;
+  options.readout_left_s = rig.timing().readout_left_s;
+  options.readout_right_s = rig.timing().readout_right_s;
   const BallTimeTracks tracks = MeasureBallTimeTracks(source, rig);
   const TemporalCalibrationResult r = CalibrateTime(rig, tracks.left, tracks.right, options);
   if (!r.success) {
@@ -141,12 +152,72 @@ void CalibrateFromPen(const CalibrateTimeArgs& args, StereoSource& source, const
                              r.trials));
 }
 
-void RunCalibrateTime(CalibrateTimeArgs args) {
-  if (args.pipeline == "board") {
-    throw UsageError(
-        "calibrate-time: --pipeline board is not built yet; film the ball in flight or the pen "
-        "writing (--pipeline ball or pen)");
+// The board's corners: with --rolling each camera's readout from how the moving board's image
+// departs from a flat board's (calib/readout_calibration.h), then the offset from the corners'
+// epipolar distances (calib/temporal_calibration.h) under those readouts.
+void CalibrateFromBoard(const CalibrateTimeArgs& args, StereoSource& source, const StereoRig& rig) {
+  BoardTimeTracks tracks(ParseBoardSpec(args.board));
+  StereoFrame frame;
+  while (source.Read(&frame)) tracks.Add(frame);
+  const int found_left = static_cast<int>(tracks.Views(RigSide::kLeft).size());
+  const int found_right = static_cast<int>(tracks.Views(RigSide::kRight).size());
+  const std::string seen = fmt::format("the board {} found in {} left and {} right of {} frames",
+                                       args.board,
+                                       found_left,
+                                       found_right,
+                                       tracks.frames());
+  TemporalCalibrationOptions options = args.options;
+  options.rolling = false;
+  options.readout_left_s = rig.timing().readout_left_s;
+  options.readout_right_s = rig.timing().readout_right_s;
+  nlohmann::json figures = {
+      {"frames", tracks.frames()}, {"found_left", found_left}, {"found_right", found_right}};
+  double readout_sigma_s = 0;
+  if (args.options.rolling) {
+    ReadoutCalibrationOptions readout_options;
+    readout_options.max_readout_s = args.options.max_readout_s;
+    for (const RigSide side : {RigSide::kLeft, RigSide::kRight}) {
+      const char* name = side == RigSide::kLeft ? "left" : "right";
+      const ReadoutCalibrationResult r = CalibrateReadout(rig.camera(side),
+                                                          tracks.detector().CornerPositions(),
+                                                          tracks.Views(side),
+                                                          readout_options);
+      if (!r.success) {
+        throw Error(fmt::format("calibrate-time: the {} camera's readout: {} ({}); {} not written",
+                                name,
+                                r.message,
+                                seen,
+                                args.out));
+      }
+      (side == RigSide::kLeft ? options.readout_left_s : options.readout_right_s) = r.readout_s;
+      readout_sigma_s = std::max(readout_sigma_s, r.sigma_s);
+      figures[fmt::format("readout_{}_sigma_s", name)] = r.sigma_s;
+      figures[fmt::format("board_rms_{}_global_px", name)] = r.rms_global_px;
+      figures[fmt::format("board_rms_{}_px", name)] = r.rms_px;
+    }
   }
+  const TemporalCalibrationResult r =
+      CalibrateTime(rig, tracks.Tracks(RigSide::kLeft), tracks.Tracks(RigSide::kRight), options);
+  if (!r.success) {
+    throw Error(fmt::format("calibrate-time: {} ({}); {} not written", r.message, seen, args.out));
+  }
+  figures["epipolar_rms_before_px"] = r.rms_before_px;
+  figures["epipolar_rms_after_px"] = r.rms_after_px;
+  figures["points"] = r.points;
+  WriteAndReport(args,
+                 rig,
+                 r.timing,
+                 r.offset_sigma_s,
+                 readout_sigma_s,
+                 figures,
+                 fmt::format("epipolar RMS {:.3f} -> {:.3f} px over {} corner sightings; {}",
+                             r.rms_before_px,
+                             r.rms_after_px,
+                             r.points,
+                             seen));
+}
+
+void RunCalibrateTime(CalibrateTimeArgs args) {
   if (!args.input.empty()) {
     const std::filesystem::path input(args.input);
     if (args.rig.empty()) args.rig = (input / "rig.yaml").string();
@@ -167,6 +238,8 @@ void RunCalibrateTime(CalibrateTimeArgs args) {
   std::unique_ptr<StereoSource> source = OpenStereoSource(args.left, args.right, source_options);
   if (args.pipeline == "pen") {
     CalibrateFromPen(args, *source, rig);
+  } else if (args.pipeline == "board") {
+    CalibrateFromBoard(args, *source, rig);
   } else {
     CalibrateFromBall(args, *source, rig);
   }
@@ -187,10 +260,14 @@ void AddCalibrateTimeCommand(CLI::App& app) {
       ->add_option("--pipeline",
                    args->pipeline,
                    "What the footage shows: ball (kicked), pen (writing on paper; the footage "
-                   "is held in memory) (board: not yet)")
+                   "is held in memory), board (waved in front of the rig; --rolling: each "
+                   "camera's readout from it too)")
       ->check(CLI::IsMember({"ball", "pen", "board"}))
       ->capture_default_str();
   command->add_option("--pen", args->pen, "The pen's pen.yaml (default: DIR/pen.yaml if any)");
+  command->add_option("--board", args->board, "The waved board (--pipeline board)")
+      ->check(BoardValidator())
+      ->capture_default_str();
   command->add_flag(
       "--rolling", args->options.rolling, "Also estimate the rolling-shutter readout");
   command

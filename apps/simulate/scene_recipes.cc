@@ -98,27 +98,42 @@ SceneRecipe CalibrationRecipe(const CalibrationSceneArgs& args,
                               uint64_t seed) {
   const StereoRig rig = sim::DefaultStereoRig();
   sim::CalibrationSceneOptions options = args.options;
-  options.frames = frames > 0 ? frames : 20;
+  options.Check();
+  const bool waved = options.wave_s > 0;
+  fps = fps > 0 ? fps : 30;
+  // Still: one pose a frame. Waved: 20 s by default, and a pose every wave_s seconds of it.
+  frames = frames > 0 ? frames : waved ? static_cast<int>(std::lround(20 * fps)) : 20;
+  options.frames = waved ? static_cast<int>(std::ceil(frames / fps / options.wave_s)) + 1 : frames;
   options.seed = seed;
   auto scene = std::make_shared<sim::CalibrationScene>(rig, options);
   SceneRecipe recipe;
   recipe.rig = rig;
   recipe.mono = options.mono;
-  recipe.frames = scene->NumFrames();
-  recipe.fps = fps > 0 ? fps : 30;
+  recipe.frames = frames;
+  recipe.fps = fps;
   recipe.truth_columns = PoseCsvColumns();
-  recipe.scene_at = [scene](int frame, double) { return scene->SceneOf(frame); };
-  recipe.truth_rows = [scene](int frame, double time_s) {
-    return OneRow(PoseCsvRow(frame, time_s, scene->RigFromBoard(frame), true));
-  };
+  if (waved) {
+    recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
+    recipe.truth_rows = [scene](int frame, double time_s) {
+      return OneRow(PoseCsvRow(frame, time_s, scene->RigFromBoardAt(time_s), true));
+    };
+  } else {
+    recipe.scene_at = [scene](int frame, double) { return scene->SceneOf(frame); };
+    recipe.truth_rows = [scene](int frame, double time_s) {
+      return OneRow(PoseCsvRow(frame, time_s, scene->RigFromBoard(frame), true));
+    };
+  }
   recipe.write_files = [options](const std::string&, cv::FileStorage& fs) {
     fs << "board" << options.board << "mono" << static_cast<int>(options.mono) << "min_distance_mm"
        << options.min_distance_mm << "max_distance_mm" << options.max_distance_mm << "max_tilt_deg"
        << options.max_tilt_deg << "image_margin_px" << options.image_margin_px << "paper_margin_mm"
-       << options.paper_margin_mm;
+       << options.paper_margin_mm << "wave_s" << options.wave_s << "poses" << options.frames;
   };
   recipe.description =
-      fmt::format("board {}, truth = board pose (rig_from_board)", scene->board().ToString());
+      fmt::format("board {}{}, truth = board pose (rig_from_board{})",
+                  scene->board().ToString(),
+                  waved ? fmt::format(" waved through {} poses", options.frames) : std::string(),
+                  waved ? " at the left camera's frame time" : "");
   return recipe;
 }
 

@@ -24,9 +24,10 @@ void AddSimulateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"calibration", "pen", "ball", "markerpen", "planes"}));
   command->add_option("--out", args->out, "Output folder")->required();
   command
-      ->add_option("--frames",
-                   args->frames,
-                   "Number of frames (default: calibration 20, pen the whole recording)")
+      ->add_option(
+          "--frames",
+          args->frames,
+          "Number of frames (default: calibration 20, waved 20 s; pen the whole recording)")
       ->check(kNonNegative);
   command->add_option("--seed", args->seed, "Seed: the same seed gives the same bytes")
       ->capture_default_str();
@@ -43,6 +44,12 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--max-tilt-deg", c.max_tilt_deg, "Largest board tilt (calibration)")
       ->capture_default_str();
+  command
+      ->add_option("--wave-s",
+                   c.wave_s,
+                   "The board waved, moving on to a new pose every this many seconds "
+                   "(calibration; for calibrate-time --pipeline board; default 20 s of frames)")
+      ->check(kPositive);
   // pen scene
   sim::PenSceneOptions& p = args->pen.options;
   command->add_option("--trajectory",

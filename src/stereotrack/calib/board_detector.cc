@@ -47,7 +47,8 @@ BoardObservation BoardDetector::Detect(const cv::Mat& image) const {
       cv::findChessboardCorners(gray,
                                 pattern,
                                 observation.pixels,
-                                cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+                                cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE |
+                                    (options_.fast_check ? cv::CALIB_CB_FAST_CHECK : 0));
   if (!observation.found) {
     observation.pixels.clear();
     return observation;

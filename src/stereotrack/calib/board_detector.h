@@ -16,6 +16,9 @@ struct BoardDetectorOptions {
   /// cornerSubPix winSize for chessboards, as OpenCV's samples pass it: the half side, so the
   /// search window is (2N+1) x (2N+1) pixels. OpenCV's samples use 11, its calibration test 5.
   int subpix_window = 11;
+  /// Chessboards: first OpenCV's quick test for a board (CALIB_CB_FAST_CHECK), so that a frame
+  /// without one costs milliseconds instead of most of a second (for video).
+  bool fast_check = false;
 
   // Throws Error unless subpix_window >= 1.
   void Check() const;

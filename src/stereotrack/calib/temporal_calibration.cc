@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 
+#include "stereotrack/calib/track_interpolation.h"
 #include "stereotrack/util/error.h"
 
 namespace stereotrack {
@@ -29,33 +30,6 @@ Samples Undistorted(const Camera& camera, const ImageTrack& track) {
   return s;
 }
 
-// The track's ideal pixel at exposure time `t`, by the cubic through the four samples around
-// it (the two on each side; a line where only one is on a side); nullopt outside the samples or
-// across a gap. `times` are the samples' exposure times, rising.
-std::optional<Eigen::Vector2d> At(const std::vector<double>& times,
-                                  const std::vector<Eigen::Vector2d>& ideal,
-                                  double t,
-                                  double max_gap_s) {
-  const auto after = std::upper_bound(times.begin(), times.end(), t);
-  if (after == times.begin() || after == times.end()) return std::nullopt;
-  const int j = static_cast<int>(after - times.begin());  // times[j - 1] <= t < times[j]
-  if (times[j] - times[j - 1] > max_gap_s) return std::nullopt;
-  int first = j - 1, last = j;
-  if (first > 0 && times[first] - times[first - 1] <= max_gap_s) --first;
-  if (last + 1 < static_cast<int>(times.size()) && times[last + 1] - times[last] <= max_gap_s) {
-    ++last;
-  }
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  for (int a = first; a <= last; ++a) {
-    double weight = 1;
-    for (int b = first; b <= last; ++b) {
-      if (b != a) weight *= (t - times[b]) / (times[a] - times[b]);
-    }
-    sum += weight * ideal[a];
-  }
-  return sum;
-}
-
 class EpipolarCost {
  public:
   EpipolarCost(const StereoRig& rig,
@@ -70,8 +44,10 @@ class EpipolarCost {
   }
 
   // Signed epipolar distances (px, right image) of every left point that pairs under the timing
-  // (offset, readout), each tagged with its index so that two evaluations line up.
-  std::vector<std::pair<int, double>> Residuals(double offset_s, double readout_s) const {
+  // (offset, readouts), each tagged with its index so that two evaluations line up.
+  std::vector<std::pair<int, double>> Residuals(double offset_s,
+                                                double readout_left_s,
+                                                double readout_right_s) const {
     const double height = rig_.image_size().height;
     std::vector<std::pair<int, double>> residuals;
     int index = 0;
@@ -80,23 +56,23 @@ class EpipolarCost {
       const Samples& r = right_[k];
       std::vector<double> right_times(r.stamp_s.size());
       for (size_t j = 0; j < r.stamp_s.size(); ++j) {
-        right_times[j] = r.stamp_s[j] + offset_s + r.row[j] * readout_s / height;
+        right_times[j] = r.stamp_s[j] + offset_s + r.row[j] * readout_right_s / height;
       }
       std::vector<double> left_times(l.stamp_s.size());
       for (size_t i = 0; i < l.stamp_s.size(); ++i) {
-        left_times[i] = l.stamp_s[i] + l.row[i] * readout_s / height;
+        left_times[i] = l.stamp_s[i] + l.row[i] * readout_left_s / height;
       }
       // Both ways: each left point with the right track at its time, and each right point with
       // the left track at its time, so that the interpolation's own error (an approaching
       // ball's image speeds up) pulls the two halves apart instead of biasing the offset.
       for (size_t i = 0; i < l.stamp_s.size(); ++i, ++index) {
         const std::optional<Eigen::Vector2d> partner =
-            At(right_times, r.ideal, left_times[i], options_.max_gap_s);
+            InterpolateTrack(right_times, r.ideal, left_times[i], options_.max_gap_s);
         if (partner) residuals.emplace_back(index, Distance(l.ideal[i], *partner));
       }
       for (size_t j = 0; j < r.stamp_s.size(); ++j, ++index) {
         const std::optional<Eigen::Vector2d> partner =
-            At(left_times, l.ideal, right_times[j], options_.max_gap_s);
+            InterpolateTrack(left_times, l.ideal, right_times[j], options_.max_gap_s);
         if (partner) residuals.emplace_back(index, Distance(*partner, r.ideal[j]));
       }
     }
@@ -141,7 +117,9 @@ class EpipolarCost {
 void TemporalCalibrationOptions::Check() const {
   THROW_CHECK(max_offset_s > 0 && max_offset_s < 1 && max_readout_s > 0 && max_readout_s < 1,
               "calibrate-time: the offset and readout ranges must be in (0, 1) s");
-  THROW_CHECK(readout_s >= 0 && readout_s < 1, "calibrate-time: the readout must be in [0, 1) s");
+  THROW_CHECK(
+      readout_left_s >= 0 && readout_left_s < 1 && readout_right_s >= 0 && readout_right_s < 1,
+      "calibrate-time: the readouts must be in [0, 1) s");
   THROW_CHECK(max_gap_s > 0 && min_points >= 3 && min_speed_across_px_s >= 0,
               "calibrate-time: max gap, fewest points and least speed must be positive");
 }
@@ -165,19 +143,25 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
               left.size(),
               right.size());
   const EpipolarCost cost(rig, left, right, options);
+  // The residuals at (offset, readout): with --rolling one trial readout for both cameras, else
+  // the readouts given.
+  auto residuals = [&](double offset_s, double readout_s) {
+    return options.rolling
+               ? cost.Residuals(offset_s, readout_s, readout_s)
+               : cost.Residuals(offset_s, options.readout_left_s, options.readout_right_s);
+  };
   TemporalCalibrationResult result;
-  result.rms_before_px = EpipolarCost::Rms(cost.Residuals(0, options.readout_s));
+  result.rms_before_px = EpipolarCost::Rms(residuals(0, 0));
 
   // The basin: a search over the offsets (and readouts) in steps of half a millisecond.
   const double step = 0.0005;
-  double best_offset = 0, best_readout = options.readout_s;
+  double best_offset = 0, best_readout = 0;
   double best_rms = std::numeric_limits<double>::infinity();
-  const double first_readout = options.rolling ? 0.0 : options.readout_s;
-  const double last_readout = options.rolling ? options.max_readout_s : options.readout_s;
-  for (double readout = first_readout; readout <= last_readout + 1e-12; readout += 2 * step) {
+  const double last_readout = options.rolling ? options.max_readout_s : 0.0;
+  for (double readout = 0; readout <= last_readout + 1e-12; readout += 2 * step) {
     for (double offset = -options.max_offset_s; offset <= options.max_offset_s + 1e-12;
          offset += step) {
-      const std::vector<std::pair<int, double>> r = cost.Residuals(offset, readout);
+      const std::vector<std::pair<int, double>> r = residuals(offset, readout);
       if (static_cast<int>(r.size()) < options.min_points) continue;
       const double robust = EpipolarCost::RobustCost(r);
       if (robust < best_rms) best_rms = robust, best_offset = offset, best_readout = readout;
@@ -200,13 +184,13 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
   int used = 0;
   for (int iteration = 0; iteration < 10; ++iteration) {
     const double h = 1e-4;
-    const std::vector<std::pair<int, double>> r0 = cost.Residuals(x[0], x[1]);
+    const std::vector<std::pair<int, double>> r0 = residuals(x[0], x[1]);
     std::vector<std::vector<std::pair<int, double>>> plus(n_params), minus(n_params);
     for (int p = 0; p < n_params; ++p) {
       Eigen::Vector2d d = Eigen::Vector2d::Zero();
       d[p] = h;
-      plus[p] = cost.Residuals(x[0] + d[0], x[1] + d[1]);
-      minus[p] = cost.Residuals(x[0] - d[0], x[1] - d[1]);
+      plus[p] = residuals(x[0] + d[0], x[1] + d[1]);
+      minus[p] = residuals(x[0] - d[0], x[1] - d[1]);
     }
     // Points present in every evaluation.
     std::vector<int> indices;
@@ -266,7 +250,8 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
   const Eigen::MatrixXd covariance = variance * jtj.inverse();
   result.timing.time_offset_s = x[0];
   result.offset_sigma_s = std::sqrt(covariance(0, 0));
-  result.timing.readout_left_s = result.timing.readout_right_s = x[1];
+  result.timing.readout_left_s = options.rolling ? x[1] : options.readout_left_s;
+  result.timing.readout_right_s = options.rolling ? x[1] : options.readout_right_s;
   if (options.rolling) {
     result.readout_sigma_s = std::sqrt(covariance(1, 1));
     // Equal readouts delay the same rows of both images alike: a rig whose epipolar lines run
@@ -276,7 +261,7 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
       return result;
     }
   }
-  result.rms_after_px = EpipolarCost::Rms(cost.Residuals(x[0], x[1]));
+  result.rms_after_px = EpipolarCost::Rms(residuals(x[0], x[1]));
   result.success = true;
   return result;
 }

@@ -35,10 +35,11 @@ struct TemporalCalibrationOptions {
   /// Search the offset within +-max_offset_s (s); a whole frame period covers any pairing.
   double max_offset_s = 0.04;
   /// Also estimate one readout for both cameras, within [0, max_readout_s] (s); without it,
-  /// both cameras read out in `readout_s` (0: global shutters).
+  /// the cameras read out in `readout_left_s` and `readout_right_s` (0: global shutters).
   bool rolling = false;
   double max_readout_s = 0.04;
-  double readout_s = 0;
+  double readout_left_s = 0;
+  double readout_right_s = 0;
   /// Right samples further apart than this around a left point leave it unpaired (s).
   double max_gap_s = 0.2;
   /// Fewest paired points, and smallest spread of the offset's derivative (px/s, the RMS speed

@@ -1,5 +1,6 @@
 #include "stereotrack/sim/calibration_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "stereotrack/sim/clutter.h"
@@ -28,6 +29,7 @@ void CalibrationSceneOptions::Check() const {
               "calibration scene: distances must satisfy 0 < min <= max, got {} and {}",
               min_distance_mm,
               max_distance_mm);
+  THROW_CHECK(wave_s >= 0, "calibration scene: the wave time must be >= 0 s, got {}", wave_s);
   THROW_CHECK(max_tilt_deg >= 0 && max_tilt_deg < 80,
               "calibration scene: the tilt must be 0..80 degrees, got {}",
               max_tilt_deg);
@@ -91,7 +93,19 @@ CalibrationScene::CalibrationScene(const StereoRig& rig, const CalibrationSceneO
   }
 }
 
-Scene CalibrationScene::SceneOf(int frame) const {
+Rigid3d CalibrationScene::RigFromBoardAt(double time_s) const {
+  THROW_CHECK(options_.wave_s > 0, "calibration scene: a still board has no pose over time");
+  const double u = std::clamp(time_s / options_.wave_s, 0.0, NumFrames() - 1.0);
+  const int from = std::min(static_cast<int>(u), NumFrames() - 1);
+  const int to = std::min(from + 1, NumFrames() - 1);
+  const double f = u - from;
+  const double s = f * f * (3 - 2 * f);
+  const Rigid3d& a = rig_from_board_[from];
+  const Rigid3d& b = rig_from_board_[to];
+  return Rigid3d(a.rotation.slerp(s, b.rotation), (1 - s) * a.translation + s * b.translation);
+}
+
+Scene CalibrationScene::SceneWith(const Rigid3d& rig_from_board) const {
   Scene scene;
   const cv::Size2d pattern = board_.SizeMm();
   const cv::Point2d origin = board_.OriginInPatternMm();
@@ -101,7 +115,7 @@ Scene CalibrationScene::SceneOf(int frame) const {
                                  Eigen::Vector3d(-origin.x - margin, -origin.y - margin, 0));
   scene.Add({"board",
              Rectangle{Eigen::Vector2d(pattern.width + 2 * margin, pattern.height + 2 * margin)},
-             RigFromBoard(frame) * board_from_sheet,
+             rig_from_board * board_from_sheet,
              board_texture_});
   ClutterOptions clutter;
   clutter.count = options_.clutter;

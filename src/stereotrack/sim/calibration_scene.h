@@ -2,7 +2,11 @@
 
 // The `calibration` scene: a printed board at varied poses that cover the image, seen by a
 // stereo rig (or its left camera alone), in front of a textured wall. Every pose keeps the
-// whole pattern inside every image, so each frame is a usable view.
+// whole pattern inside every image, so each frame is a usable view. Waved (`wave_s` > 0), the
+// board moves on from one pose to the next every `wave_s` seconds, as a hand waves it in front
+// of the rig for temporal calibration: it eases out of each pose and into the next (smoothstep
+// in time, the rotation along the shortest arc), so it pauses at each and moves fastest between;
+// between poses part of it may leave an image.
 
 #include <cstdint>
 #include <string>
@@ -17,8 +21,10 @@ namespace stereotrack::sim {
 struct CalibrationSceneOptions {
   /// The board string (calib/board.h).
   std::string board = "chessboard:9x6:25";
-  /// Number of views.
+  /// Number of views (the poses the waved board passes through).
   int frames = 20;
+  /// The waved board's time from one pose to the next (s); 0: still, one pose a frame.
+  double wave_s = 0;
   /// Left camera only.
   bool mono = false;
   /// Seed of the poses.
@@ -48,10 +54,16 @@ class CalibrationScene {
   int NumFrames() const { return static_cast<int>(rig_from_board_.size()); }
   // The board pose of a frame (rig = left camera frame).
   const Rigid3d& RigFromBoard(int frame) const { return rig_from_board_[frame]; }
+  // The waved board's pose at time t (s; the last pose after the last); needs wave_s > 0.
+  Rigid3d RigFromBoardAt(double time_s) const;
   // The scene of a frame (world = rig frame).
-  Scene SceneOf(int frame) const;
+  Scene SceneOf(int frame) const { return SceneWith(RigFromBoard(frame)); }
+  // The waved board's scene at time t (s).
+  Scene SceneAt(double time_s) const { return SceneWith(RigFromBoardAt(time_s)); }
 
  private:
+  Scene SceneWith(const Rigid3d& rig_from_board) const;
+
   StereoRig rig_;
   CalibrationSceneOptions options_;
   BoardSpec board_;
