@@ -1,5 +1,5 @@
 // stereotrack markerpen end to end: a simulated pen in free motion tracked and scored with
-// eval's pose and tip metrics, and bad input.
+// eval's pose and tip metrics, the calibrations (readout, tip, layout, robot), and bad input.
 
 #include <gtest/gtest.h>
 
@@ -61,6 +61,45 @@ TEST(MarkerPenCli, TracksAFreelyMovingPenAndEvalScoresIt) {
   // The first waypoint is the tip of the first tracked frame, in metres in the script.
   const CsvTable poses = CsvTable::Read(out);
   EXPECT_NEAR(waypoints.Number(0, "x_mm"), poses.Number(0, "tip_x_mm"), 1.0);
+}
+
+// A camera reading its rows out in 25 ms (1920x1200, the pen moving freely at 0.6 m): the
+// readout found from the footage itself within the 10 %, and the pen tracked with it
+// within the 0.5 mm and 0.1 degrees (the figures: README "Camera timing"); a pen held
+// still cannot say and is refused.
+TEST(MarkerPenCli, CalibratesTheReadoutFromTheFootageItTracks) {
+  TestFolder folder;
+  const std::string scene = folder / "pen";
+  ASSERT_EQ(
+      RunStereotrack("simulate markerpen --readout-s 0.025 --frames 30 --seed 3 --out " + scene)
+          .exit_code,
+      0);
+  const RunResult r = RunStereotrack("markerpen calibrate-readout --input " + scene + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double readout = nlohmann::json::parse(r.out)["readout_s"].get<double>();
+  EXPECT_NEAR(readout, 0.025, 0.0025) << r.out;
+  const std::string out = folder / "pose.csv";
+  ASSERT_EQ(RunStereotrack("markerpen track --input " + scene + " --readout-s " +
+                           std::to_string(readout) + " --out " + out)
+                .exit_code,
+            0);
+  const RunResult scored =
+      RunStereotrack("eval --truth " + scene + "/truth.csv --estimate " + out + " --json");
+  ASSERT_EQ(scored.exit_code, 0) << scored.err;
+  const nlohmann::json e = nlohmann::json::parse(scored.out);
+  EXPECT_GE(e["detected"].get<int>(), 29);  // the first frame of a track is withheld
+  EXPECT_LE(e["tip_mm"]["rms"].get<double>(), 0.5);
+  EXPECT_LE(e["rotation_deg"]["rms"].get<double>(), 0.1);
+
+  const std::string still = folder / "still";
+  ASSERT_EQ(RunStereotrack("simulate markerpen --motion static --readout-s 0.025 --frames 15 "
+                           "--out " +
+                           still)
+                .exit_code,
+            0);
+  const RunResult refused = RunStereotrack("markerpen calibrate-readout --input " + still);
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find("not determined"), std::string::npos) << refused.err;
 }
 
 TEST(MarkerPenCli, TracksWithTwoCamerasFromARigFolder) {

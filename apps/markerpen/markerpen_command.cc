@@ -92,6 +92,47 @@ void AddMarkerPenCommand(CLI::App& app) {
   net_command->add_option("--model", net->model, "markerpen.yaml of the body as designed");
   net_command->callback([net] { RunNet(*net); });
 
+  auto readout = std::make_shared<MarkerPenJob>();
+  auto readout_json = std::make_shared<bool>(false);
+  CLI::App* calibrate_readout = command->add_subcommand(
+      "calibrate-readout",
+      "The camera's rolling-shutter readout from footage of the pen moving (for track "
+      "--readout-s)");
+  calibrate_readout
+      ->add_option("--input",
+                   readout->input,
+                   "Folder with camera.yaml, markerpen.yaml, cam/; or frames with --camera and "
+                   "--model")
+      ->required();
+  calibrate_readout->add_option("--camera", readout->camera, "Camera file");
+  calibrate_readout->add_option("--model", readout->model, "markerpen.yaml");
+  calibrate_readout
+      ->add_option("--fps", readout->fps, "Frame rate of image sequences without timestamps.csv")
+      ->check(kPositive)
+      ->capture_default_str();
+  calibrate_readout
+      ->add_option("--max-readout-s", readout->max_readout_s, "Longest readout searched (s)")
+      ->check(CLI::Range(0.001, 0.5))
+      ->capture_default_str();
+  calibrate_readout->add_flag("--json", *readout_json, "Print the summary as JSON on stdout");
+  calibrate_readout->callback([readout, readout_json] {
+    const nlohmann::json s = RunMarkerPenReadout(*readout);
+    if (*readout_json) {
+      std::cout << s.dump(2) << std::endl;
+      return;
+    }
+    std::cout << fmt::format(
+        "readout {:.2f} +- {:.2f} ms over {} of {} frames (the pen's fit RMS {:.3f} px as a "
+        "global shutter, {:.3f} with the readout); track with --readout-s {:.5f}\n",
+        1e3 * s["readout_s"].get<double>(),
+        1e3 * s["readout_sigma_s"].get<double>(),
+        s["views_used"].get<int>(),
+        s["frames"].get<int>(),
+        s["rms_px_global"].get<double>(),
+        s["rms_px"].get<double>(),
+        s["readout_s"].get<double>());
+  });
+
   auto geometry = std::make_shared<MarkerPenJob>();
   auto geometry_json = std::make_shared<bool>(false);
   CLI::App* calibrate_geometry = command->add_subcommand(

@@ -18,6 +18,7 @@
 #include "stereotrack/markerpen/marker_pose.h"
 #include "stereotrack/markerpen/markerpen_file.h"
 #include "stereotrack/markerpen/markerpen_overlay.h"
+#include "stereotrack/markerpen/markerpen_readout.h"
 #include "stereotrack/markerpen/markerpen_rig_tracker.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/timing.h"
@@ -91,8 +92,8 @@ const std::vector<std::string>& MarkerPenColumns() {
 }
 
 // Fills the camera, model and frame paths from --input DIR where they were not given; returns
-// the frame source.
-std::string ResolveInput(MarkerPenJob* job, const std::string& command) {
+// the frame source. Throws UsageError where any is missing, or --out where `needs_out`.
+std::string ResolveInput(MarkerPenJob* job, const std::string& command, bool needs_out = true) {
   std::string frames = job->input;
   if (!job->input.empty() && fs::is_directory(job->input) &&
       fs::exists(fs::path(job->input) / "markerpen.yaml")) {
@@ -106,7 +107,9 @@ std::string ResolveInput(MarkerPenJob* job, const std::string& command) {
         "with --camera and --model",
         command));
   }
-  if (job->out.empty()) throw UsageError(fmt::format("markerpen {}: give --out FILE", command));
+  if (needs_out && job->out.empty()) {
+    throw UsageError(fmt::format("markerpen {}: give --out FILE", command));
+  }
   return frames;
 }
 
@@ -297,6 +300,45 @@ nlohmann::json RunMarkerPenGeometry(const MarkerPenJob& given) {
           {"markers_kept_nominal", kept_nominal},
           {"frames_per_marker", r.frames_per_marker},
           {"output", job.out}};
+}
+
+nlohmann::json RunMarkerPenReadout(const MarkerPenJob& given) {
+  MarkerPenJob job = given;
+  const std::string frames = ResolveInput(&job, "calibrate-readout", false);
+  const Camera camera = ReadCamera(job.camera);
+  const MarkerPenModel model = ReadMarkerPenFile(job.model);
+  const ArucoDetector detector(model.dictionary, true);
+  FrameSourceOptions source_options;
+  source_options.fps = job.fps;
+  std::unique_ptr<FrameSource> source = OpenFrameSource(frames, source_options);
+  std::vector<StampedBoardView> views;
+  int processed = 0;
+  Frame frame;
+  while (source->Read(&frame)) {
+    ++processed;
+    CheckFrameSize(frame, camera);
+    cv::Mat grey = frame.image;
+    if (grey.channels() == 3) cv::cvtColor(frame.image, grey, cv::COLOR_BGR2GRAY);
+    const MarkerDetections found =
+        DetectMarkers(detector, grey, cv::Rect(0, 0, grey.cols, grey.rows), camera, true);
+    StampedBoardView view = MarkerPenView(found, model, frame.time_s);
+    if (!view.ids.empty()) views.push_back(std::move(view));
+  }
+  ReadoutCalibrationOptions options;
+  options.max_readout_s = job.max_readout_s;
+  const ReadoutCalibrationResult r =
+      CalibrateReadout(camera, MarkerPenCornerPositions(model), views, options);
+  if (!r.success) {
+    throw Error(fmt::format(
+        "{}: {} (markers found in {} of {} frames)", frames, r.message, views.size(), processed));
+  }
+  return {{"frames", processed},
+          {"frames_with_markers", views.size()},
+          {"views_used", r.views},
+          {"readout_s", r.readout_s},
+          {"readout_sigma_s", r.sigma_s},
+          {"rms_px_global", r.rms_global_px},
+          {"rms_px", r.rms_px}};
 }
 
 }  // namespace stereotrack::apps

@@ -34,6 +34,8 @@ struct MarkerPenJob {
   /// The overlay (the pen's axes and tip): a window and/or a video (.mp4 or .avi).
   bool view = false;
   std::string overlay;
+  /// calibrate-readout: the longest readout searched (s).
+  double max_readout_s = 0.04;
   /// Set (by a signal, or the viewer's quit key) to stop after the frame in hand.
   const std::atomic<bool>* stop = nullptr;
 };
@@ -50,5 +52,10 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& job);
 // (each tracked on its own with the given model), written to job.out. Throws Error where the
 // frames show too little of the pen.
 nlohmann::json RunMarkerPenGeometry(const MarkerPenJob& job);
+
+// markerpen calibrate-readout: the camera's rolling-shutter readout from footage of the pen
+// moving (markerpen/markerpen_readout.h), for track --readout-s; writes nothing. Throws Error
+// where the footage does not determine it.
+nlohmann::json RunMarkerPenReadout(const MarkerPenJob& job);
 
 }  // namespace stereotrack::apps

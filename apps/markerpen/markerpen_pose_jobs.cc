@@ -136,7 +136,6 @@ void RunCalibrateTip(const TipArgs& args) {
       args.out.empty() ? "" : "; wrote " + args.out);
 }
 
-
 void RunCalibrateRobot(const RobotArgs& args) {
   if (args.pairs.empty() == args.stations.empty()) {
     throw UsageError("markerpen calibrate-robot: give --pairs (points) or --stations (poses)");
@@ -201,7 +200,6 @@ void RunCalibrateRobot(const RobotArgs& args) {
                    args.out.empty() ? "" : "; wrote " + args.out)
             << rows;
 }
-
 
 void RunTeach(const TeachArgs& args) {
   if (args.out.empty() && args.urscript.empty()) {

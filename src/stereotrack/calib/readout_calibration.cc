@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/calib3d.hpp>
+#include <optional>
 
 #include "stereotrack/calib/track_interpolation.h"
 #include "stereotrack/util/error.h"
@@ -41,33 +42,38 @@ class BoardFitCost {
         s.ideal.push_back(camera.UndistortPixel(view.pixels[i]));
       }
     }
-    // The views whose every corner interpolates at no readout and at the longest searched
-    // (then at any between: the middle row's time stays between the samples around it).
+    // Each view's corners that move at no readout and at the longest searched (then at any
+    // between: the middle row's time stays between the samples around it); the views with
+    // enough of them.
     for (size_t k = 0; k < views.size(); ++k) {
-      const size_t n = views[k].ids.size();
-      if (Moved(k, 0).size() == n && Moved(k, options.max_readout_s).size() == n) {
-        used_.push_back(static_cast<int>(k));
-        rvec_.emplace_back();
-        tvec_.emplace_back();
+      std::vector<int> movable;
+      for (size_t i = 0; i < views[k].ids.size(); ++i) {
+        if (Moved(k, i, 0) && Moved(k, i, options.max_readout_s)) {
+          movable.push_back(static_cast<int>(i));
+        }
       }
+      if (static_cast<int>(movable.size()) < options.min_corners) continue;
+      used_.push_back(static_cast<int>(k));
+      corners_used_.push_back(std::move(movable));
+      rvec_.emplace_back();
+      tvec_.emplace_back();
     }
   }
 
   int NumViews() const { return static_cast<int>(used_.size()); }
-  int NumResiduals() const {
-    int n = 0;
-    for (int k : used_) n += 2 * static_cast<int>(views_[k].ids.size());
-    return n;
-  }
 
-  // The board fit's residuals (px, x and y of every corner of every view used) for a readout.
+  // The board fit's residuals (px, x and y of every corner used of every view used) for a
+  // readout.
   std::vector<double> Residuals(double readout_s) {
     std::vector<double> residuals;
     for (size_t u = 0; u < used_.size(); ++u) {
       const StampedBoardView& view = views_[used_[u]];
-      const std::vector<cv::Point2f> moved = Moved(used_[u], readout_s);
       std::vector<cv::Point3f> object;
-      for (int id : view.ids) object.push_back(corners_[id]);
+      std::vector<cv::Point2f> moved;
+      for (int i : corners_used_[u]) {
+        object.push_back(corners_[view.ids[i]]);
+        moved.push_back(*Moved(used_[u], i, readout_s));
+      }
       const bool guess = !rvec_[u].empty();
       cv::solvePnP(object,
                    moved,
@@ -88,38 +94,34 @@ class BoardFitCost {
   }
 
  private:
-  // View k's corners (ideal pixels) where they were at its middle row's time under `readout_s`:
-  // each moved by its track's motion between its own row's time and that time, the motion from
-  // the polynomial through its samples in up to two views before and two after (not its own,
-  // so that every readout leaves its own noise as it is; interpolating through it would average
-  // the noise away the more the further from its time, and pull the readout up). A corner
-  // without a sample on each side within max_gap_s is left out.
-  std::vector<cv::Point2f> Moved(int k, double readout_s) const {
+  // View k's corner i (ideal pixels) where it was at the view's middle row's time under
+  // `readout_s`: moved by its track's motion between its own row's time and that time, the
+  // motion from the polynomial through its samples in up to two views before and two after (not
+  // its own, so that every readout leaves its own noise as it is; interpolating through it would
+  // average the noise away the more the further from its time, and pull the readout up);
+  // nullopt without a sample on each side within max_gap_s.
+  std::optional<cv::Point2f> Moved(int k, int i, double readout_s) const {
     const StampedBoardView& view = views_[k];
     const double middle = view.stamp_s + 0.5 * readout_s;
-    std::vector<cv::Point2f> moved;
-    for (size_t i = 0; i < view.ids.size(); ++i) {
-      const CornerSamples& s = samples_[view.ids[i]];
-      const int j = sample_of_[k][i];
-      const int n = static_cast<int>(s.stamp_s.size());
-      auto time = [&](int m) { return s.stamp_s[m] + s.row[m] * readout_s / height_; };
-      double times[4];
-      Eigen::Vector2d values[4];
-      int count = 0, before = 0;
-      for (int m = j - 1; m >= std::max(0, j - 2); --m) {
-        if (s.stamp_s[m + 1] - s.stamp_s[m] > options_.max_gap_s) break;
-        times[count] = time(m), values[count++] = s.ideal[m], ++before;
-      }
-      for (int m = j + 1; m <= std::min(n - 1, j + 2); ++m) {
-        if (s.stamp_s[m] - s.stamp_s[m - 1] > options_.max_gap_s) break;
-        times[count] = time(m), values[count++] = s.ideal[m];
-      }
-      if (before == 0 || count == before) continue;
-      const Eigen::Vector2d at = s.ideal[j] + PolynomialAt(times, values, count, middle) -
-                                 PolynomialAt(times, values, count, time(j));
-      moved.emplace_back(at.x(), at.y());
+    const CornerSamples& s = samples_[view.ids[i]];
+    const int j = sample_of_[k][i];
+    const int n = static_cast<int>(s.stamp_s.size());
+    auto time = [&](int m) { return s.stamp_s[m] + s.row[m] * readout_s / height_; };
+    double times[4];
+    Eigen::Vector2d values[4];
+    int count = 0, before = 0;
+    for (int m = j - 1; m >= std::max(0, j - 2); --m) {
+      if (s.stamp_s[m + 1] - s.stamp_s[m] > options_.max_gap_s) break;
+      times[count] = time(m), values[count++] = s.ideal[m], ++before;
     }
-    return moved;
+    for (int m = j + 1; m <= std::min(n - 1, j + 2); ++m) {
+      if (s.stamp_s[m] - s.stamp_s[m - 1] > options_.max_gap_s) break;
+      times[count] = time(m), values[count++] = s.ideal[m];
+    }
+    if (before == 0 || count == before) return std::nullopt;
+    const Eigen::Vector2d at = s.ideal[j] + PolynomialAt(times, values, count, middle) -
+                               PolynomialAt(times, values, count, time(j));
+    return cv::Point2f(at.x(), at.y());
   }
 
   cv::Matx33d camera_matrix_;
@@ -131,6 +133,8 @@ class BoardFitCost {
   // sample_of_[k][i]: the index of view k's corner i among its corner's samples.
   std::vector<std::vector<int>> sample_of_;
   std::vector<int> used_;
+  // corners_used_[u]: the corners (indices into its ids) of view used_[u] that are fitted.
+  std::vector<std::vector<int>> corners_used_;
   std::vector<cv::Mat> rvec_;
   std::vector<cv::Mat> tvec_;
 };
@@ -147,8 +151,9 @@ void ReadoutCalibrationOptions::Check() const {
   THROW_CHECK(max_readout_s > 0 && max_readout_s < 1,
               "calibrate-time: the largest readout must be in (0, 1) s, got {}",
               max_readout_s);
-  THROW_CHECK(max_gap_s > 0 && min_views >= 1,
-              "calibrate-time: the readout's gap and fewest views must be positive");
+  THROW_CHECK(max_gap_s > 0 && min_views >= 1 && min_corners >= 4,
+              "calibrate-time: the readout's gap and fewest views must be positive, the fewest "
+              "corners at least 4");
 }
 
 ReadoutCalibrationResult CalibrateReadout(const Camera& camera,
@@ -161,9 +166,10 @@ ReadoutCalibrationResult CalibrateReadout(const Camera& camera,
   result.views = cost.NumViews();
   if (result.views < options.min_views) {
     result.message = fmt::format(
-        "the board was seen whole in {} frames with a frame before and after it ({} needed); "
-        "wave it slower, or longer, keeping it in view",
+        "{} views share {} corners with a view before and after them ({} needed); wave the "
+        "target slower, or longer, keeping it in view",
         result.views,
+        options.min_corners,
         options.min_views);
     return result;
   }

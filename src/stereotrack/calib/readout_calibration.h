@@ -6,12 +6,13 @@
 // stretched when it moves up or down, bent when it turns. For a trial readout, each corner is
 // moved along its own image track (calib/track_interpolation.h, through the views before and
 // after) to where it was at the middle row's time; with the right readout the moved corners are
-// an image of the flat board of known geometry at one instant, and the board's pose fits them
+// an image of the board (flat or not: the corners of a marker pen too) of known geometry at one
+// instant, and the board's pose fits them
 // to the noise (solvePnP with the camera's intrinsics). The readout with the smallest fit
 // residual is the estimate, its uncertainty from the residual's curvature (Gauss-Newton). The
 // approach is that of Oth et al. 2013 (rolling-shutter calibration from a known target) with
 // the pose trajectory replaced by each corner's own image track. Needs a camera calibrated
-// beforehand and views of the whole board in consecutive frames.
+// beforehand and corners seen in consecutive frames.
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -28,8 +29,11 @@ struct ReadoutCalibrationOptions {
   double max_readout_s = 0.04;
   /// Views further apart than this in time do not interpolate each other (s).
   double max_gap_s = 0.1;
-  /// Fewest views with a view before and after them that determine the readout.
+  /// Fewest views with a view before and after them that determine the readout, and fewest
+  /// corners a view must share with a view before and after it to be used (a pose from
+  /// solvePnP: at least 4 of a flat board, 6 otherwise).
   int min_views = 10;
+  int min_corners = 6;
 
   void Check() const;
 };

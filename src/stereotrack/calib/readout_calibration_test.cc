@@ -85,7 +85,7 @@ TEST(ReadoutCalibration, ABoardHeldStillIsRefused) {
   const ReadoutCalibrationResult alone = CalibrateReadout(kCamera, corners, sparse);
   EXPECT_FALSE(alone.success);
   EXPECT_EQ(alone.views, 0);
-  EXPECT_NE(alone.message.find("frame before and after"), std::string::npos) << alone.message;
+  EXPECT_NE(alone.message.find("view before and after"), std::string::npos) << alone.message;
 }
 
 }  // namespace
