@@ -180,7 +180,11 @@ TEST(Cli, MessagesAreOursAndSayWhatWasExpected) {
   EXPECT_NE(r.err.find("expected a number > 0, got 0"), std::string::npos) << r.err;
   std::ofstream(folder / "a.avi") << "not a video";
   std::ofstream(folder / "b.avi") << "not a video";
-  ASSERT_EQ(RunStereotrack("simulate pen --frames 1 --out " + (folder / "scene")).exit_code, 0);
+  const RunResult one = RunStereotrack("simulate pen --frames 1 --out " + (folder / "scene"));
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  // One frame, and a cut recording, said as such.
+  EXPECT_NE(one.out.find("1 frame of the pen scene"), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("pen writing (0.0 s of a "), std::string::npos) << one.out;
   const std::string pen = "pen --left " + (folder / "a.avi") + " --right " + (folder / "b.avi") +
                           " --rig " + (folder / "scene/rig.yaml") + " --out " +
                           (folder / "trace.csv");
@@ -190,6 +194,30 @@ TEST(Cli, MessagesAreOursAndSayWhatWasExpected) {
   EXPECT_EQ(r.err.find("[ WARN"), std::string::npos) << r.err;
   r = RunStereotrack("-v 2 " + pen);
   EXPECT_NE(r.err.find("[ "), std::string::npos) << r.err;
+  // --rectified given, a number missing: the message says which.
+  r = RunStereotrack("planes --left " + (folder / "a.png") + " --right " + (folder / "b.png") +
+                     " --rectified --focal-px 500 --out " + (folder / "p.csv"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--baseline-mm is missing"), std::string::npos) << r.err;
+  // A pose CSV where point pairs were expected: the first missing column, and what it has.
+  std::ofstream(folder / "pairs.csv") << "frame,time_s,x_mm\n0,0,1\n";
+  r = RunStereotrack("markerpen calibrate-robot --pairs " + (folder / "pairs.csv"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no column 'camera_x_mm' (its columns: frame,time_s,x_mm)"),
+            std::string::npos)
+      << r.err;
+  // A short straight stroke: no writing surface, and the pen command and eval say so.
+  const std::string ruler = folder / "ruler";
+  ASSERT_EQ(RunStereotrack("simulate pen --ruler --frames 10 --out " + ruler).exit_code, 0);
+  r = RunStereotrack("pen --input " + ruler + " --out " + (folder / "ruler.csv"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("no writing surface, so no pen-down: 10 tips tracked, 45 needed"),
+            std::string::npos)
+      << r.out;
+  r = RunStereotrack("eval --truth " + ruler + "/truth.csv --estimate " + (folder / "ruler.csv"));
+  EXPECT_NE(r.out.find("no estimate (the estimate has no pen-down stroke"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
 }
 
 TEST(Cli, BadImageSetsAreAnsweredClearly) {

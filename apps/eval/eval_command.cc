@@ -229,12 +229,17 @@ void RunEval(const EvalArgs& args) {
   }
   if (!e.strokes.empty() && e.strokes.size() <= 10) {
     for (const Evaluation::StrokeLength& stroke : e.strokes) {
-      text += fmt::format("  stroke {:>4}-{:<4}   length {:.3f} mm, estimate {:.3f} mm ({:+.3f})\n",
+      text += fmt::format("  stroke {:>4}-{:<4}   length {:.3f} mm, ",
                           stroke.first_frame,
                           stroke.last_frame,
-                          stroke.truth_mm,
-                          stroke.estimate_mm,
-                          stroke.estimate_mm - stroke.truth_mm);
+                          stroke.truth_mm);
+      text += std::isnan(stroke.estimate_mm)
+                  ? std::string(
+                        "no estimate (the estimate has no pen-down stroke over these "
+                        "frames)\n")
+                  : fmt::format("estimate {:.3f} mm ({:+.3f})\n",
+                                stroke.estimate_mm,
+                                stroke.estimate_mm - stroke.truth_mm);
     }
   } else if (!e.strokes.empty()) {
     text += fmt::format("  {} strokes (see --json for their lengths)\n", e.strokes.size());

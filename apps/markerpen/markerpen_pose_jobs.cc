@@ -145,6 +145,8 @@ void RunCalibrateRobot(const RobotArgs& args) {
     return;
   }
   const CsvTable table = CsvTable::Read(args.pairs);
+  table.Require(
+      {"camera_x_mm", "camera_y_mm", "camera_z_mm", "robot_x_mm", "robot_y_mm", "robot_z_mm"});
   std::vector<Eigen::Vector3d> camera, robot;
   for (int r = 0; r < table.NumRows(); ++r) {
     camera.emplace_back(table.Number(r, "camera_x_mm"),

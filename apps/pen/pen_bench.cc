@@ -138,9 +138,8 @@ nlohmann::json BenchPen(const BenchArgs& args) {
 
 std::string PenBenchText(const nlohmann::json& r) {
   return TrackerBenchHead(r) +
-         fmt::format(
-             "    acquisition {:10.1f} pairs/s  (full-frame search every frame)\n",
-             r["acquisition_fps"].get<double>()) +
+         fmt::format("    acquisition {:10.1f} pairs/s  (full-frame search every frame)\n",
+                     r["acquisition_fps"].get<double>()) +
          MemoryFloorLine(r);
 }
 

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "common/counted.h"
 #include "common/number_checks.h"
 #include "common/stop_signal.h"
 #include "common/stream_flags.h"
@@ -116,11 +117,16 @@ void AddPenCommand(CLI::App& app) {
       std::cout << summary.dump(2) << std::endl;
     } else {
       if (job->stats) std::cout << RunnerText(summary["runner"]);
-      std::cout << fmt::format("{}: {} frames, pen found in {}, {} strokes; wrote {}\n",
+      std::cout << fmt::format("{}: {}, pen found in {}, {}{}; wrote {}\n",
                                job->method,
-                               summary["frames"].get<int>(),
+                               Counted(summary["frames"].get<int>(), "frame"),
                                summary["found"].get<int>(),
-                               summary["strokes"].get<size_t>(),
+                               Counted(summary["strokes"].get<int>(), "stroke"),
+                               summary.contains("no_surface")
+                                   ? fmt::format(" (no writing surface, so no pen-down: {}; "
+                                                 "film more writing, or give --surface)",
+                                                 summary["no_surface"].get<std::string>())
+                                   : std::string(),
                                job->out);
     }
   });

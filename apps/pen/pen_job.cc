@@ -321,6 +321,7 @@ nlohmann::json RunPen(const PenJob& given) {
                             {"strokes", strokes.size()},
                             {"trace", job.out},
                             {"seconds", seconds}};
+  if (!surface.plane() && found > 0) summary["no_surface"] = surface.WhyNoPlane();
   if (surface.plane()) {
     summary["surface"] = {
         {"normal",

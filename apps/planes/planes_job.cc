@@ -49,9 +49,15 @@ PlanesJob ResolveInput(const PlanesJob& given) {
         "--rectified with --focal-px and --baseline-mm)");
   }
   if (job.middlebury.empty() && job.rig.empty()) {
-    RequireUsage(job.rectified && job.focal_px > 0 && job.baseline_mm > 0,
-                 "planes: without --rig, give --rectified with --focal-px and "
-                 "--baseline-mm (the pair's focal length in pixels and baseline in mm)");
+    RequireUsage(job.rectified,
+                 "planes: without --rig, give --rectified with --focal-px and --baseline-mm "
+                 "(the pair's focal length in pixels and baseline in mm)");
+    RequireUsage(job.focal_px > 0 && job.baseline_mm > 0,
+                 fmt::format("planes: --rectified needs --focal-px and --baseline-mm (the "
+                             "pair's focal length in pixels and baseline in mm); {}",
+                             job.focal_px > 0      ? "--baseline-mm is missing"
+                             : job.baseline_mm > 0 ? "--focal-px is missing"
+                                                   : "both are missing"));
   }
   if (!job.overlay_image.empty() || !job.overlay_video.empty()) {
     RequireUsage(job.overlay_image.empty() || job.overlay_video.empty(),

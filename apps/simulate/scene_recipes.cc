@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
 
+#include "common/counted.h"
 #include "stereotrack/ball/goal_file.h"
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
@@ -198,8 +199,18 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
        << "altitude: pen axis above the desk plane; azimuth: in the desk plane, "
           "0 towards desk +y, clockwise towards +x (the tablet's convention)";
   };
-  recipe.description = fmt::format("pen writing ({:.1f} s recording), truth = tip in the rig frame",
-                                   scene->Duration());
+  const double rendered_s = recipe.frames / fps;
+  const std::string motion = args.pivot   ? "pen turning about its tip"
+                             : args.ruler ? "pen ruling two lines"
+                                          : "pen writing";
+  recipe.description =
+      rendered_s < scene->Duration()
+          ? fmt::format("{} ({:.1f} s of a {:.1f} s recording), truth = tip in the rig frame",
+                        motion,
+                        rendered_s,
+                        scene->Duration())
+          : fmt::format(
+                "{} ({:.1f} s recording), truth = tip in the rig frame", motion, scene->Duration());
   return recipe;
 }
 
@@ -274,8 +285,9 @@ SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64
        << static_cast<int>(options.walker) << "frame"
        << "truth in the goal frame of goal.yaml; found = in flight and wholly in both images";
   };
-  recipe.description = fmt::format(
-      "{} shots over {:.2f} s, truth = ball in the goal frame", options.shots, scene->Duration());
+  recipe.description = fmt::format("{} over {:.2f} s, truth = ball in the goal frame",
+                                   Counted(options.shots, "shot"),
+                                   scene->Duration());
   return recipe;
 }
 

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "common/counted.h"
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/rig_file.h"
@@ -180,9 +181,9 @@ std::string RunSimulation(const SimulationJob& args) {
      << static_cast<int>(args.timing_in_rig) << "drop_rate" << args.drop_rate << "dropped"
      << dropped;
   file.Commit();
-  return fmt::format("{}: {} frames of the {} scene ({}), {}",
+  return fmt::format("{}: {} of the {} scene ({}), {}",
                      args.out,
-                     recipe.frames,
+                     Counted(recipe.frames, "frame"),
                      args.scene,
                      recipe.mono ? "mono" : "stereo",
                      recipe.description);

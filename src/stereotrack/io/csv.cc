@@ -1,6 +1,7 @@
 #include "stereotrack/io/csv.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
 
@@ -84,8 +85,16 @@ std::optional<int> CsvTable::Index(const std::string& column) const {
 
 int CsvTable::RequireIndex(const std::string& column) const {
   const std::optional<int> index = Index(column);
-  THROW_CHECK(index.has_value(), "{}: no column '{}'", path_, column);
+  THROW_CHECK(index.has_value(),
+              "{}: no column '{}' (its columns: {})",
+              path_,
+              column,
+              fmt::join(columns_, ","));
   return *index;
+}
+
+void CsvTable::Require(const std::vector<std::string>& columns) const {
+  for (const std::string& column : columns) RequireIndex(column);
 }
 
 double CsvTable::Number(int row, const std::string& column) const {

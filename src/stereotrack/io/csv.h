@@ -44,6 +44,9 @@ class CsvTable {
   const std::vector<std::string>& columns() const { return columns_; }
   int NumRows() const { return static_cast<int>(rows_.size()); }
   bool Has(const std::string& column) const { return Index(column).has_value(); }
+  // Throws Error naming the first of `columns` (in their order) the file lacks, and the
+  // columns it has; a check before reading a row's cells, whose order of reading is not theirs.
+  void Require(const std::vector<std::string>& columns) const;
   // The cell as a number; throws Error naming the file, line and column if it is not one.
   double Number(int row, const std::string& column) const;
   const std::string& Text(int row, const std::string& column) const;

@@ -1,5 +1,7 @@
 #include "stereotrack/pen/writing_surface.h"
 
+#include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -85,6 +87,17 @@ void WritingSurface::Refit() {
     points = std::move(below);
   }
   plane_ = plane;
+}
+
+std::string WritingSurface::WhyNoPlane() const {
+  if (plane_) return {};
+  if (static_cast<int>(tips_.size()) < options_.min_points) {
+    return fmt::format("{} tips tracked, {} needed", tips_.size(), options_.min_points);
+  }
+  return fmt::format(
+      "the tips do not lie on a plane that spans an area (a fifth of them {} mm or more off "
+      "their line); one straight stroke does not fix one",
+      options_.min_spread_mm);
 }
 
 HandwritingRow WritingSurface::Describe(const PenResult& result) {

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <deque>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "stereotrack/estimate/plane.h"
@@ -69,6 +70,8 @@ class WritingSurface {
   std::vector<HandwritingRow> Flush();
 
   const std::optional<Plane>& plane() const { return plane_; }
+  // Why there is no plane yet, for the user (empty once there is one).
+  std::string WhyNoPlane() const;
 
  private:
   void Refit();
