@@ -226,7 +226,18 @@ TEST(Cli, BadImageSetsAreAnsweredClearly) {
   // A board that is not in the images (the sample board has 9x6 inner corners).
   ExpectFailure("calibrate --images '" + kSample + "/left0*.jpg' --board chessboard:7x5:25",
                 1,
-                {"no board", "chessboard:7x5:25"});
+                {"no board", "chessboard:7x5:25", "shows a chessboard of 9x6 inner corners"});
+  // A wrong board that a part of the real one matches in a few images: said loudly, with the
+  // board the images show.
+  const RunResult few = RunStereotrack("calibrate --images '" + kSample +
+                                       "/*.jpg' --board chessboard:7x5:25 --out " +
+                                       (folder / "few.yaml"));
+  EXPECT_EQ(few.exit_code, 0) << few.err;
+  EXPECT_EQ(few.out.rfind("warning: the board chessboard:7x5:25 was found in only 3 of 26 images",
+                          0),
+            0u)
+      << few.out;
+  EXPECT_NE(few.out.find("--board chessboard:9x6:25"), std::string::npos) << few.out;
   // Fewer valid views than needed.
   ExpectFailure("calibrate --images '" + kSample + "/left0[12].jpg' --board chessboard:9x6:25",
                 1,

@@ -31,6 +31,8 @@ struct Detections {
   /// Frame index and time of each view.
   std::vector<std::pair<int, double>> frames;
   std::vector<std::string> not_found;
+  /// The first image without the board (for a guess at the board the user meant).
+  cv::Mat first_not_found;
 };
 
 struct StereoDetections {
@@ -72,6 +74,7 @@ void Add(const BoardDetector& detector,
          Detections* detections) {
   BoardObservation found = detector.Detect(image);
   if (!found.found) {
+    if (detections->not_found.empty()) detections->first_not_found = image.clone();
     detections->not_found.push_back(name);
     return;
   }
@@ -97,16 +100,51 @@ void WritePoses(const std::string& path,
   poses.Close();
 }
 
+// What to tell a user whose board was not found in an image: the chessboard count that image
+// shows where one near the given count finds it (FindChessboardSizeNear), else how counts go.
+std::string BoardHint(const Detections& detections, const BoardSpec& board) {
+  if (board.type == BoardSpec::Type::kChessboard && !detections.first_not_found.empty()) {
+    if (const std::optional<cv::Size> seen =
+            FindChessboardSizeNear(detections.first_not_found, board.InnerCorners())) {
+      return fmt::format(
+          "{} shows a chessboard of {}x{} inner corners: --board chessboard:{}x{}:{}",
+          detections.not_found.front(),
+          seen->width,
+          seen->height,
+          seen->width,
+          seen->height,
+          board.square_mm);
+    }
+  }
+  return "check the board string (a chessboard counts inner corners: a board of 10x7 squares "
+         "is chessboard:9x6:SIZE)";
+}
+
 void RequireBoard(const Detections& detections,
                   int num_images,
                   const BoardSpec& board,
                   const std::string& side) {
   THROW_CHECK(!detections.views.empty(),
-              "{}no board {} found in any of the {} image(s); check the board string (a "
-              "chessboard counts inner corners: a board of 10x7 squares is chessboard:9x6:SIZE)",
+              "{}no board {} found in any of the {} image(s); {}",
               side,
               board.ToString(),
-              num_images);
+              num_images,
+              BoardHint(detections, board));
+}
+
+// A warning where the board was missed in most images (a wrong board string calibrates from the
+// few where a part of the board happens to match): empty otherwise.
+std::vector<std::string> BoardWarnings(const Detections& detections,
+                                       int num_images,
+                                       const BoardSpec& board,
+                                       const std::string& side) {
+  if (2 * detections.not_found.size() <= static_cast<size_t>(num_images)) return {};
+  return {fmt::format("{}the board {} was found in only {} of {} images; {}",
+                      side,
+                      board.ToString(),
+                      num_images - detections.not_found.size(),
+                      num_images,
+                      BoardHint(detections, board))};
 }
 
 json ViewsJson(const std::vector<ViewReport>& reports) {
@@ -176,6 +214,7 @@ json RunMono(const CalibrationJob& job, const BoardDetector& detector) {
                   {"image_height", size.size().height},
                   {"images", num_images},
                   {"not_found", detections.not_found},
+                  {"warnings", BoardWarnings(detections, num_images, detector.spec(), "")},
                   {"rms_px", result.rms_px},
                   {"camera", CameraJson(result, detections.views, size.size())}};
   if (!job.out.empty()) {
@@ -229,6 +268,12 @@ json RunStereo(const CalibrationJob& job, const BoardDetector& detector) {
                                                    detections.stereo,
                                                    size.size(),
                                                    job.calibration);
+  std::vector<std::string> warnings =
+      BoardWarnings(detections.left, num_pairs, detector.spec(), "left camera: ");
+  for (std::string& w :
+       BoardWarnings(detections.right, num_pairs, detector.spec(), "right camera: ")) {
+    warnings.push_back(std::move(w));
+  }
   std::vector<std::string> not_found = detections.left.not_found;
   not_found.insert(
       not_found.end(), detections.right.not_found.begin(), detections.right.not_found.end());
@@ -239,6 +284,7 @@ json RunStereo(const CalibrationJob& job, const BoardDetector& detector) {
                   {"pairs", num_pairs},
                   {"unpaired", source->unpaired()},
                   {"not_found", not_found},
+                  {"warnings", warnings},
                   {"rms_px", result.rms_px},
                   {"epipolar_px", result.epipolar_px},
                   {"baseline_mm", result.rig.BaselineMm()},
@@ -322,6 +368,9 @@ json RunCalibration(const CalibrationJob& job) {
 
 std::string DescribeCalibration(const json& summary) {
   std::string text;
+  for (const std::string& warning : summary["warnings"].get<std::vector<std::string>>()) {
+    text += fmt::format("warning: {}\n", warning);
+  }
   if (summary["mode"] == "mono") {
     text += fmt::format("mono calibration, {} images, board {}\n",
                         summary["images"].get<int>(),

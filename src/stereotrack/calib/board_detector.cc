@@ -1,5 +1,6 @@
 #include "stereotrack/calib/board_detector.h"
 
+#include <algorithm>
 #include <numeric>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -61,6 +62,40 @@ BoardObservation BoardDetector::Detect(const cv::Mat& image) const {
   observation.ids.resize(observation.pixels.size());
   std::iota(observation.ids.begin(), observation.ids.end(), 0);
   return observation;
+}
+
+std::optional<cv::Size> FindChessboardSizeNear(const cv::Mat& image, cv::Size given) {
+  cv::Mat gray = image;
+  if (image.channels() == 3) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  std::vector<cv::Size> sizes;
+  for (int dc = -2; dc <= 2; ++dc) {
+    for (int dr = -2; dr <= 2; ++dr) {
+      const cv::Size size(given.width + dc, given.height + dr);
+      // A count and its transpose are the same board to the detector.
+      if ((dc != 0 || dr != 0) && size.width >= 3 && size.height >= 3 &&
+          size.width != size.height) {
+        sizes.push_back(size);
+      }
+    }
+  }
+  // The largest first: the detector also finds a count smaller than the board's within it.
+  std::stable_sort(sizes.begin(), sizes.end(), [](const cv::Size& a, const cv::Size& b) {
+    return a.area() > b.area();
+  });
+  // The count only, so at most 640 pixels wide (the time grows with the image).
+  if (gray.cols > 640)
+    cv::resize(gray, gray, cv::Size(), 640.0 / gray.cols, 640.0 / gray.cols, cv::INTER_AREA);
+  std::vector<cv::Point2f> corners;
+  for (const cv::Size& size : sizes) {
+    if (cv::findChessboardCorners(gray,
+                                  size,
+                                  corners,
+                                  cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE |
+                                      cv::CALIB_CB_FAST_CHECK)) {
+      return size;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace stereotrack

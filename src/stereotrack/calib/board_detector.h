@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "stereotrack/calib/board.h"
@@ -51,5 +52,12 @@ class BoardDetector {
   std::vector<cv::Point3f> corners_;
   std::unique_ptr<CharucoBoard> charuco_;
 };
+
+// The inner-corner count of a chessboard that `image` shows wholly, for the user whose count
+// `given` finds none: the counts within two of it in each direction (the usual slips: squares
+// counted instead of inner corners, a row too many), the largest first (the detector also finds
+// a smaller count within a board); nullopt if none is found. About a second (images are
+// searched at most 640 pixels wide).
+std::optional<cv::Size> FindChessboardSizeNear(const cv::Mat& image, cv::Size given);
 
 }  // namespace stereotrack
