@@ -120,6 +120,34 @@ TEST_F(BallBadInput, AGoalBehindTheCamerasIsRefused) {
   EXPECT_NE(r.err.find("behind the cameras"), std::string::npos) << r.err;
 }
 
+// The README's goal.yaml, its rotation written to three digits: taken as the nearest rotation,
+// with a warning saying how far off it was; a matrix that is no rotation is refused, saying so.
+TEST_F(BallBadInput, ARotationRoundedToThreeDigitsIsTakenWithAWarning) {
+  auto goal = [](const std::string& rotation) {
+    return "%YAML:1.0\n---\ngoal_from_rig: !!opencv-matrix\n   rows: 4\n   cols: 4\n   dt: d\n"
+           "   data: [" +
+           rotation +
+           ", 0., 0., 0., 1. ]\n"
+           "goal_width_mm: 7320.\ngoal_height_mm: 2440.\nball_diameter_mm: 220.\n"
+           "arm_pivot_mm: [0., 0., 1000.]\narm_length_mm: 1300.\narm_max_speed_deg_s: 720.\n"
+           "arm_max_accel_deg_s2: 7200.\n";
+  };
+  std::ofstream(folder_ / "goal.yaml")
+      << goal("0., -0.139, 0.990, -500., -1., 0., 0., 60., 0., -0.990, -0.139, 1300.");
+  RunResult r = RunStereotrack("ball --input " + scene_ + " --goal " + folder_ / "goal.yaml" +
+                               " --out " + folder_ / "out.csv");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("goal_from_rig's rotation is 0.00082 from orthonormal (rounded values?)"),
+            std::string::npos)
+      << r.err;
+  std::ofstream(folder_ / "goal.yaml")
+      << goal("0., -0.2, 0.990, -500., -1., 0., 0., 60., 0., -0.990, -0.139, 1300.");
+  r = RunStereotrack("ball --input " + scene_ + " --goal " + folder_ / "goal.yaml" + " --out " +
+                     folder_ / "out.csv");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("its rotation is 0.0877 from orthonormal"), std::string::npos) << r.err;
+}
+
 TEST_F(BallBadInput, ARigForAnotherCameraSizeIsNamed) {
   std::ifstream in(scene_ + "/rig.yaml");
   std::stringstream text;

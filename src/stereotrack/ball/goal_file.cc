@@ -1,6 +1,9 @@
 #include "stereotrack/ball/goal_file.h"
 
+#include <spdlog/spdlog.h>
+
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <opencv2/core/eigen.hpp>
 
 #include "stereotrack/io/atomic_file.h"
@@ -10,19 +13,41 @@
 namespace stereotrack {
 namespace {
 
+// A rotation written to three digits (as people copy one) is up to ~1e-3 from orthonormal;
+// beyond this it is no rotation at all.
+constexpr double kMaxRotationError = 1e-2;
+
+// The 4x4 `key` as a rigid transform: a rotation within kMaxRotationError of orthonormal (|R
+// R^T - I|) is taken as the nearest rotation, with a warning saying how far off it was.
 Rigid3d ReadRigid(const FileStorageReader& reader, const std::string& key) {
   Eigen::Matrix4d m;
   cv::cv2eigen(reader.Matrix(key, 4, 4), m);
   const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
-  const bool rigid = (r * r.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
-                     r.determinant() > 0 &&
-                     (m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() < 1e-9;
-  THROW_CHECK(rigid,
-              "{}: {} must be a rigid transform (a rotation, a translation in mm, last row "
-              "0 0 0 1)",
+  const double error = (r * r.transpose() - Eigen::Matrix3d::Identity()).norm();
+  THROW_CHECK((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() < 1e-9,
+              "{}: {} must be a rigid transform: its last row must be 0 0 0 1",
               reader.path(),
               key);
-  return Rigid3d(r, m.topRightCorner<3, 1>());
+  THROW_CHECK(error < kMaxRotationError && r.determinant() > 0,
+              "{}: {} must be a rigid transform (a rotation, a translation in mm, last row 0 0 0 "
+              "1): its rotation is {:.3g} from orthonormal (|R R^T - I|; at most {} is taken as "
+              "rounding){}",
+              reader.path(),
+              key,
+              error,
+              kMaxRotationError,
+              r.determinant() > 0 ? "" : " and it mirrors (determinant < 0)");
+  if (error > 1e-6) {
+    spdlog::warn(
+        "{}: {}'s rotation is {:.2g} from orthonormal (rounded values?); the nearest rotation "
+        "is used",
+        reader.path(),
+        key,
+        error);
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return Rigid3d(Eigen::Matrix3d(svd.matrixU() * svd.matrixV().transpose()),
+                 m.topRightCorner<3, 1>());
 }
 
 double RealOr(const FileStorageReader& reader, const std::string& key, double fallback) {
