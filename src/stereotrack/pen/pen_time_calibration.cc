@@ -26,6 +26,30 @@ struct Trial {
   double rms_mm = 0;
 };
 
+// The footage seen from the other side: each frame's left and right images (and stamps)
+// swapped, for the rig with its cameras swapped (`Mirrored`).
+std::vector<StereoFrame> Swapped(const std::vector<StereoFrame>& frames) {
+  std::vector<StereoFrame> swapped;
+  for (const StereoFrame& frame : frames) {
+    StereoFrame s = frame;
+    std::swap(s.left, s.right);
+    std::swap(s.left_name, s.right_name);
+    s.time_s = frame.Stamp(RigSide::kRight);
+    s.right_time_s = frame.time_s;
+    swapped.push_back(std::move(s));
+  }
+  return swapped;
+}
+
+StereoRig Mirrored(const StereoRig& rig) {
+  StereoRig mirrored(rig.right(), rig.left(), rig.right_from_left());
+  RigTiming timing = rig.timing();
+  std::swap(timing.readout_left_s, timing.readout_right_s);
+  timing.time_offset_s = -timing.time_offset_s;
+  mirrored.set_timing(timing);
+  return mirrored;
+}
+
 // The footage with each left image paired with the next frame's right image (and its stamp).
 std::vector<StereoFrame> RightFromNext(const std::vector<StereoFrame>& frames) {
   std::vector<StereoFrame> shifted;
@@ -150,13 +174,30 @@ PenTimeCalibrationResult CalibratePenTime(const StereoRig& rig,
   result.frames = static_cast<int>(frames.size());
   const double cap = options.cap_mm;
   const std::vector<StereoFrame> right_from_next = RightFromNext(frames);
+  const StereoRig mirrored = Mirrored(rig);
+  const std::vector<StereoFrame> swapped = Swapped(frames);
+  const std::vector<StereoFrame> swapped_from_next = RightFromNext(swapped);
   auto track = [&](const std::vector<double>& offsets, const std::vector<double>& readouts) {
     std::vector<std::pair<double, double>> timings;
     for (double r : readouts) {
       for (double o : offsets) timings.emplace_back(o, std::clamp(r, 0.0, options.max_readout_s));
     }
     result.trials += static_cast<int>(timings.size());
-    return TrackAll(rig, pen, frames, right_from_next, timings, cap);
+    // Each timing tracked both ways round, the right camera's images moved to the left's times
+    // and, with the cameras swapped, the left's to the right's, and the two scores averaged:
+    // the tracker's interpolation between a camera's frames errs the same way relative to the
+    // motion whichever camera it moves (on a turning stroke a parabola through three frames
+    // lags), so one way round the minimum is pulled one way (16 ms found as 15.2-15.5) and the
+    // other way round the other.
+    std::vector<std::pair<double, double>> swapped_timings;
+    for (const auto& [o, r] : timings) swapped_timings.emplace_back(-o, r);
+    std::vector<Trial> trials = TrackAll(rig, pen, frames, right_from_next, timings, cap);
+    const std::vector<Trial> other =
+        TrackAll(mirrored, pen, swapped, swapped_from_next, swapped_timings, cap);
+    for (size_t i = 0; i < trials.size(); ++i) {
+      trials[i].score = 0.5 * (trials[i].score + other[i].score);
+    }
+    return trials;
   };
   const Trial before = track({0.0}, {options.readout_s}).front();
   result.rms_before_mm = before.rms_mm;
