@@ -13,13 +13,6 @@
 namespace stereotrack {
 namespace {
 
-// Each corner's samples over the views: stamps, raw rows and ideal pixels, rising in time.
-struct CornerSamples {
-  std::vector<double> stamp_s;
-  std::vector<double> row;
-  std::vector<Eigen::Vector2d> ideal;
-};
-
 class BoardFitCost {
  public:
   BoardFitCost(const Camera& camera,
@@ -35,7 +28,7 @@ class BoardFitCost {
     for (const StampedBoardView& view : views) {
       sample_of_.emplace_back();
       for (size_t i = 0; i < view.ids.size(); ++i) {
-        CornerSamples& s = samples_[view.ids[i]];
+        TrackSamples& s = samples_[view.ids[i]];
         sample_of_.back().push_back(static_cast<int>(s.stamp_s.size()));
         s.stamp_s.push_back(view.stamp_s);
         s.row.push_back(view.pixels[i].y());
@@ -103,7 +96,7 @@ class BoardFitCost {
   std::optional<cv::Point2f> Moved(int k, int i, double readout_s) const {
     const StampedBoardView& view = views_[k];
     const double middle = view.stamp_s + 0.5 * readout_s;
-    const CornerSamples& s = samples_[view.ids[i]];
+    const TrackSamples& s = samples_[view.ids[i]];
     const int j = sample_of_[k][i];
     const int n = static_cast<int>(s.stamp_s.size());
     auto time = [&](int m) { return s.stamp_s[m] + s.row[m] * readout_s / height_; };
@@ -129,7 +122,7 @@ class BoardFitCost {
   const std::vector<cv::Point3f>& corners_;
   const std::vector<StampedBoardView>& views_;
   ReadoutCalibrationOptions options_;
-  std::vector<CornerSamples> samples_;
+  std::vector<TrackSamples> samples_;
   // sample_of_[k][i]: the index of view k's corner i among its corner's samples.
   std::vector<std::vector<int>> sample_of_;
   std::vector<int> used_;

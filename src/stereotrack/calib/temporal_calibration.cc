@@ -13,15 +13,8 @@
 namespace stereotrack {
 namespace {
 
-// A camera's samples of one track in ideal (undistorted) pixels, with their raw rows.
-struct Samples {
-  std::vector<double> stamp_s;
-  std::vector<double> row;
-  std::vector<Eigen::Vector2d> ideal;
-};
-
-Samples Undistorted(const Camera& camera, const ImageTrack& track) {
-  Samples s;
+TrackSamples Undistorted(const Camera& camera, const ImageTrack& track) {
+  TrackSamples s;
   for (size_t i = 0; i < track.pixel.size(); ++i) {
     s.stamp_s.push_back(track.stamp_s[i]);
     s.row.push_back(track.pixel[i].y());
@@ -52,8 +45,8 @@ class EpipolarCost {
     std::vector<std::pair<int, double>> residuals;
     int index = 0;
     for (size_t k = 0; k < left_.size(); ++k) {
-      const Samples& l = left_[k];
-      const Samples& r = right_[k];
+      const TrackSamples& l = left_[k];
+      const TrackSamples& r = right_[k];
       std::vector<double> right_times(r.stamp_s.size());
       for (size_t j = 0; j < r.stamp_s.size(); ++j) {
         right_times[j] = r.stamp_s[j] + offset_s + r.row[j] * readout_right_s / height;
@@ -108,8 +101,8 @@ class EpipolarCost {
   const StereoRig& rig_;
   TemporalCalibrationOptions options_;
   Eigen::Matrix3d f_;
-  std::vector<Samples> left_;
-  std::vector<Samples> right_;
+  std::vector<TrackSamples> left_;
+  std::vector<TrackSamples> right_;
 };
 
 }  // namespace

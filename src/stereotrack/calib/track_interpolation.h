@@ -10,6 +10,14 @@
 
 namespace stereotrack {
 
+// One camera's samples of a tracked point: its frames' stamps, the raw rows it was seen in (for
+// a rolling shutter's row times) and its ideal (undistorted) pixels, rising in time.
+struct TrackSamples {
+  std::vector<double> stamp_s;
+  std::vector<double> row;
+  std::vector<Eigen::Vector2d> ideal;
+};
+
 // The polynomial through the n samples (times[i], values[i]) at t (Lagrange's form; times
 // distinct).
 Eigen::Vector2d PolynomialAt(const double* times, const Eigen::Vector2d* values, int n, double t);

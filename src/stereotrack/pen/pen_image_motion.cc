@@ -1,6 +1,9 @@
 #include "stereotrack/pen/pen_image_motion.h"
 
 #include <algorithm>
+#include <tuple>
+
+#include "stereotrack/calib/track_interpolation.h"
 
 namespace stereotrack {
 
@@ -85,19 +88,11 @@ Eigen::Vector2d PolynomialShift(const std::vector<std::pair<double, Eigen::Vecto
     return t >= points[n - 2].first - 1e-9 && t <= points[n - 1].first + 0.5 * step;
   };
   const size_t used = n >= 3 && near(from_s) && near(to_s) ? 3 : 2;
-  const std::pair<double, Eigen::Vector2d>* p = points.data() + (n - used);
-  auto at = [&](double t) {
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    for (size_t i = 0; i < used; ++i) {
-      double weight = 1;
-      for (size_t j = 0; j < used; ++j) {
-        if (j != i) weight *= (t - p[j].first) / (p[i].first - p[j].first);
-      }
-      sum += weight * p[i].second;
-    }
-    return sum;
-  };
-  return at(to_s) - at(from_s);
+  double times[3];
+  Eigen::Vector2d values[3];
+  for (size_t i = 0; i < used; ++i) std::tie(times[i], values[i]) = points[n - used + i];
+  const int count = static_cast<int>(used);
+  return PolynomialAt(times, values, count, to_s) - PolynomialAt(times, values, count, from_s);
 }
 
 }  // namespace
