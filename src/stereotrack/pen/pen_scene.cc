@@ -56,6 +56,37 @@ void SmoothAngles(double sigma_s, std::vector<HandwritingSample>& samples) {
   }
 }
 
+// A tablet whose pen leaves its range while lifted repeats its last report until the pen
+// returns, and then jumps to where the pen is (signal.svc: 0.2-0.3 s frozen, then 26-32 mm and
+// 30 degrees within one 8 ms sample, three times). Rendered as recorded, the pen would stand
+// still and then teleport, which no hand does; the repeats of such a run (a pen-up sample equal
+// to the one before, the run ending in a step longer than kStaleJumpMm) are dropped, so that the
+// pen moves on from the run's first report to the next fresh one. A pen hovering still (a run
+// that ends without a jump) is kept as recorded.
+constexpr double kStaleJumpMm = 5.0;
+
+void DropStaleHoverSamples(std::vector<HandwritingSample>& samples) {
+  auto same = [](const HandwritingSample& a, const HandwritingSample& b) {
+    return !a.pen_down && !b.pen_down && a.x_mm == b.x_mm && a.y_mm == b.y_mm &&
+           a.altitude_deg == b.altitude_deg && a.azimuth_deg == b.azimuth_deg;
+  };
+  std::vector<HandwritingSample> kept;
+  for (size_t i = 0; i < samples.size();) {
+    size_t end = i + 1;  // the run of repeats of samples[i]: i + 1 .. end - 1
+    while (end < samples.size() && same(samples[i], samples[end])) ++end;
+    const bool jumps = end < samples.size() && end > i + 1 &&
+                       std::hypot(samples[end].x_mm - samples[i].x_mm,
+                                  samples[end].y_mm - samples[i].y_mm) > kStaleJumpMm;
+    if (jumps) {
+      kept.push_back(samples[i]);
+    } else {
+      kept.insert(kept.end(), samples.begin() + i, samples.begin() + end);
+    }
+    i = end;
+  }
+  samples = std::move(kept);
+}
+
 }  // namespace
 
 void PenModel::Check() const {
@@ -173,7 +204,19 @@ PenScene::PenScene(const StereoRig& rig,
     s.x_mm -= 0.5 * (x0 + x1);
     s.y_mm -= 0.5 * (y0 + y1);
   }
+  DropStaleHoverSamples(recording_);
   SmoothAngles(options_.angle_smoothing_s, recording_);
+  // The moments the pen is down: its pen-down samples, and where it lands or lifts, halfway
+  // between a sample up and one down (so that after a gap in the recording, the tablet having
+  // lost the lifted pen for up to 0.7 s, the pen comes down to the paper within lift_s before it
+  // lands instead of dropping 6 mm within one frame).
+  for (size_t i = 0; i < recording_.size(); ++i) {
+    if (recording_[i].pen_down) down_times_.push_back(recording_[i].time_s);
+    if (i + 1 < recording_.size() && recording_[i].pen_down != recording_[i + 1].pen_down) {
+      down_times_.push_back(0.5 * (recording_[i].time_s + recording_[i + 1].time_s));
+    }
+  }
+  std::sort(down_times_.begin(), down_times_.end());
   // The rig looks at the desk origin from in front and above; its baseline is along desk x.
   const double elevation = options_.elevation_deg * kDegToRad;
   const Eigen::Vector3d z_cam(0, std::cos(elevation), -std::sin(elevation));
@@ -226,14 +269,14 @@ PenState PenScene::StateAt(double time_s) const {
   state.pen_down = (w < 0.5 ? a : b).pen_down;
   state.altitude_deg = a.altitude_deg + w * (b.altitude_deg - a.altitude_deg);
   state.azimuth_deg = a.azimuth_deg + w * std::remainder(b.azimuth_deg - a.azimuth_deg, 360.0);
-  // Height: 0 on the paper, rising to the hover height within lift_s of the nearest pen-down
-  // moment.
+  // Height: 0 on the paper, rising to the hover height within lift_s of the nearest moment the
+  // pen is down.
   double from_down = 0;
   if (!state.pen_down) {
+    const auto after = std::lower_bound(down_times_.begin(), down_times_.end(), time_s);
     from_down = 1e9;
-    for (const HandwritingSample& s : recording_) {
-      if (s.pen_down) from_down = std::min(from_down, std::abs(s.time_s - time_s));
-    }
+    if (after != down_times_.end()) from_down = *after - time_s;
+    if (after != down_times_.begin()) from_down = std::min(from_down, time_s - *(after - 1));
   }
   const double height = options_.hover_mm * Smoothstep(from_down / options_.lift_s);
   state.tip_in_desk =

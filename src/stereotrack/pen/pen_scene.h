@@ -114,6 +114,8 @@ class PenScene {
  private:
   StereoRig rig_;
   std::vector<HandwritingSample> recording_;
+  /// When the pen is down (sample times and landings/lifts), rising.
+  std::vector<double> down_times_;
   PenSceneOptions options_;
   Rigid3d rig_from_desk_;
   Texture paper_;
