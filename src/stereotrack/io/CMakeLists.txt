@@ -1,6 +1,6 @@
 stereotrack_add_library(io
   SRCS atomic_file.cc capture_source.cc csv.cc file_storage_reader.cc frame_source.cc
-       frame_timestamps.cc
+       frame_timestamps.cc live_clock.cc
        image_files_source.cc image_list.cc ipv4_address.cc line_outputs.cc middlebury_calib.cc
        pair_by_time.cc ply_file.cc pose_csv.cc rig_file.cc ros_camera_info.cc serial_line_port.cc
        stereo_source.cc tcp_line_client.cc tcp_line_server.cc udp_line_sender.cc

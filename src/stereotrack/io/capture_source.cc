@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "stereotrack/io/live_clock.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/parse.h"
 
@@ -71,13 +72,16 @@ CaptureSource::CaptureSource(const CaptureSpec& spec, const FrameSourceOptions& 
 bool CaptureSource::Read(Frame* frame) {
   cv::Mat image;
   if (!capture_.read(image) || image.empty()) return false;
-  const auto now = std::chrono::steady_clock::now();
-  if (next_ == 0) start_ = now;
+  const auto arrival = std::chrono::steady_clock::now();
   frame->index = next_;
   if (spec_.kind == CaptureSpec::Kind::kVideoFile) {
     frame->time_s = next_ / (file_fps_ > 0 ? file_fps_ : options_.fps);
   } else {
-    frame->time_s = std::chrono::duration<double>(now - start_).count();
+    const std::optional<double> captured =
+        spec_.kind == CaptureSpec::Kind::kV4l2
+            ? LiveClockFromMonotonicMs(capture_.get(cv::CAP_PROP_POS_MSEC), arrival)
+            : std::nullopt;
+    frame->time_s = captured.value_or(LiveClockSeconds(arrival));
   }
   frame->name = description_ + " #" + std::to_string(next_);
   if (options_.grayscale && image.channels() == 3) {

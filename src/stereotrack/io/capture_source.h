@@ -1,6 +1,8 @@
 #pragma once
 
-// Frames through cv::VideoCapture: a video file, a V4L2 camera or a GStreamer pipeline.
+// Frames through cv::VideoCapture: a video file (stamped index / rate), a V4L2 camera (stamped
+// with its driver's capture time where it gives one, else on arrival) or a GStreamer pipeline
+// (stamped on arrival), cameras on the process's live clock (io/live_clock.h).
 
 #include <chrono>
 #include <opencv2/videoio.hpp>
@@ -31,6 +33,7 @@ class CaptureSource : public FrameSource {
   bool Read(Frame* frame) override;
   std::string Describe() const override { return description_; }
   std::optional<int> NumFrames() const override;
+  bool OnLiveClock() const override { return spec_.kind != CaptureSpec::Kind::kVideoFile; }
 
  private:
   CaptureSpec spec_;
@@ -40,7 +43,6 @@ class CaptureSource : public FrameSource {
   /// Frame rate the file declares (files are timestamped by index / rate).
   double file_fps_ = 0;
   int next_ = 0;
-  std::chrono::steady_clock::time_point start_;
 };
 
 }  // namespace stereotrack

@@ -48,6 +48,9 @@ class FrameSource {
   virtual std::string Describe() const = 0;
   // The number of frames if known ahead (files, videos), nullopt for live sources.
   virtual std::optional<int> NumFrames() const = 0;
+  // True when its frames' times are on the process's live clock (io/live_clock.h), so that
+  // they compare with another such source's: live cameras.
+  virtual bool OnLiveClock() const { return false; }
 };
 
 // Opens a source from its string (see the top of this file). Throws Error naming the spec if

@@ -3,8 +3,8 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <vector>
 #include <sstream>
+#include <vector>
 
 #include "stereotrack/util/error.h"
 

@@ -185,10 +185,11 @@ class TwoStreamsSource : public StereoSource {
       return false;
     }
     frame->index = left.index;
-    // One time per pair: two videos are stamped alike (index / fps), and two live cameras each
-    // from its own first arrival, which says nothing of when either exposed.
+    // Two live cameras give each its own stamp, on one clock (io/live_clock.h); two videos are
+    // stamped alike (index / fps), one time per pair.
     frame->time_s = left.time_s;
     frame->right_time_s.reset();
+    if (left_->OnLiveClock() && right_->OnLiveClock()) frame->right_time_s = right.time_s;
     frame->left = std::move(left.image);
     frame->right = std::move(right.image);
     frame->left_name = std::move(left.name);

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "stereotrack/io/live_clock.h"
 #include "stereotrack/io/memory_stereo_source.h"
 #include "stereotrack/io/test_folder.h"
 #include "stereotrack/util/error.h"
@@ -130,6 +133,42 @@ TEST(StereoSource, SideBySideAndTwoVideos) {
   EXPECT_EQ(n, 3);
   ASSERT_EQ(pair->unpaired().size(), 1u);
   EXPECT_NE(pair->unpaired()[0].find("right ended first"), std::string::npos);
+}
+
+// Two live cameras (GStreamer's live test source): each frame carries each camera's own stamp,
+// both on the process's live clock, so they compare: here taken within a frame period of each
+// other, rising.
+TEST(StereoSource, TwoLiveCamerasGiveEachItsOwnStampOnOneClock) {
+  const std::string camera =
+      "gst:videotestsrc is-live=true num-buffers=5 ! video/x-raw,width=160,height=120,"
+      "framerate=30/1";
+  std::unique_ptr<StereoSource> source = OpenStereoSource(camera, camera);
+  StereoFrame frame;
+  int frames = 0;
+  double last_left = -1, last_right = -1;
+  while (source->Read(&frame)) {
+    ASSERT_TRUE(frame.right_time_s.has_value());
+    EXPECT_GT(frame.time_s, last_left);
+    EXPECT_GT(*frame.right_time_s, last_right);
+    EXPECT_LT(std::abs(*frame.right_time_s - frame.time_s), 1 / 30.0);
+    last_left = frame.time_s;
+    last_right = *frame.right_time_s;
+    ++frames;
+  }
+  EXPECT_EQ(frames, 5);
+}
+
+// A V4L2 driver's capture stamp (ms of the monotonic clock) goes onto the live clock; one that
+// is not on that clock (in the future, or far in the past) does not.
+TEST(LiveClock, TakesADriversMonotonicStampAndRefusesOthers) {
+  const auto arrival = std::chrono::steady_clock::now();
+  const double arrival_ms = 1e3 * std::chrono::duration<double>(arrival.time_since_epoch()).count();
+  const std::optional<double> captured = LiveClockFromMonotonicMs(arrival_ms - 20, arrival);
+  ASSERT_TRUE(captured.has_value());
+  EXPECT_NEAR(LiveClockSeconds(arrival) - *captured, 0.020, 1e-6);
+  EXPECT_FALSE(LiveClockFromMonotonicMs(0, arrival));
+  EXPECT_FALSE(LiveClockFromMonotonicMs(arrival_ms + 500, arrival));
+  EXPECT_FALSE(LiveClockFromMonotonicMs(arrival_ms - 5000, arrival));
 }
 
 }  // namespace
