@@ -15,7 +15,8 @@ namespace stereotrack {
 struct Frame {
   /// Position in the stream, from 0.
   int index = 0;
-  /// Seconds from the start of the stream.
+  /// Seconds from the start of the stream (live cameras: on the process's live clock,
+  /// io/live_clock.h, so that two cameras' stamps compare).
   double time_s = 0.0;
   /// The image (BGR or grey, as the source delivers it).
   cv::Mat image;
