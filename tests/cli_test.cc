@@ -218,6 +218,26 @@ TEST(Cli, MessagesAreOursAndSayWhatWasExpected) {
   EXPECT_NE(r.out.find("no estimate (the estimate has no pen-down stroke"), std::string::npos)
       << r.out;
   EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  // eval refuses what it cannot score: no measure in common, a time that is no number, a ball
+  // track against a pen trace.
+  const std::string truth = ruler + "/truth.csv";
+  std::ofstream(folder / "nothing.csv") << "frame,time_s,found\n0,0,1\n";
+  r = RunStereotrack("eval --truth " + truth + " --estimate " + (folder / "nothing.csv"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("nothing to score against"), std::string::npos) << r.err;
+  std::ofstream(folder / "abc.csv") << "frame,time_s,found,x_mm,y_mm,z_mm\n0,abc,1,1,2,3\n";
+  r = RunStereotrack("eval --truth " + truth + " --estimate " + (folder / "abc.csv"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("row 2 column 'time_s': expected a number, got 'abc'"), std::string::npos)
+      << r.err;
+  const std::string ball = folder / "ball";
+  ASSERT_EQ(RunStereotrack("simulate ball --frames 1 --out " + ball).exit_code, 0);
+  r = RunStereotrack("eval --truth " + ball + "/truth.csv --estimate " + (folder / "ruler.csv"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("is a ball track but"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is a pen trace: they cannot be scored against each other"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(Cli, BadImageSetsAreAnsweredClearly) {
@@ -229,13 +249,12 @@ TEST(Cli, BadImageSetsAreAnsweredClearly) {
                 {"no board", "chessboard:7x5:25", "shows a chessboard of 9x6 inner corners"});
   // A wrong board that a part of the real one matches in a few images: said loudly, with the
   // board the images show.
-  const RunResult few = RunStereotrack("calibrate --images '" + kSample +
-                                       "/*.jpg' --board chessboard:7x5:25 --out " +
-                                       (folder / "few.yaml"));
+  const RunResult few =
+      RunStereotrack("calibrate --images '" + kSample + "/*.jpg' --board chessboard:7x5:25 --out " +
+                     (folder / "few.yaml"));
   EXPECT_EQ(few.exit_code, 0) << few.err;
-  EXPECT_EQ(few.out.rfind("warning: the board chessboard:7x5:25 was found in only 3 of 26 images",
-                          0),
-            0u)
+  EXPECT_EQ(
+      few.out.rfind("warning: the board chessboard:7x5:25 was found in only 3 of 26 images", 0), 0u)
       << few.out;
   EXPECT_NE(few.out.find("--board chessboard:9x6:25"), std::string::npos) << few.out;
   // Fewer valid views than needed.

@@ -1,5 +1,8 @@
 #include "stereotrack/eval/evaluation.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -32,6 +35,47 @@ Eigen::Quaterniond QuaternionAt(const CsvTable& table, int row) {
                             table.Number(row, "qy"),
                             table.Number(row, "qz"))
       .normalized();
+}
+
+// What a trajectory CSV is, by the columns only its writer gives (empty: not known).
+std::string KindOf(const CsvTable& table) {
+  if (table.Has("shot") || table.Has("cross_y_mm")) return "a ball track";
+  if (table.Has("pen_down") || table.Has("altitude_deg")) return "a pen trace";
+  if (HasQuaternion(table) && HasTip(table)) return "marker-pen poses";
+  if (HasQuaternion(table)) return "board poses";
+  return {};
+}
+
+// Refuses an estimate that eval cannot score against `truth`: one of another kind, one with
+// none of the truth's measures, one whose cells in the columns read are not numbers.
+void CheckScorable(const CsvTable& truth, const CsvTable& estimate) {
+  const std::string truth_kind = KindOf(truth), estimate_kind = KindOf(estimate);
+  THROW_CHECK(truth_kind.empty() || estimate_kind.empty() || truth_kind == estimate_kind,
+              "{} is {} but {} is {}: they cannot be scored against each other",
+              truth.path(),
+              truth_kind,
+              estimate.path(),
+              estimate_kind);
+  bool common = (HasPosition(truth) && HasPosition(estimate)) ||
+                (HasQuaternion(truth) && HasQuaternion(estimate)) ||
+                (HasTip(truth) && HasTip(estimate)) ||
+                (truth.Has("pen_down") && estimate.Has("pen_down"));
+  for (const std::string& column : truth.columns()) {
+    const bool angle = column.size() > 4 && column.substr(column.size() - 4) == "_deg";
+    common = common || (angle && estimate.Has(column));
+  }
+  THROW_CHECK(common,
+              "{}: nothing to score against {}: it shares none of its positions (x_mm..), "
+              "orientations (qw..), tips (tip_x_mm..), angles (.._deg) or pen_down (its "
+              "columns: {})",
+              estimate.path(),
+              truth.path(),
+              fmt::join(estimate.columns(), ","));
+  for (int r = 0; r < estimate.NumRows(); ++r) {
+    for (const char* column : {"frame", "time_s", "found"}) {
+      if (estimate.Has(column)) estimate.Number(r, column);  // names the row and column
+    }
+  }
 }
 
 // The unit axis of altitude (above the plane) and azimuth (from +y towards +x), degrees.
@@ -107,6 +151,7 @@ ErrorStats Summarise(std::vector<double> errors) {
 Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
   THROW_CHECK(truth.Has("frame"), "{}: no 'frame' column", truth.path());
   THROW_CHECK(estimate.Has("frame"), "{}: no 'frame' column", estimate.path());
+  CheckScorable(truth, estimate);
   std::map<int, int> truth_rows;
   for (int r = 0; r < truth.NumRows(); ++r) {
     truth_rows[static_cast<int>(truth.Number(r, "frame"))] = r;

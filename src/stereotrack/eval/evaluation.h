@@ -102,7 +102,9 @@ struct Evaluation {
   double DetectionRate() const { return truth_frames ? double(detected) / truth_frames : 0.0; }
 };
 
-// Throws Error if either file lacks a frame column, or a cell is not a number.
+// Throws Error if either file lacks a frame column, a cell is not a number, the two are of
+// different kinds (a ball track against a pen trace), or the estimate has none of the truth's
+// measures (positions, orientations, tips).
 Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate);
 
 }  // namespace stereotrack
