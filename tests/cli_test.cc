@@ -42,6 +42,13 @@ TEST(Cli, MonoCalibrationOfTheSampleMatchesOpenCvsTest) {
       static_cast<double>(fs["avg_reprojection_error"]), summary["rms_px"].get<double>(), 1e-9);
   EXPECT_FALSE(fs["camera_matrix"].empty());
   EXPECT_TRUE(std::filesystem::exists(folder / "left_coverage.png"));
+  // The text says each view's error, as the README promises.
+  const RunResult text = RunStereotrack("calibrate --images '" + kSample +
+                                        "/left0*.jpg' --board chessboard:9x6:25 --out " +
+                                        (folder / "text.yaml"));
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("per view (px): left01.jpg 0."), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("left02.jpg 1.207 (rejected)"), std::string::npos) << text.out;
 }
 
 void ExpectStereoSummary(const nlohmann::json& summary) {

@@ -329,6 +329,16 @@ std::string DescribeCamera(const std::string& name, const json& camera) {
                       camera["rms_px"].get<double>(),
                       camera["views_used"].get<int>(),
                       100 * camera["coverage"].get<double>());
+  // Each view's RMS (file names without their folder), then the rejected ones in full.
+  std::vector<std::string> errors;
+  for (const json& view : camera["views"]) {
+    errors.push_back(
+        fmt::format("{} {:.3f}{}",
+                    std::filesystem::path(view["name"].get<std::string>()).filename().string(),
+                    view["rms_px"].get<double>(),
+                    view["rejected"].get<bool>() ? " (rejected)" : ""));
+  }
+  if (!errors.empty()) text += fmt::format("  per view (px): {}\n", fmt::join(errors, ", "));
   for (const json& view : camera["views"]) {
     if (view["rejected"].get<bool>()) {
       text += fmt::format("  rejected view {} ({:.3f} px, {} corners)\n",
