@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 
 #include "stereotrack/io/frame_timestamps.h"
@@ -166,8 +167,11 @@ class TwoStreamsSource : public StereoSource {
     Frame right;
     bool has_left = false, has_right = false;
     both([&] { has_left = left_->Read(&left); }, [&] { has_right = right_->Read(&right); });
+    const bool live = left_->OnLiveClock() && right_->OnLiveClock();
+    if (live && has_left && has_right) PairByStamps(&left, &right, &has_left, &has_right);
     if (!has_left || !has_right) {
       ended_ = true;
+      ReportDropped();
       if (has_left != has_right) {
         const std::string side = has_left ? "left" : "right";
         const std::string other = has_left ? "right" : "left";
@@ -206,9 +210,45 @@ class TwoStreamsSource : public StereoSource {
   }
 
  private:
+  // Two free-running live cameras are paired by their stamps, not in step (which drifts a
+  // frame apart when one runs at 30 fps and the other at 29.97): while the right frame was
+  // taken more than half the left's frame period after the left one, the left one is dropped
+  // and the next read, and while before it, the right one; drops are counted.
+  void PairByStamps(Frame* left, Frame* right, bool* has_left, bool* has_right) {
+    while (period_s_ > 0 && *has_left && *has_right) {
+      const double ahead = right->time_s - left->time_s;
+      if (std::abs(ahead) <= 0.5 * period_s_) break;
+      if (ahead > 0) {
+        ++dropped_[0];
+        *has_left = left_->Read(left);
+      } else {
+        ++dropped_[1];
+        *has_right = right_->Read(right);
+      }
+    }
+    if (*has_left && last_left_s_) {
+      const double interval = left->time_s - *last_left_s_;
+      if (interval > 0) period_s_ = period_s_ > 0 ? 0.9 * period_s_ + 0.1 * interval : interval;
+    }
+    if (*has_left) last_left_s_ = left->time_s;
+  }
+  void ReportDropped() {
+    if (dropped_[0] + dropped_[1] == 0) return;
+    unpaired_.push_back(fmt::format(
+        "{} left and {} right frames of the live cameras had no partner within half a frame "
+        "period and were dropped",
+        dropped_[0],
+        dropped_[1]));
+  }
+
   std::unique_ptr<FrameSource> left_;
   std::unique_ptr<FrameSource> right_;
   bool ended_ = false;
+  // The left camera's frame period (a running mean of its intervals), its last stamp, and the
+  // frames dropped on each side.
+  double period_s_ = 0;
+  std::optional<double> last_left_s_;
+  std::array<long long, 2> dropped_{0, 0};
 };
 
 class SideBySideSource : public StereoSource {

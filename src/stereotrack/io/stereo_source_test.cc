@@ -1,5 +1,6 @@
 #include "stereotrack/io/stereo_source.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -156,6 +157,34 @@ TEST(StereoSource, TwoLiveCamerasGiveEachItsOwnStampOnOneClock) {
     ++frames;
   }
   EXPECT_EQ(frames, 5);
+}
+
+// Two free-running live cameras at 30 and 25 fps: paired by their stamps, each right frame with
+// the left one taken nearest it (in step they would drift 200 ms apart in a second), the left
+// frames without a partner dropped and counted.
+TEST(StereoSource, TwoFreeRunningLiveCamerasPairByStamps) {
+  auto camera = [](int fps, int frames) {
+    return fmt::format(
+        "gst:videotestsrc is-live=true num-buffers={} ! video/x-raw,width=160,height=120,"
+        "framerate={}/1",
+        frames,
+        fps);
+  };
+  std::unique_ptr<StereoSource> source = OpenStereoSource(camera(30, 30), camera(25, 25));
+  StereoFrame frame;
+  int pairs = 0;
+  double worst = 0;
+  while (source->Read(&frame)) {
+    ASSERT_TRUE(frame.right_time_s.has_value());
+    if (pairs > 0) worst = std::max(worst, std::abs(*frame.right_time_s - frame.time_s));
+    ++pairs;
+  }
+  EXPECT_GE(pairs, 20);
+  EXPECT_LT(worst, 0.5 / 30 + 0.01);
+  ASSERT_FALSE(source->unpaired().empty());
+  EXPECT_NE(source->unpaired().back().find("had no partner within half a frame period"),
+            std::string::npos)
+      << source->unpaired().back();
 }
 
 // A V4L2 driver's capture stamp (ms of the monotonic clock) goes onto the live clock; one that
