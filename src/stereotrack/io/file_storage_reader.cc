@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "stereotrack/util/error.h"
@@ -26,6 +27,19 @@ FileStorageReader::FileStorageReader(const std::string& path) : path_(path) {
   try {
     storage_.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
   } catch (const cv::Exception& e) {
+    // OpenCV 4.6's parsers put "(LINE): what was wrong" where the function name goes.
+    const std::smatch where = [&] {
+      std::smatch m;
+      std::regex_search(e.func, m, std::regex(R"(^\((\d+)\): (.+)$)"));
+      return m;
+    }();
+    if (!where.empty()) {
+      const int line = std::stoi(where[1]) - (is_opencv ? 0 : 2);
+      ThrowError("{}: line {}: {} (not valid YAML/XML; it may be truncated)",
+                 path,
+                 std::max(1, line),
+                 where[2].str());
+    }
     ThrowError("{}: not valid YAML/XML (it may be truncated): {}", path, e.err);
   }
   THROW_CHECK(storage_.isOpened(), "{}: not valid OpenCV FileStorage YAML or XML", path);

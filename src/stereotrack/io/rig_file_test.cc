@@ -137,6 +137,9 @@ TEST(RigFile, MalformedFilesNameTheFileAndTheKey) {
   const std::string text((std::istreambuf_iterator<char>(good)), std::istreambuf_iterator<char>());
   ExpectErrorMentions(Write(folder, "truncated.yaml", text.substr(0, text.size() / 3)),
                       {"truncated"});
+  // A bracket left open: the line where the parser gave up, and why, not OpenCV's internals.
+  ExpectErrorMentions(Write(folder, "bracket.yaml", "foo: 1\nbar: [1, 2\nbaz: 3\n"),
+                      {"bracket.yaml: line 3: Incorrect indentation"});
   ExpectErrorMentions(folder / "missing.yaml", {"no such file"});
   ExpectErrorMentions(Write(folder, "empty.yaml", ""), {"empty"});
   ExpectErrorMentions(Write(folder, "other.yaml", "%YAML:1.0\nfoo: 1\n"), {"M1", "camera_matrix"});
