@@ -43,9 +43,9 @@ TEST(Cli, MonoCalibrationOfTheSampleMatchesOpenCvsTest) {
   EXPECT_FALSE(fs["camera_matrix"].empty());
   EXPECT_TRUE(std::filesystem::exists(folder / "left_coverage.png"));
   // The text says each view's error, as the README promises.
-  const RunResult text = RunStereotrack("calibrate --images '" + kSample +
-                                        "/left0*.jpg' --board chessboard:9x6:25 --out " +
-                                        (folder / "text.yaml"));
+  const RunResult text =
+      RunStereotrack("calibrate --images '" + kSample +
+                     "/left0*.jpg' --board chessboard:9x6:25 --out " + (folder / "text.yaml"));
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("per view (px): left01.jpg 0."), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("left02.jpg 1.207 (rejected)"), std::string::npos) << text.out;
@@ -225,6 +225,19 @@ TEST(Cli, MessagesAreOursAndSayWhatWasExpected) {
   EXPECT_NE(r.out.find("no estimate (the estimate has no pen-down stroke"), std::string::npos)
       << r.out;
   EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  // A replay that falls behind, to a server that is not there: the summary says both.
+  r = RunStereotrack("pen --input " + ruler +
+                     " --realtime --speed 1000 --tcp-connect 127.0.0.1:1 "
+                     "--out " +
+                     (folder / "rt.csv"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("warning: 10 frames received, "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("behind the schedule); where decoding the frames is what falls behind, "
+                       "--preload"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("warning: --tcp-connect never reached its server"), std::string::npos)
+      << r.out;
   // eval refuses what it cannot score: no measure in common, a time that is no number, a ball
   // track against a pen trace.
   const std::string truth = ruler + "/truth.csv";

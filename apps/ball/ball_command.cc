@@ -61,6 +61,7 @@ void AddBallCommand(CLI::App& app) {
         summary["tracks"].get<int>(),
         summary["commands"].get<int>(),
         job->out);
+    std::cout << RunWarnings(summary, job->preload);
     if (job->stats) {
       const nlohmann::json& c = summary["command_latency_ms"];
       std::cout << RunnerText(summary["runner"])

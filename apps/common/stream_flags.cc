@@ -101,6 +101,30 @@ nlohmann::json OutputsJson(const LineOutputs& outputs) {
   return j;
 }
 
+std::string RunWarnings(const nlohmann::json& summary, bool preloaded) {
+  std::string text;
+  if (summary.contains("runner") && summary["runner"]["dropped"].get<int>() > 0) {
+    const nlohmann::json& r = summary["runner"];
+    const int late = r["dropped_behind_schedule"].get<int>();
+    text += fmt::format(
+        "warning: {} frames received, {} processed, {} dropped ({} from a full queue, {} behind "
+        "the schedule){}\n",
+        r["received"].get<int>(),
+        r["processed"].get<int>(),
+        r["dropped"].get<int>(),
+        r["dropped_queue_full"].get<int>(),
+        late,
+        late > 0 && !preloaded
+            ? "; where decoding the frames is what falls behind, --preload decodes them first"
+            : "");
+  }
+  if (summary.contains("outputs") && summary["outputs"].contains("tcp_client") &&
+      summary["outputs"]["tcp_client"]["connections"].get<int>() == 0) {
+    text += "warning: --tcp-connect never reached its server: nothing was sent to it\n";
+  }
+  return text;
+}
+
 std::string RunnerText(const nlohmann::json& runner) {
   std::string text = fmt::format(
       "frames: {} received, {} processed, {} dropped ({} from a full queue, {} behind the "

@@ -30,5 +30,10 @@ nlohmann::json OutputsJson(const LineOutputs& outputs);
 // The --stats lines for people: frames received / processed / dropped, then one line per
 // histogram (median, 99 %, max).
 std::string RunnerText(const nlohmann::json& runner);
+// What every run's text summary says after its line (without --stats) when something went
+// wrong on the way: frames dropped (how many of how many, and --preload where a replay fell
+// behind its schedule and the frames were not preloaded), an output client that never
+// connected. Empty when nothing did.
+std::string RunWarnings(const nlohmann::json& summary, bool preloaded);
 
 }  // namespace stereotrack::apps

@@ -128,6 +128,7 @@ void AddPenCommand(CLI::App& app) {
                                                  summary["no_surface"].get<std::string>())
                                    : std::string(),
                                job->out);
+      std::cout << RunWarnings(summary, job->preload);
     }
   });
 }

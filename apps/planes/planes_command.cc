@@ -115,6 +115,7 @@ void AddPlanesCommand(CLI::App& app) {
                              summary["frames_with_planes"].get<int>(),
                              summary["matches_per_frame"].get<double>(),
                              job->out);
+    std::cout << RunWarnings(summary, job->preload);
     if (job->stats) std::cout << RunnerText(summary["runner"]);
   });
 }
