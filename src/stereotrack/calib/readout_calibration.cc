@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <opencv2/calib3d.hpp>
@@ -188,12 +189,14 @@ ReadoutCalibrationResult CalibrateReadout(const Camera& camera,
   }
   // Gauss-Newton's variance of the one parameter: residual variance over the squared
   // derivatives, the derivatives by central differences.
+  // (Within the range searched: corners were checked to move at its ends only.)
   const double h = 2e-4;
-  const std::vector<double> plus = cost.Residuals(r + h);
-  const std::vector<double> minus = cost.Residuals(std::max(0.0, r - h));
+  const double above = std::min(options.max_readout_s, r + h), below = std::max(0.0, r - h);
+  const std::vector<double> plus = cost.Residuals(above);
+  const std::vector<double> minus = cost.Residuals(below);
   const std::vector<double> at = cost.Residuals(r);
   double jtj = 0;
-  const double width = r + h - std::max(0.0, r - h);
+  const double width = above - below;
   for (size_t i = 0; i < at.size(); ++i) {
     const double d = (plus[i] - minus[i]) / width;
     jtj += d * d;
