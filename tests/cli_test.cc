@@ -304,5 +304,23 @@ TEST(Cli, TruncatedRigFileIsAnsweredClearly) {
   ExpectFailure("rig " + (folder / "cut.yml"), 1, {"cut.yml", "truncated"});
 }
 
+// OpenCV's sample intrinsics with extrinsics in board squares (T = 3.343, as its samples
+// calibrate with a square of 1): the summary says the baseline is implausible in mm.
+TEST(Cli, ABaselineInOtherUnitsIsSaid) {
+  REQUIRE_SAMPLE();
+  TestFolder folder;
+  std::filesystem::copy(kSample + "/intrinsics.yml", folder / "intrinsics.yml");
+  std::ofstream(folder / "extrinsics.yml")
+      << "%YAML:1.0\nR: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+         "   data: [1., 0., 0., 0., 1., 0., 0., 0., 1.]\n"
+         "T: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: d\n   data: [-3.343, 0., 0.]\n";
+  const RunResult r =
+      RunStereotrack("rig " + (folder / "intrinsics.yml") + " --image-size 640x480");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("warning: a baseline of 3.343 mm is implausible for a stereo rig"),
+            std::string::npos)
+      << r.out;
+}
+
 }  // namespace
 }  // namespace stereotrack

@@ -42,6 +42,9 @@ json CameraSummary(const Camera& camera) {
           {"horizontal_fov_deg", 2 * std::atan(camera.width() / (2 * camera.fx())) * 180 / M_PI}};
 }
 
+constexpr double kMinPlausibleBaselineMm = 10;
+constexpr double kMaxPlausibleBaselineMm = 5000;
+
 json Summary(const CalibrationFile& file, const std::string& path) {
   json summary = {{"file", path}, {"format", CalibrationFormatName(file.format)}};
   if (file.rms_px) summary["rms_px"] = *file.rms_px;
@@ -63,6 +66,19 @@ json Summary(const CalibrationFile& file, const std::string& path) {
   summary["timing"] = {{"time_offset_s", rig.timing().time_offset_s},
                        {"readout_left_s", rig.timing().readout_left_s},
                        {"readout_right_s", rig.timing().readout_right_s}};
+  // A stereo rig's cameras stand a centimetre to a few metres apart: outside that, T is in
+  // other units than stereotrack's millimetres (OpenCV's samples calibrate with a square of 1,
+  // so T comes out in board squares).
+  summary["warnings"] = json::array();
+  if (rig.BaselineMm() < kMinPlausibleBaselineMm || rig.BaselineMm() > kMaxPlausibleBaselineMm) {
+    summary["warnings"].push_back(fmt::format(
+        "a baseline of {:.3f} mm is implausible for a stereo rig ({} to {} mm): the file's T is "
+        "probably in other units (board squares, where the calibration took a square of 1, as "
+        "OpenCV's samples do; metres); stereotrack's files are in mm",
+        rig.BaselineMm(),
+        kMinPlausibleBaselineMm,
+        kMaxPlausibleBaselineMm));
+  }
   return summary;
 }
 
@@ -71,6 +87,11 @@ std::string Describe(const json& s) {
                                  s["file"].get<std::string>(),
                                  s["kind"].get<std::string>(),
                                  s["format"].get<std::string>());
+  if (s.contains("warnings")) {
+    for (const json& warning : s["warnings"]) {
+      text += fmt::format("warning: {}\n", warning.get<std::string>());
+    }
+  }
   auto camera = [](const std::string& name, const json& c) {
     return fmt::format(
         "  {}: {}x{}, fx {:.2f} fy {:.2f}, cx {:.2f} cy {:.2f}, "
