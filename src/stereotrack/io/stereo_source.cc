@@ -211,20 +211,27 @@ class TwoStreamsSource : public StereoSource {
 
  private:
   // Two free-running live cameras are paired by their stamps, not in step (which drifts a
-  // frame apart when one runs at 30 fps and the other at 29.97): while the right frame was
-  // taken more than half the left's frame period after the left one, the left one is dropped
-  // and the next read, and while before it, the right one; drops are counted.
+  // frame apart when one runs at 30 fps and the other at 29.97): while the right camera runs
+  // more than half the left's frame period ahead of the left one, a left frame is dropped and
+  // the next read, and while behind, a right one; drops are counted. "Ahead" is the right stamp
+  // minus the left one smoothed over about five pairs (a camera's arrival stamps jitter by
+  // milliseconds under load, which alone must not drop frames), and moved with the raw
+  // difference when a frame is dropped.
   void PairByStamps(Frame* left, Frame* right, bool* has_left, bool* has_right) {
-    while (period_s_ > 0 && *has_left && *has_right) {
-      const double ahead = right->time_s - left->time_s;
-      if (std::abs(ahead) <= 0.5 * period_s_) break;
-      if (ahead > 0) {
+    double ahead = right->time_s - left->time_s;
+    ahead_s_ = ahead_s_ ? *ahead_s_ + kAheadSmoothing * (ahead - *ahead_s_) : ahead;
+    while (period_s_ > 0 && *has_left && *has_right && std::abs(*ahead_s_) > 0.5 * period_s_) {
+      if (*ahead_s_ > 0) {
         ++dropped_[0];
         *has_left = left_->Read(left);
       } else {
         ++dropped_[1];
         *has_right = right_->Read(right);
       }
+      if (!*has_left || !*has_right) break;
+      const double now = right->time_s - left->time_s;
+      *ahead_s_ += now - ahead;
+      ahead = now;
     }
     if (*has_left && last_left_s_) {
       const double interval = left->time_s - *last_left_s_;
@@ -248,6 +255,9 @@ class TwoStreamsSource : public StereoSource {
   // frames dropped on each side.
   double period_s_ = 0;
   std::optional<double> last_left_s_;
+  // The right camera's lead over the left, smoothed (s).
+  static constexpr double kAheadSmoothing = 0.2;
+  std::optional<double> ahead_s_;
   std::array<long long, 2> dropped_{0, 0};
 };
 

@@ -159,9 +159,9 @@ TEST(StereoSource, TwoLiveCamerasGiveEachItsOwnStampOnOneClock) {
   EXPECT_EQ(frames, 5);
 }
 
-// Two free-running live cameras at 30 and 25 fps: paired by their stamps, each right frame with
-// the left one taken nearest it (in step they would drift 200 ms apart in a second), the left
-// frames without a partner dropped and counted.
+// Two free-running live cameras at 30 and 29 fps: paired by their stamps, each right frame with
+// a left one taken within about half a period of it (in step they would drift a whole period
+// apart in a second), the left frame left without a partner dropped and counted.
 TEST(StereoSource, TwoFreeRunningLiveCamerasPairByStamps) {
   auto camera = [](int fps, int frames) {
     return fmt::format(
@@ -170,7 +170,7 @@ TEST(StereoSource, TwoFreeRunningLiveCamerasPairByStamps) {
         frames,
         fps);
   };
-  std::unique_ptr<StereoSource> source = OpenStereoSource(camera(30, 30), camera(25, 25));
+  std::unique_ptr<StereoSource> source = OpenStereoSource(camera(30, 30), camera(29, 29));
   StereoFrame frame;
   int pairs = 0;
   double worst = 0;
@@ -179,7 +179,7 @@ TEST(StereoSource, TwoFreeRunningLiveCamerasPairByStamps) {
     if (pairs > 0) worst = std::max(worst, std::abs(*frame.right_time_s - frame.time_s));
     ++pairs;
   }
-  EXPECT_GE(pairs, 20);
+  EXPECT_GE(pairs, 25);
   EXPECT_LT(worst, 0.5 / 30 + 0.01);
   ASSERT_FALSE(source->unpaired().empty());
   EXPECT_NE(source->unpaired().back().find("had no partner within half a frame period"),
