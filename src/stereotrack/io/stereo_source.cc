@@ -222,10 +222,13 @@ class TwoStreamsSource : public StereoSource {
     ahead_s_ = ahead_s_ ? *ahead_s_ + kAheadSmoothing * (ahead - *ahead_s_) : ahead;
     while (period_s_ > 0 && *has_left && *has_right && std::abs(*ahead_s_) > 0.5 * period_s_) {
       if (*ahead_s_ > 0) {
-        ++dropped_[0];
+        ++dropped_frames_[0];
+        dropped_.push_back(fmt::format("left {}: no right frame within half a period", left->name));
         *has_left = left_->Read(left);
       } else {
-        ++dropped_[1];
+        ++dropped_frames_[1];
+        dropped_.push_back(
+            fmt::format("right {}: no left frame within half a period", right->name));
         *has_right = right_->Read(right);
       }
       if (!*has_left || !*has_right) break;
@@ -240,12 +243,12 @@ class TwoStreamsSource : public StereoSource {
     if (*has_left) last_left_s_ = left->time_s;
   }
   void ReportDropped() {
-    if (dropped_[0] + dropped_[1] == 0) return;
+    if (dropped_frames_[0] + dropped_frames_[1] == 0) return;
     unpaired_.push_back(fmt::format(
         "{} left and {} right frames of the live cameras had no partner within half a frame "
         "period and were dropped",
-        dropped_[0],
-        dropped_[1]));
+        dropped_frames_[0],
+        dropped_frames_[1]));
   }
 
   std::unique_ptr<FrameSource> left_;
@@ -258,7 +261,7 @@ class TwoStreamsSource : public StereoSource {
   // The right camera's lead over the left, smoothed (s).
   static constexpr double kAheadSmoothing = 0.2;
   std::optional<double> ahead_s_;
-  std::array<long long, 2> dropped_{0, 0};
+  std::array<long long, 2> dropped_frames_{0, 0};
 };
 
 class SideBySideSource : public StereoSource {

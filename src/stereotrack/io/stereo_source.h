@@ -41,7 +41,8 @@ class StereoSource {
   // stream whose other side ended first (known once reading gets there).
   const std::vector<std::string>& unpaired() const { return unpaired_; }
   // Frames left out for their timestamps (one going backwards or repeating, or none in a
-  // timestamps.csv), each with why.
+  // timestamps.csv; a live camera's frame with no partner within half a period, said as
+  // "left NAME: ..." or "right NAME: ..."), each with why.
   const std::vector<std::string>& dropped() const { return dropped_; }
 
  protected:

@@ -230,9 +230,16 @@ TEST(StreamRunner, GstreamerTestSourceRunsAsALiveCamera) {
         ++frames;
         if (f.index % 10 == 5) SleepMs(100);  // now and then 6 frames behind the camera
       });
-  EXPECT_EQ(stats.received, 40);
+  // Two live cameras are paired by their stamps: where one started enough before the other
+  // (opening a pipeline takes milliseconds, more under load), a frame of it is dropped to pair
+  // the rest; the side that dropped more ran out first.
+  int dropped[2] = {0, 0};
+  for (const std::string& why : source->dropped()) ++dropped[why.rfind("right", 0) == 0];
+  const int paired = 40 - std::max(dropped[0], dropped[1]);
+  EXPECT_GE(paired, 35);
+  EXPECT_EQ(stats.received, paired);
   EXPECT_EQ(stats.processed, frames);
-  EXPECT_EQ(stats.processed + stats.dropped(), 40);
+  EXPECT_EQ(stats.processed + stats.dropped(), paired);
   EXPECT_GT(stats.dropped_queue, 0);
 }
 
