@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CTEST_FLAGS ?= --output-on-failure -j $(JOBS)
 
-.PHONY: all deps configure build test test-long demo bench clean
+.PHONY: all deps configure build test test-long demo bench python-install clean
 
 all: build
 
@@ -35,6 +35,11 @@ bench: build
 	./$(BUILD_DIR)/bench/render_bench
 	./$(BUILD_DIR)/bench/pen_bench
 	./$(BUILD_DIR)/bench/ball_bench
+	PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 bench/python_pen_bench.py
+
+# The Python module into the active venv (or PYTHON=...): README "Python".
+python-install: build
+	./scripts/install-python $(BUILD_DIR)/python $(PYTHON)
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -2,6 +2,8 @@
 // pipelines read with --input DIR (rig.yaml or camera.yaml, left/ right/ or cam/, truth.csv,
 // scene.yaml, and the scene's own files).
 
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
 
@@ -13,16 +15,13 @@
 
 namespace stereotrack::apps {
 
-void AddSimulateCommand(CLI::App& app) {
-  auto args = std::make_shared<SimulationJob>();
-  CLI::App* command =
-      app.add_subcommand("simulate", "Render a synthetic scene with exact ground truth");
+void AddSimulateFlags(CLI::App* command, SimulationJob* args) {
   command
       ->add_option(
           "scene", args->scene, "Scene to render: calibration, pen, ball, markerpen, planes")
       ->required()
       ->check(CLI::IsMember({"calibration", "pen", "ball", "markerpen", "planes"}));
-  command->add_option("--out", args->out, "Output folder")->required();
+  command->add_option("--out", args->out, "Output folder (required)");
   command
       ->add_option(
           "--frames",
@@ -202,20 +201,46 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--jpeg", r.jpeg_quality, "JPEG round trip quality (0 off, 1..100)")
       ->capture_default_str();
+}
+
+void FinishSimulationJob(SimulationJob* args) {
+  try {
+    args->calibration.options.clutter = args->clutter;
+    args->ball.options.clutter = args->clutter;
+    args->markerpen.options.clutter = args->clutter;
+    args->pen.options.clutter = args->clutter;
+    args->render.Check();
+    args->calibration.options.Check();
+    args->pen.options.Check();
+    args->ball.options.Check();
+    args->markerpen.options.Check();
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+}
+
+SimulationJob ParseSimulationJob(const std::vector<std::string>& args) {
+  CLI::App command("simulate", "stereotrack simulate");
+  SimulationJob job;
+  AddSimulateFlags(&command, &job);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // as CLI11 takes them
+  try {
+    command.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    throw UsageError(fmt::format("simulate: {}", e.what()));
+  }
+  FinishSimulationJob(&job);
+  return job;
+}
+
+void AddSimulateCommand(CLI::App& app) {
+  auto args = std::make_shared<SimulationJob>();
+  CLI::App* command =
+      app.add_subcommand("simulate", "Render a synthetic scene with exact ground truth");
+  AddSimulateFlags(command, args.get());
   command->callback([args] {
-    try {
-      args->calibration.options.clutter = args->clutter;
-      args->ball.options.clutter = args->clutter;
-      args->markerpen.options.clutter = args->clutter;
-      args->pen.options.clutter = args->clutter;
-      args->render.Check();
-      args->calibration.options.Check();
-      args->pen.options.Check();
-      args->ball.options.Check();
-      args->markerpen.options.Check();
-    } catch (const Error& e) {
-      throw UsageError(e.what());
-    }
+    FinishSimulationJob(args.get());
+    if (args->out.empty()) throw UsageError("simulate: give --out DIR (the folder to write)");
     std::cout << RunSimulation(*args) << "\n";
   });
 }

@@ -49,7 +49,7 @@ SceneRecipe MakeRecipe(const SimulationJob& job) {
 
 }  // namespace
 
-std::string RunSimulation(const SimulationJob& args) {
+SceneRendering::SceneRendering(const SimulationJob& args) : job_(args) {
   THROW_CHECK(args.fps >= 0, "--fps: expected a positive rate, got {}", args.fps);
   THROW_CHECK(args.drop_rate >= 0 && args.drop_rate < 1,
               "--drop-rate: expected 0..1, got {}",
@@ -64,18 +64,77 @@ std::string RunSimulation(const SimulationJob& args) {
   THROW_CHECK(args.right_fps == 0 || args.clock_drift_ppm == 0,
               "--right-fps and --clock-drift-ppm: give one (a free-running right camera has its "
               "own rate already)");
-  const SceneRecipe recipe = MakeRecipe(args);
+  recipe_ = MakeRecipe(args);
   THROW_CHECK(
-      args.right_fps == 0 || !recipe.mono, "--right-fps: the {} scene has one camera", args.scene);
-  const double right_fps = args.right_fps > 0 ? args.right_fps : recipe.fps;
-  StereoRig rig = recipe.rig;
+      args.right_fps == 0 || !recipe_.mono, "--right-fps: the {} scene has one camera", args.scene);
+  right_fps_ = args.right_fps > 0 ? args.right_fps : recipe_.fps;
+  rig_ = recipe_.rig;
   RigTiming timing;
   timing.time_offset_s = args.right_time_offset_s;
   timing.readout_left_s = args.readout_left_s;
   timing.readout_right_s = args.readout_right_s;
   timing.Check("simulate (--time-offset-s, --readout-s)");
-  if (args.timing_in_rig) rig.set_timing(timing);
+  if (args.timing_in_rig) rig_.set_timing(timing);
+  auto renderer = [&](const Camera& camera, double readout_s) {
+    sim::RenderOptions options = args.render;
+    options.readout_s = readout_s;
+    return std::make_unique<sim::Renderer>(camera, options);
+  };
+  renderers_.push_back(renderer(rig_.left(), args.readout_left_s));
+  world_from_camera_.push_back(Rigid3d());
+  if (!recipe_.mono) {
+    renderers_.push_back(renderer(rig_.right(), args.readout_right_s));
+    world_from_camera_.push_back(rig_.left_from_right());
+  }
+}
+
+RenderedFrame SceneRendering::Render(int frame) const {
+  const SimulationJob& args = job_;
+  RenderedFrame rendered;
+  rendered.frame = frame;
+  rendered.time_s = frame / recipe_.fps;
+  const sim::SceneAt scene_at = [&](double t) { return recipe_.scene_at(frame, t); };
+  // A dropped frame is missing on one side, as when a camera skips one.
+  Random drop(Random::Mix(args.seed, 1000003 + frame));
+  const int views = static_cast<int>(renderers_.size());
+  const int dropped_view = drop.Uniform() < args.drop_rate ? drop.UniformInt(0, views - 1) : -1;
+  for (int v = 0; v < views; ++v) {
+    // The camera's own frames that start within this left frame's period: this one for the
+    // left camera (and a right one at the same rate), none, one or two for a free-running one.
+    const double fps = v == 1 ? right_fps_ : recipe_.fps;
+    const double first = std::ceil(rendered.time_s * fps - 1e-6);
+    const double end = (frame + 1) / recipe_.fps * fps - 1e-6;
+    for (int own = static_cast<int>(first); own < end; ++own) {
+      RenderedImage image;
+      image.view = v;
+      image.own_frame = own;
+      image.name =
+          fmt::format("{}/{:06d}.png", recipe_.mono ? "cam" : (v == 0 ? "left" : "right"), own);
+      const double own_time_s = own / fps;
+      Random jitter(Random::Mix(args.seed, 2000003 + own * 2 + v));
+      image.stamp_s = own_time_s + args.timestamp_jitter_s * jitter.Gaussian();
+      if (v != dropped_view) {
+        // The right camera may expose later than the left (unsynchronised triggers), and drift
+        // from it when its clock runs at another rate; the driver reports the nominal time.
+        const double exposure_time =
+            own_time_s +
+            (v == 1 ? args.right_time_offset_s + args.clock_drift_ppm * 1e-6 * own_time_s : 0.0);
+        image.image = renderers_[v]->Render(
+            scene_at, exposure_time, world_from_camera_[v], Random::Mix(args.seed, own * 2 + v));
+      }
+      rendered.images.push_back(std::move(image));
+    }
+  }
+  rendered.truth = recipe_.truth_rows(frame, rendered.time_s);
+  return rendered;
+}
+
+std::string RunSimulation(const SimulationJob& args) {
+  const SceneRendering rendering(args);
+  const SceneRecipe& recipe = rendering.recipe();
+  const StereoRig& rig = rendering.rig();
   const fs::path out(args.out);
+  THROW_CHECK(!args.out.empty(), "simulate: give --out DIR");
   fs::create_directories(out);
   if (recipe.mono) {
     WriteCamera((out / "camera.yaml").string(), rig.left());
@@ -84,30 +143,14 @@ std::string RunSimulation(const SimulationJob& args) {
   }
   struct View {
     std::string folder;
-    Rigid3d world_from_camera;
-    std::unique_ptr<sim::Renderer> renderer;
     cv::VideoWriter video;
     std::unique_ptr<CsvWriter> timestamps;
   };
-  auto renderer = [&](const Camera& camera, double readout_s) {
-    sim::RenderOptions options = args.render;
-    options.readout_s = readout_s;
-    return std::make_unique<sim::Renderer>(camera, options);
-  };
   std::vector<View> views;
-  views.push_back({recipe.mono ? "cam" : "left",
-                   Rigid3d(),
-                   renderer(rig.left(), args.readout_left_s),
-                   cv::VideoWriter(),
-                   nullptr});
-  if (!recipe.mono) {
-    views.push_back({"right",
-                     rig.left_from_right(),
-                     renderer(rig.right(), args.readout_right_s),
-                     cv::VideoWriter(),
-                     nullptr});
-  }
-  for (View& view : views) {
+  views.push_back({recipe.mono ? "cam" : "left", cv::VideoWriter(), nullptr});
+  if (!recipe.mono) views.push_back({"right", cv::VideoWriter(), nullptr});
+  for (size_t v = 0; v < views.size(); ++v) {
+    View& view = views[v];
     fs::create_directories(out / view.folder);
     view.timestamps = std::make_unique<CsvWriter>((out / view.folder / "timestamps.csv").string(),
                                                   std::vector<std::string>{"frame", "time_s"});
@@ -115,8 +158,8 @@ std::string RunSimulation(const SimulationJob& args) {
     const std::string path = (out / (view.folder + ".avi")).string();
     view.video.open(path,
                     cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
-                    view.folder == "right" ? right_fps : recipe.fps,
-                    view.renderer->camera().size());
+                    v == 1 ? rendering.right_fps() : recipe.fps,
+                    rig.camera(v == 1 ? RigSide::kRight : RigSide::kLeft).size());
     THROW_CHECK(view.video.isOpened(), "{}: cannot be written", path);
   }
 
@@ -124,43 +167,18 @@ std::string RunSimulation(const SimulationJob& args) {
   ProgressBar progress("rendering", recipe.frames);
   std::vector<std::string> dropped;
   for (int frame = 0; frame < recipe.frames; ++frame) {
-    const double time_s = frame / recipe.fps;
-    const sim::SceneAt scene_at = [&](double t) { return recipe.scene_at(frame, t); };
-    // A dropped frame is missing on one side, as when a camera skips one.
-    Random drop(Random::Mix(args.seed, 1000003 + frame));
-    const int dropped_view = drop.Uniform() < args.drop_rate
-                                 ? drop.UniformInt(0, static_cast<int>(views.size()) - 1)
-                                 : -1;
-    for (size_t v = 0; v < views.size(); ++v) {
-      // The camera's own frames that start within this left frame's period: this one for the
-      // left camera (and a right one at the same rate), none, one or two for a free-running one.
-      const double fps = v == 1 ? right_fps : recipe.fps;
-      const double first = std::ceil(time_s * fps - 1e-6);
-      const double end = (frame + 1) / recipe.fps * fps - 1e-6;
-      for (int own = static_cast<int>(first); own < end; ++own) {
-        const std::string name = fmt::format("{}/{:06d}.png", views[v].folder, own);
-        if (static_cast<int>(v) == dropped_view) {
-          dropped.push_back(name);
-          continue;
-        }
-        const double own_time_s = own / fps;
-        // The right camera may expose later than the left (unsynchronised triggers), and drift
-        // from it when its clock runs at another rate; the driver reports the nominal time.
-        const double exposure_time =
-            own_time_s +
-            (v == 1 ? args.right_time_offset_s + args.clock_drift_ppm * 1e-6 * own_time_s : 0.0);
-        Random jitter(Random::Mix(args.seed, 2000003 + own * 2 + v));
-        views[v].timestamps->Row(std::vector<double>{
-            double(own), own_time_s + args.timestamp_jitter_s * jitter.Gaussian()});
-        const cv::Mat image = views[v].renderer->Render(scene_at,
-                                                        exposure_time,
-                                                        views[v].world_from_camera,
-                                                        Random::Mix(args.seed, own * 2 + v));
-        WriteImageFile((out / name).string(), image);
-        if (views[v].video.isOpened()) views[v].video.write(image);
+    const RenderedFrame rendered = rendering.Render(frame);
+    for (const RenderedImage& image : rendered.images) {
+      if (image.image.empty()) {
+        dropped.push_back(image.name);
+        continue;
       }
+      View& view = views[image.view];
+      view.timestamps->Row(std::vector<double>{double(image.own_frame), image.stamp_s});
+      WriteImageFile((out / image.name).string(), image.image);
+      if (view.video.isOpened()) view.video.write(image.image);
     }
-    for (const std::vector<std::string>& row : recipe.truth_rows(frame, time_s)) truth.Row(row);
+    for (const std::vector<std::string>& row : rendered.truth) truth.Row(row);
     progress.Step();
   }
   truth.Close();
@@ -176,7 +194,7 @@ std::string RunSimulation(const SimulationJob& args) {
   WriteRenderOptions(fs, args.render);
   fs << "clutter" << args.clutter << "right_time_offset_s" << args.right_time_offset_s
      << "readout_left_s" << args.readout_left_s << "readout_right_s" << args.readout_right_s
-     << "clock_drift_ppm" << args.clock_drift_ppm << "right_fps" << right_fps
+     << "clock_drift_ppm" << args.clock_drift_ppm << "right_fps" << rendering.right_fps()
      << "timestamp_jitter_s" << args.timestamp_jitter_s << "timing_in_rig"
      << static_cast<int>(args.timing_in_rig) << "drop_rate" << args.drop_rate << "dropped"
      << dropped;

@@ -3,8 +3,12 @@
 // The work of `stereotrack simulate` (and of the demo): render a scene into a folder with its
 // rig, images, truth.csv, scene.yaml and the scene's own files.
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
+#include <memory>
+#include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "simulate/scene_recipes.h"
 #include "stereotrack/sim/renderer.h"
@@ -55,6 +59,60 @@ struct SimulationJob {
   /// Share of frames missing on one side (a random one), as when a camera skips frames.
   double drop_rate = 0;
 };
+
+// One camera's image of a rendered frame: its own number, the stamp its driver reports (the
+// nominal time plus jitter, never the true offset) and where a folder keeps it.
+struct RenderedImage {
+  /// 0 the left camera (or the one camera of a mono scene), 1 the right.
+  int view = 0;
+  int own_frame = 0;
+  double stamp_s = 0;
+  /// "left/000007.png" (cam/ for a mono scene).
+  std::string name;
+  /// Empty for an image the job drops (drop_rate).
+  cv::Mat image;
+};
+
+struct RenderedFrame {
+  int frame = 0;
+  double time_s = 0;
+  /// The images whose exposure starts within this frame's period: one per camera, or none,
+  /// one or two for a free-running right camera.
+  std::vector<RenderedImage> images;
+  /// The truth rows (a cell per SceneRecipe::truth_columns).
+  std::vector<std::vector<std::string>> truth;
+};
+
+// A job's scene rendered frame by frame, in memory: what RunSimulation writes into a folder and
+// the Python module hands out as arrays. Throws Error for bad options at construction.
+class SceneRendering {
+ public:
+  explicit SceneRendering(const SimulationJob& job);
+
+  const SimulationJob& job() const { return job_; }
+  const SceneRecipe& recipe() const { return recipe_; }
+  // The rig the folder's rig.yaml holds: with the true timing when job.timing_in_rig.
+  const StereoRig& rig() const { return rig_; }
+  double right_fps() const { return right_fps_; }
+  // Frame `frame` (0 .. recipe().frames - 1): the same bytes for the same job and frame.
+  RenderedFrame Render(int frame) const;
+
+ private:
+  SimulationJob job_;
+  SceneRecipe recipe_;
+  StereoRig rig_;
+  double right_fps_ = 0;
+  std::vector<std::unique_ptr<sim::Renderer>> renderers_;
+  std::vector<Rigid3d> world_from_camera_;
+};
+
+// The flags of `stereotrack simulate` (the scene positional with them) on `command`, parsed
+// into *job; FinishSimulationJob after the parse applies what they imply and checks them
+// (UsageError). ParseSimulationJob: a job from simulate's arguments (`pen --frames 30 ...`,
+// --out optional) without running it, for rendering in memory. simulate_command.cc.
+void AddSimulateFlags(CLI::App* command, SimulationJob* job);
+void FinishSimulationJob(SimulationJob* job);
+SimulationJob ParseSimulationJob(const std::vector<std::string>& args);
 
 // Renders the job; returns the line to show the user. Throws Error for bad input.
 std::string RunSimulation(const SimulationJob& job);

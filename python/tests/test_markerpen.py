@@ -1,0 +1,42 @@
+"""MarkerPenTracker against `stereotrack markerpen track`, one camera and a rig."""
+
+import numpy as np
+import pytest
+
+import stereotrack
+from conftest import number, read_csv, run_binary
+
+
+def test_one_camera_tracks_as_the_command_line_does(scenes, tmp_path):
+    scene = scenes("markerpen", frames=12, seed=2)
+    out = tmp_path / "poses.csv"
+    run_binary("markerpen", "track", "--input", scene, "--out", out)
+    cli = read_csv(out)
+    camera = stereotrack.read_camera(str(scene / "camera.yaml"))
+    model = stereotrack.read_markerpen(str(scene / "markerpen.yaml"))
+    tracker = stereotrack.MarkerPenTracker(camera, model)
+    results = [tracker.process(f.image, f.time_s) for f in stereotrack.open_frames(str(scene / "cam"))]
+    assert len(results) == len(cli) == 12
+    assert sum(r.found for r in results) >= 11
+    for result, row in zip(results, cli):
+        assert result.found == (row["found"] == "1")
+        if result.found:
+            assert list(result.tip_mm) == [number(row[k]) for k in ("tip_x_mm", "tip_y_mm", "tip_z_mm")]
+            assert list(result.quaternion) == [number(row[k]) for k in ("qw", "qx", "qy", "qz")]
+            np.testing.assert_allclose(result.cam_from_pen[:3, 3],
+                                       [number(row[k]) for k in ("x_mm", "y_mm", "z_mm")])
+
+
+def test_a_rig_and_bad_input(scenes):
+    scene = scenes("markerpen", frames=3, seed=2, stereo_baseline_mm=120)
+    rig = stereotrack.read_rig(str(scene / "rig.yaml"))
+    model = stereotrack.read_markerpen(str(scene / "markerpen.yaml"))
+    tracker = stereotrack.MarkerPenTracker(rig, model)
+    frames = list(stereotrack.open_stereo(str(scene / "left"), str(scene / "right")))
+    assert all(tracker.process(f.left, f.right, f.time_s).found for f in frames)
+    with pytest.raises(stereotrack.UsageError, match="2 images"):
+        tracker.process(frames[0].left, 0.0)
+    with pytest.raises(stereotrack.UsageError, match="only the default"):
+        stereotrack.MarkerPenTracker(rig, model, method="baseline")
+    with pytest.raises(stereotrack.Error, match="readout"):
+        stereotrack.MarkerPenTracker(rig.left, model, readout_s=5)

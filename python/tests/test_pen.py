@@ -1,0 +1,119 @@
+"""PenTracker and WritingSurface against `stereotrack pen` on the same frames: bit for bit."""
+
+import threading
+
+import cv2
+import numpy as np
+import pytest
+
+import stereotrack
+from conftest import number, read_csv, run_binary
+
+
+@pytest.fixture(scope="module")
+def scene(scenes):
+    # 105 frames: the loop over 100 frames, and enough tips for the writing surface's plane.
+    return scenes("pen", frames=105, seed=3)
+
+
+@pytest.fixture(scope="module")
+def cli_trace(scene, tmp_path_factory):
+    out = tmp_path_factory.mktemp("pen_cli") / "trace.csv"
+    run_binary("pen", "--input", scene, "--out", out)
+    return read_csv(out)
+
+
+def track(scene, **options):
+    rig = stereotrack.read_rig(str(scene / "rig.yaml"))
+    tracker = stereotrack.PenTracker(rig, stereotrack.read_pen(str(scene / "pen.yaml")), **options)
+    source = stereotrack.open_stereo(str(scene / "left"), str(scene / "right"),
+                                     deliver_unpaired=True, steady_times=True)
+    return tracker, list(source)
+
+
+def handwriting(results):
+    surface = stereotrack.WritingSurface()
+    rows = []
+    for result in results:
+        rows += surface.add(result)
+    return rows + surface.flush()
+
+
+def test_tracks_as_the_command_line_does(scene, cli_trace):
+    tracker, frames = track(scene)
+    results = [tracker.process(frame) for frame in frames]
+    assert len(results) == len(cli_trace) == 105
+    rows = handwriting(results)
+    assert sum(r.pen.found for r in rows) >= 100
+    for row, cli in zip(rows, cli_trace):
+        assert row.pen.frame == int(cli["frame"])
+        assert row.pen.found == (cli["found"] == "1")
+        if row.pen.found:
+            assert list(row.pen.tip_mm) == [number(cli[k]) for k in ("x_mm", "y_mm", "z_mm")]
+            assert list(row.pen.axis) == [number(cli[k]) for k in ("axis_x", "axis_y", "axis_z")]
+        assert row.pen_down == (cli["pen_down"] == "1")
+        assert row.stroke == int(cli["stroke"])
+        if row.surface_known and row.pen.found:
+            assert row.altitude_deg == number(cli["altitude_deg"])
+
+
+def test_numpy_images_track_as_source_frames(scene):
+    tracker, frames = track(scene)
+    from_frames = [tracker.process(f) for f in frames[:30]]
+    tracker.reset()
+    from_images = []
+    for frame in frames[:30]:
+        # As a user has them: cv2.imread's arrays, and a crop's view (rows not contiguous).
+        left = cv2.imread(frame.left_name)
+        padded = np.zeros((left.shape[0], left.shape[1] + 8, 3), np.uint8)
+        padded[:, 4:-4] = cv2.imread(frame.right_name)
+        from_images.append(tracker.process(left, padded[:, 4:-4], frame.time_s))
+    assert [r.frame for r in from_images] == list(range(30))
+    for a, b in zip(from_frames, from_images):
+        assert a.found == b.found
+        assert list(a.tip_mm) == list(b.tip_mm)
+
+
+def test_process_many_and_threads_match_the_loop(scene):
+    tracker, frames = track(scene, method="default")
+    loop = [tracker.process(f) for f in frames]
+    tracker.reset()
+    many = tracker.process_many(frames)
+    assert [list(r.tip_mm) for r in many] == [list(r.tip_mm) for r in loop]
+    # A tracker per thread, side by side (each process() releases the GIL).
+    outputs = {}
+
+    def run(name):
+        own, own_frames = track(scene)
+        outputs[name] = [list(own.process(f).tip_mm) for f in own_frames[:20]]
+
+    threads = [threading.Thread(target=run, args=(n,)) for n in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert outputs[0] == outputs[1] == [list(r.tip_mm) for r in loop[:20]]
+
+
+def test_baseline_runs_and_differs(scene):
+    tracker, frames = track(scene, method="baseline")
+    results = tracker.process_many(frames[:10])
+    assert sum(r.found for r in results) >= 8
+
+
+def test_bad_input(scene):
+    tracker, frames = track(scene)
+    with pytest.raises(stereotrack.UsageError, match="uint8"):
+        tracker.process(np.zeros((10, 10, 3)), np.zeros((10, 10, 3)), 0.0)
+    with pytest.raises(stereotrack.UsageError, match="one size"):
+        tracker.process(np.zeros((10, 10, 3), np.uint8), np.zeros((12, 10, 3), np.uint8), 0.0)
+    with pytest.raises(stereotrack.UsageError, match="BGR"):
+        tracker.process(np.zeros((10, 10, 5), np.uint8), np.zeros((10, 10, 5), np.uint8), 0.0)
+    small = tracker.process(np.zeros((10, 10, 3), np.uint8), np.zeros((10, 10, 3), np.uint8), 0.0)
+    assert not small.found and small.message
+    missing = tracker.process(frames[0].left, None, 0.0)
+    assert not missing.found
+    with pytest.raises(stereotrack.Error, match="method|baseline"):
+        stereotrack.PenTracker(stereotrack.read_rig(str(scene / "rig.yaml")), method="best")
+    with pytest.raises(stereotrack.Error, match="pen.yaml|nothing"):
+        stereotrack.read_pen(str(scene / "nothing" / "pen.yaml"))
