@@ -207,9 +207,12 @@ void BindSources(py::module_& m) {
                 double fps,
                 bool grayscale,
                 bool deliver_unpaired,
-                bool steady_times) {
-        return StereoStream(
-            OpenStereoSource(left, right, options(fps, grayscale, deliver_unpaired, steady_times)));
+                bool steady_times,
+                bool next_right) {
+        std::unique_ptr<StereoSource> source =
+            OpenStereoSource(left, right, options(fps, grayscale, deliver_unpaired, steady_times));
+        if (next_right) source = PairWithNextRight(std::move(source));
+        return StereoStream(std::move(source));
       },
       py::arg("left"),
       py::arg("right") = "",
@@ -218,11 +221,15 @@ void BindSources(py::module_& m) {
       py::arg("grayscale") = false,
       py::arg("deliver_unpaired") = false,
       py::arg("steady_times") = false,
+      py::arg("next_right") = false,
       "Opens a stereo source as the command line's --left/--right do: image folders, globs, "
       "videos, v4l2:/dev/videoN, gst:PIPELINE, or with right empty an image list alternating "
       "left/right or sbs:SRC (side by side). Folders with timestamps.csv are paired by time; "
       "fps stamps sequences that carry no times. deliver_unpaired: a frame missing on one "
-      "side comes with that side None instead of being left out.");
+      "side comes with that side None instead of being left out. steady_times: a folder's "
+      "frames at the steady clock its timestamps.csv jitters around. next_right: each left "
+      "image with the next pair's right image, for a right camera that exposes before the left "
+      "(a rig whose time_offset_s < 0), as `stereotrack pen` reads such a rig.");
   m.def(
       "open_frames",
       [options](const std::string& source, double fps, bool grayscale) {

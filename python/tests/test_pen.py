@@ -117,3 +117,21 @@ def test_bad_input(scene):
         stereotrack.PenTracker(stereotrack.read_rig(str(scene / "rig.yaml")), method="best")
     with pytest.raises(stereotrack.Error, match="pen.yaml|nothing"):
         stereotrack.read_pen(str(scene / "nothing" / "pen.yaml"))
+
+
+def test_a_right_camera_ahead_is_read_as_the_command_line_reads_it(scenes, tmp_path):
+    scene = scenes("pen", frames=30, seed=5, time_offset_s=-0.016, timing_in_rig=True)
+    out = tmp_path / "trace.csv"
+    run_binary("pen", "--input", scene, "--out", out)
+    rig = stereotrack.read_rig(str(scene / "rig.yaml"))
+    assert rig.timing.time_offset_s == -0.016
+    tracker = stereotrack.PenTracker(rig, stereotrack.read_pen(str(scene / "pen.yaml")))
+    source = stereotrack.open_stereo(str(scene / "left"), str(scene / "right"),
+                                     deliver_unpaired=True, steady_times=True, next_right=True)
+    results = [tracker.process(frame) for frame in source]
+    cli = read_csv(out)
+    assert len(results) == len(cli) == 30 and sum(r.found for r in results) >= 25
+    for result, row in zip(results, cli):
+        assert result.found == (row["found"] == "1")
+        if result.found:
+            assert list(result.tip_mm) == [number(row[k]) for k in ("x_mm", "y_mm", "z_mm")]
