@@ -326,5 +326,17 @@ TEST(Simulate, SameSeedSameBytes) {
   for (const char* run : {"a", "b", "c"}) fs::remove_all(base + run);
 }
 
+// A newcomer picking a render length: the help says each scene's default and its time, and a
+// missing --out is named.
+TEST(Simulate, HelpSaysHowLongEachSceneTakesAndOutIsNamedWhenMissing) {
+  const RunResult help = RunStereotrack("simulate --help");
+  ASSERT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("about 5 s a shot"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("pen 181 frames, 20 s"), std::string::npos) << help.out;
+  const RunResult no_out = RunStereotrack("simulate pen --frames 1");
+  EXPECT_EQ(no_out.exit_code, 2);
+  EXPECT_NE(no_out.err.find("give --out DIR"), std::string::npos) << no_out.err;
+}
+
 }  // namespace
 }  // namespace stereotrack

@@ -18,7 +18,11 @@ namespace stereotrack::apps {
 void AddSimulateFlags(CLI::App* command, SimulationJob* args) {
   command
       ->add_option(
-          "scene", args->scene, "Scene to render: calibration, pen, ball, markerpen, planes")
+          "scene",
+          args->scene,
+          "Scene to render: calibration, pen, ball, markerpen, planes. Defaults and time on 2 "
+          "cores: calibration 20 frames, 3 s; pen 181 frames, 20 s; ball 3 shots (135 frames), "
+          "16 s, about 5 s a shot; markerpen 120 frames, 16 s; planes 90 frames, 16 s")
       ->required()
       ->check(CLI::IsMember({"calibration", "pen", "ball", "markerpen", "planes"}));
   command->add_option("--out", args->out, "Output folder (required)");
