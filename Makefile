@@ -36,6 +36,7 @@ bench: build
 	./$(BUILD_DIR)/bench/pen_bench
 	./$(BUILD_DIR)/bench/ball_bench
 	PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 bench/python_pen_bench.py
+	PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 bench/python_timing_bench.py
 
 # The Python module into the active venv (or PYTHON=...): README "Python".
 python-install: build

@@ -178,12 +178,12 @@ void BindRig(py::module_& m) {
            py::arg("time_offset_s") = 0.0,
            py::arg("readout_left_s") = 0.0,
            py::arg("readout_right_s") = 0.0)
-      .def_readwrite("time_offset_s",
-                     &RigTiming::time_offset_s,
-                     "The right camera's exposure minus the left's, for frames paired together "
-                     "(s).")
-      .def_readwrite("readout_left_s", &RigTiming::readout_left_s, "Left rolling readout (s).")
-      .def_readwrite("readout_right_s", &RigTiming::readout_right_s, "Right rolling readout (s).")
+      .def_readonly("time_offset_s",
+                    &RigTiming::time_offset_s,
+                    "The right camera's exposure minus the left's, for frames paired together "
+                    "(s).")
+      .def_readonly("readout_left_s", &RigTiming::readout_left_s, "Left rolling readout (s).")
+      .def_readonly("readout_right_s", &RigTiming::readout_right_s, "Right rolling readout (s).")
       .def_property_readonly("synchronised", &RigTiming::Synchronised)
       .def("__repr__", [](const RigTiming& t) {
         return fmt::format("RigTiming(time_offset_s={}, readout_left_s={}, readout_right_s={})",
@@ -216,7 +216,10 @@ void BindRig(py::module_& m) {
                                return std::make_pair(r.image_size().width, r.image_size().height);
                              })
       .def_property_readonly("baseline_mm", &StereoRig::BaselineMm)
-      .def_property("timing", &StereoRig::timing, &StereoRig::set_timing)
+      .def_property("timing",
+                    &StereoRig::timing,
+                    &StereoRig::set_timing,
+                    "When the cameras expose; set a new RigTiming to change it (checked).")
       .def_property_readonly("essential_matrix", &StereoRig::EssentialMatrix)
       .def_property_readonly("fundamental_matrix",
                              &StereoRig::FundamentalMatrix,

@@ -99,7 +99,10 @@ void BindRendering(py::module_& m) {
                                    "sequence of dicts with index, time_s, left, right (BGR "
                                    "arrays; a mono scene's image is left), left_time_s, "
                                    "right_time_s and truth (the truth.csv rows of the frame).")
-      .def_property_readonly("rig", &apps::SceneRendering::rig, "The rig (mono: its left camera).")
+      .def_property_readonly(
+          "rig",
+          [](const apps::SceneRendering& s) { return StereoRig(s.rig()); },
+          "A copy of the rig (mono: its left camera is the scene's).")
       .def_property_readonly("camera", [](const apps::SceneRendering& s) { return s.rig().left(); })
       .def_property_readonly("mono", [](const apps::SceneRendering& s) { return s.recipe().mono; })
       .def_property_readonly("fps", [](const apps::SceneRendering& s) { return s.recipe().fps; })
