@@ -14,7 +14,10 @@ def test_one_camera_tracks_as_the_command_line_does(scenes, tmp_path):
     cli = read_csv(out)
     camera = stereotrack.read_camera(str(scene / "camera.yaml"))
     model = stereotrack.read_markerpen(str(scene / "markerpen.yaml"))
+    assert model.dictionary.startswith("DICT_") and len(model.ids) == 31
+    assert model.marker_length_mm > 0
     tracker = stereotrack.MarkerPenTracker(camera, model)
+    assert tracker.cameras == 1
     results = [tracker.process(f.image, f.time_s) for f in stereotrack.open_frames(str(scene / "cam"))]
     assert len(results) == len(cli) == 12
     assert sum(r.found for r in results) >= 11
@@ -25,6 +28,10 @@ def test_one_camera_tracks_as_the_command_line_does(scenes, tmp_path):
             assert list(result.quaternion) == [number(row[k]) for k in ("qw", "qx", "qy", "qz")]
             np.testing.assert_allclose(result.cam_from_pen[:3, 3],
                                        [number(row[k]) for k in ("x_mm", "y_mm", "z_mm")])
+            assert [result.markers, result.rms_px] == [int(row["markers"]), number(row["rms_px"])]
+            assert list(result.tip_sigma_mm) == [number(row[f"tip_sigma_{k}_mm"]) for k in "xyz"]
+            assert result.corners_used >= 4 * 2
+        assert result.acquired == (row["acquired"] == "1")
 
 
 def test_a_rig_and_bad_input(scenes):

@@ -40,6 +40,22 @@ def test_every_function_and_class_says_what_it_does():
             assert len(doc.strip().splitlines()) > 1, f"{name} has no docstring"
 
 
+def test_every_binding_is_called_by_a_test():
+    """Every public name of the module, and every method and field of its classes, appears in
+    the tests or the examples (a binding nobody calls is a binding nobody checked)."""
+    import re
+    text = "\n".join(p.read_text() for folder in (REPO / "python" / "tests",
+                                                   REPO / "examples" / "python")
+                     for p in folder.glob("*.py"))
+    missing = [n for n in public_names() if not re.search(rf"\b{n}\b", text)]
+    for name in public_names():
+        cls = getattr(core, name)
+        if inspect.isclass(cls) and not issubclass(cls, BaseException):
+            missing += [f"{name}.{a}" for a in cls.__dict__
+                        if not a.startswith("_") and not re.search(rf"\.{a}\b", text)]
+    assert not missing, f"not called by any test: {missing}"
+
+
 def test_installs_into_a_venv_that_sees_the_system_packages(tmp_path):
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", "--without-pip",

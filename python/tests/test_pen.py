@@ -54,7 +54,13 @@ def test_tracks_as_the_command_line_does(scene, cli_trace):
         assert row.pen_down == (cli["pen_down"] == "1")
         assert row.stroke == int(cli["stroke"])
         if row.surface_known and row.pen.found:
-            assert row.altitude_deg == number(cli["altitude_deg"])
+            assert [row.altitude_deg, row.azimuth_deg, row.height_mm] == [
+                number(cli[k]) for k in ("altitude_deg", "azimuth_deg", "height_mm")]
+        if row.pen.found:
+            assert [row.pen.tip_spread_mm, row.pen.stereo_disagreement_mm] == [
+                number(cli[k]) for k in ("tip_spread_mm", "stereo_disagreement_mm")]
+        assert row.pen.edges_used == int(cli["edges"])
+        assert row.pen.acquired == (cli["acquired"] == "1")
 
 
 def test_numpy_images_track_as_source_frames(scene):

@@ -23,9 +23,15 @@ def test_finds_the_planes_the_command_line_finds(scenes, tmp_path):
         assert list(plane.normal) == [number(row[k]) for k in ("nx", "ny", "nz")]
         assert plane.d_mm == number(row["d_mm"]) and plane.kind == row["class"]
         assert plane.inliers == int(row["inliers"])
+        assert [plane.area_mm2, plane.rms_mm] == [number(row["area_mm2"]), number(row["rms_mm"])]
+        assert plane.hull_mm.shape[1] == 3 and len(plane.hull_mm) >= 3
+        np.testing.assert_allclose(plane.plane.signed_distance(plane.hull_mm), 0, atol=1e-6)
     first = results[0]
     n = len(first.hamming)
-    assert first.left_px.shape == (n, 2) and first.points_mm.shape == (n, 3)
+    assert first.left_px.shape == first.right_px.shape == (n, 2) and first.points_mm.shape == (n, 3)
+    assert first.triangulated.dtype == bool and first.sigma_mm.shape == (n,)
+    assert first.keypoints_right > 0 and 0 < first.matching_sigma_px < 1
+    assert (first.sigma_mm[first.triangulated] > 0).all()
     on_plane = first.plane_index == 0
     assert on_plane.sum() == first.planes[0].inliers
     distances = first.planes[0].plane.signed_distance(first.points_mm[on_plane])

@@ -47,6 +47,8 @@ PenDescription ReadPenFile(const std::string& path) {
 }
 
 void WritePenFile(const std::string& path, const PenDescription& pen) {
+  // A file ReadPenFile would refuse is not written.
+  pen.Check(path);
   AtomicFileStorage file(path);
   cv::FileStorage& fs = file.storage();
   fs << "diameter_mm" << pen.diameter_mm << "green_start_mm" << pen.green_start_mm << "green_end_mm"

@@ -15,7 +15,8 @@ namespace stereotrack {
 // fails PenDescription::Check.
 PenDescription ReadPenFile(const std::string& path);
 
-// Writes every key (atomically: a temporary file renamed into place).
+// Writes every key (atomically: a temporary file renamed into place). Throws Error, naming the
+// file, for a description that fails PenDescription::Check (nothing is written then).
 void WritePenFile(const std::string& path, const PenDescription& pen);
 
 }  // namespace stereotrack
