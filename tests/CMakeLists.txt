@@ -80,3 +80,11 @@ stereotrack_add_test(calibrate_time_cli_test
   SRCS calibrate_time_cli_test.cc
   DEPS stereotrack::io nlohmann_json::nlohmann_json)
 add_dependencies(calibrate_time_cli_test stereotrack)
+
+# The README's demo table is the demo's own output (scripts/update-readme-demo writes it): the
+# whole demo, about a minute, so in the long evaluations.
+add_test(NAME ReadmeDemoTable
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/update-readme-demo --check
+                 --binary $<TARGET_FILE:stereotrack>)
+set_tests_properties(ReadmeDemoTable PROPERTIES LABELS long
+                     ENVIRONMENT "STEREOTRACK_DATA_DIR=${STEREOTRACK_DATA_DIR}")
