@@ -35,6 +35,7 @@ def test_tracks_as_the_command_line_does(scene, tmp_path):
     assert sum(r.found for r in results) >= 5
     for result, row in zip(results, cli):
         # Every column of the command's CSV, from the result's fields.
+        assert (result.frame, result.time_s) == (int(row["frame"]), number(row["time_s"]))
         expected = {
             "shot": result.track, "found": int(result.found), "tracking": int(result.tracking),
             "updates": result.updates, "missed": result.missed,
