@@ -249,5 +249,35 @@ TEST(GoalCli, GoalFrameFromABoardOnTheGround) {
   EXPECT_NE(none.err.find(image), std::string::npos) << none.err;
 }
 
+// The ball scene with a board on the grass: `goal` from its first frame gives the scene's own
+// goal frame, and a board pose that puts the goal behind the rig is named as the cause.
+TEST(GoalCli, GoalFrameFromTheBallScenesGroundBoard) {
+  TestFolder folder;
+  const std::string scene = folder / "ground";
+  const RunResult simulated = RunStereotrack(
+      "simulate ball --ground-board chessboard:9x6:100 --frames 1 --seed 4 --out " + scene);
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
+  EXPECT_NE(simulated.out.find("--origin-mm 2500,-400,0"), std::string::npos) << simulated.out;
+  const std::string goal_flags = "goal --rig " + scene + "/rig.yaml --board chessboard:9x6:100 " +
+                                 "--image " + scene + "/left/000000.png --from " + scene +
+                                 "/goal.yaml ";
+  const RunResult made =
+      RunStereotrack(goal_flags + "--origin-mm 2500,-400,0 --out " + folder / "goal.yaml");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const GoalDescription truth = ReadGoalFile(scene + "/goal.yaml");
+  const GoalDescription goal = ReadGoalFile(folder / "goal.yaml");
+  EXPECT_LT((goal.goal_from_rig.translation - truth.goal_from_rig.translation).norm(), 10.0);
+  EXPECT_LT(goal.goal_from_rig.rotation.angularDistance(truth.goal_from_rig.rotation) * 180 / M_PI,
+            0.3);
+  // The board's first corner said to lie 22.5 m out: the goal would be behind the rig.
+  const RunResult behind =
+      RunStereotrack(goal_flags + "--origin-mm 22500,-400,0 --out " + folder / "g2.yaml");
+  EXPECT_EQ(behind.exit_code, 1);
+  EXPECT_NE(behind.err.find("the board's pose in --image"), std::string::npos) << behind.err;
+  EXPECT_NE(behind.err.find("--origin-mm must say"), std::string::npos) << behind.err;
+  EXPECT_EQ(behind.err.find("g2.yaml"), std::string::npos) << behind.err;
+  EXPECT_FALSE(std::filesystem::exists(folder / "g2.yaml"));
+}
+
 }  // namespace
 }  // namespace stereotrack

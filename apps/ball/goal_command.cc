@@ -43,7 +43,7 @@ Eigen::Vector3d ParseVector3(const std::string& text, const std::string& flag) {
 
 void RunGoal(const GoalArgs& args) {
   const StereoRig rig = ReadRig(args.rig);
-  const BoardDetector detector(ParseBoardSpec(args.board));
+  const BoardSpec board = ParseBoardSpec(args.board);
   const cv::Mat image = cv::imread(args.image, cv::IMREAD_COLOR);
   THROW_CHECK(!image.empty(), "--image {}: cannot be read as an image", args.image);
   THROW_CHECK(image.size() == rig.image_size(),
@@ -54,6 +54,15 @@ void RunGoal(const GoalArgs& args) {
               args.rig,
               rig.image_size().width,
               rig.image_size().height);
+  // A board on the ground is seen at a grazing angle: its corners' subpixel search is kept
+  // within their own squares (SubpixWindowFor), which a first detection with a small window
+  // measures (the default's, 11, pulls corners 7 px apart a square off).
+  BoardDetectorOptions options;
+  options.subpix_window = 2;
+  const BoardObservation first = BoardDetector(board, options).Detect(image);
+  options = BoardDetectorOptions();
+  if (first.found) options.subpix_window = SubpixWindowFor(first, board);
+  const BoardDetector detector(board, options);
   const GoalFromBoardResult found =
       GoalFromBoard(rig.left(), detector, image, ParseVector3(args.origin, "--origin-mm"));
   THROW_CHECK(found.board_found,
@@ -63,11 +72,21 @@ void RunGoal(const GoalArgs& args) {
   THROW_CHECK(found.pose_solved, "--image {}: the board's pose could not be solved", args.image);
   GoalDescription goal = args.from.empty() ? GoalDescription() : ReadGoalFile(args.from);
   goal.goal_from_rig = found.goal_from_rig;
-  goal.Check(args.out);
+  // A goal the rig cannot watch comes from the board's pose, not from the file to write.
+  try {
+    goal.Check(fmt::format("the board's pose in --image {}", args.image));
+  } catch (const Error& e) {
+    throw Error(fmt::format(
+        "{}; the board must lie flat on the ground in front of the goal, its first corner row "
+        "along the goal line towards the goal's left, and --origin-mm must say where its first "
+        "inner corner lies in the goal frame",
+        e.what()));
+  }
   WriteGoalFile(args.out, goal);
   const Eigen::Vector3d rig_in_goal = goal.goal_from_rig.translation;
   if (args.json) {
     std::cout << nlohmann::json{{"corners", found.corners},
+                                {"subpix_window", options.subpix_window},
                                 {"reprojection_rms_px", found.reprojection_rms_px},
                                 {"rig_in_goal_mm",
                                  {rig_in_goal.x(), rig_in_goal.y(), rig_in_goal.z()}},

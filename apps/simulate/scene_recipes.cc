@@ -282,12 +282,25 @@ SceneRecipe BallRecipe(const BallSceneArgs& args, int frames, double fps, uint64
        << "shot_spins" << ShotSpins(*scene) << "shot_spins_columns"
        << "axis x, y, z (goal frame, unit), rad/s"
        << "second_ball" << static_cast<int>(options.second_ball) << "walker"
-       << static_cast<int>(options.walker) << "frame"
+       << static_cast<int>(options.walker) << "ground_board" << options.ground_board
+       << "ground_board_origin_mm"
+       << std::vector<double>(options.ground_board_origin_mm.data(),
+                              options.ground_board_origin_mm.data() + 3)
+       << "frame"
        << "truth in the goal frame of goal.yaml; found = in flight and wholly in both images";
   };
   recipe.description = fmt::format("{} over {:.2f} s, truth = ball in the goal frame",
                                    Counted(options.shots, "shot"),
                                    scene->Duration());
+  if (!options.ground_board.empty()) {
+    const Eigen::Vector3d& o = options.ground_board_origin_mm;
+    recipe.description +=
+        fmt::format("; a {} on the grass for `stereotrack goal --origin-mm {:.0f},{:.0f},{:.0f}`",
+                    options.ground_board,
+                    o.x(),
+                    o.y(),
+                    o.z());
+  }
   return recipe;
 }
 

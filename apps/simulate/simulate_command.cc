@@ -128,6 +128,12 @@ void AddSimulateFlags(CLI::App* command, SimulationJob* args) {
       ->check(CLI::Range(0.2, 20.0));
   command->add_flag("--second-ball", b.second_ball, "A still ball on the grass (ball)");
   command->add_flag("--walker", b.walker, "A person walking across the background (ball)");
+  command
+      ->add_option("--ground-board",
+                   b.ground_board,
+                   "A board lying on the grass for `stereotrack goal`, e.g. chessboard:9x6:100 "
+                   "(ball; its first inner corner at 2500,-400,0 mm in the goal frame)")
+      ->check(BoardValidator());
   // marker pen scene
   sim::MarkerPenSceneOptions& m = args->markerpen.options;
   command->add_option("--motion", m.motion, "free, pivot or static (markerpen)")

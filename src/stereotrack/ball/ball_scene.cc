@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "stereotrack/calib/board.h"
 #include "stereotrack/sim/clutter.h"
 #include "stereotrack/sim/textures.h"
 #include "stereotrack/util/error.h"
@@ -14,7 +15,11 @@ namespace {
 
 constexpr double kGravity = 9810.0;  // mm/s^2
 constexpr double kAirDensity = 1.2;  // kg/m^3
-constexpr double kStep = 0.0005;     // s
+// The white paper round a board lying on the grass (mm), and its print's resolution (px/mm: a
+// board of 100 mm squares needs no finer).
+constexpr double kGroundBoardMarginMm = 40;
+constexpr double kGroundBoardPxPerMm = 2;
+constexpr double kStep = 0.0005;  // s
 
 // Acceleration with gravity, quadratic drag and the Magnus lift, a = g - k |v| v + m x v (k in
 // 1/mm; m = c omega, zero without lift).
@@ -47,6 +52,7 @@ double MagnusCoefficient(const BallSceneOptions& options) {
 }
 
 void BallSceneOptions::Check() const {
+  if (!ground_board.empty()) ParseBoardSpec(ground_board);
   THROW_CHECK(shots >= 1, "ball scene: shots must be >= 1, got {}", shots);
   THROW_CHECK(min_speed_m_s > 0 && max_speed_m_s >= min_speed_m_s,
               "ball scene: speeds must satisfy 0 < min <= max");
@@ -164,6 +170,10 @@ BallScene::BallScene(const BallSceneOptions& options, const StereoRig& rig)
     shots_.push_back(std::move(shot));
   }
   grass_ = NoiseTexture(Colour(0.14f, 0.42f, 0.18f), 400.0, 0.25f, options_.seed + 3);
+  if (!options_.ground_board.empty()) {
+    ground_board_ = BoardTexture(
+        ParseBoardSpec(options_.ground_board), kGroundBoardMarginMm, kGroundBoardPxPerMm);
+  }
   stand_ = NoiseTexture(Colour(0.35f, 0.30f, 0.28f), 900.0, 0.35f, options_.seed + 4);
   const auto pentagons = PentagonDirections();
   const double cos_patch = std::cos(21.0 * M_PI / 180);
@@ -267,6 +277,25 @@ Scene BallScene::SceneAt(double time_s) const {
              Rectangle{Eigen::Vector2d(50000, 60000)},
              rig_from_goal * Rigid3d(identity, Eigen::Vector3d(-8000, -30000, 0)),
              grass_});
+  if (!options_.ground_board.empty()) {
+    // Board x along goal +y, board y along goal +x, board z down (into the ground); the sheet
+    // 1 mm above the grass.
+    const BoardSpec board = ParseBoardSpec(options_.ground_board);
+    const cv::Size2d pattern = board.SizeMm();
+    const cv::Point2d origin = board.OriginInPatternMm();
+    Eigen::Matrix3d goal_from_board;
+    goal_from_board << 0, 1, 0, 1, 0, 0, 0, 0, -1;
+    const Rigid3d board_in_goal(goal_from_board,
+                                options_.ground_board_origin_mm + Eigen::Vector3d(0, 0, 1));
+    const Rigid3d board_from_sheet(
+        identity,
+        Eigen::Vector3d(-origin.x - kGroundBoardMarginMm, -origin.y - kGroundBoardMarginMm, 0));
+    scene.Add({"ground board",
+               Rectangle{Eigen::Vector2d(pattern.width + 2 * kGroundBoardMarginMm,
+                                         pattern.height + 2 * kGroundBoardMarginMm)},
+               rig_from_goal * board_in_goal * board_from_sheet,
+               ground_board_});
+  }
   // The stand behind the field, a vertical plane at x = 40 m.
   const Eigen::Quaterniond upright(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()));
   scene.Add({"stand",

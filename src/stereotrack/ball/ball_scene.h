@@ -10,6 +10,7 @@
 // into the field, y along the goal line to the left as seen from the goal, z up.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "stereotrack/core/stereo_rig.h"
@@ -59,6 +60,12 @@ struct BallSceneOptions {
   bool walker = false;
   /// Objects of random shape and colour (half of them white, like the ball) far out on the field.
   int clutter = 0;
+  /// A calibration board (board.h's string, e.g. chessboard:9x6:100; empty: none) lying flat on
+  /// the grass for `stereotrack goal`, as GoalFromBoard expects it: its first corner row along
+  /// the goal line towards the goal's left (+y), its columns into the field (+x), its first
+  /// inner corner at ground_board_origin_mm in the goal frame.
+  std::string ground_board;
+  Eigen::Vector3d ground_board_origin_mm = Eigen::Vector3d(2500, -400, 0);
 
   void Check() const;
 };
@@ -113,6 +120,7 @@ class BallScene {
   Rigid3d goal_from_rig_;
   std::vector<Shot> shots_;
   Texture grass_;
+  Texture ground_board_;
   Texture stand_;
   Texture ball_;
 };

@@ -1,6 +1,9 @@
 #include "stereotrack/calib/board_detector.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
 #include <numeric>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -62,6 +65,26 @@ BoardObservation BoardDetector::Detect(const cv::Mat& image) const {
   observation.ids.resize(observation.pixels.size());
   std::iota(observation.ids.begin(), observation.ids.end(), 0);
   return observation;
+}
+
+int SubpixWindowFor(const BoardObservation& observation, const BoardSpec& board, int largest) {
+  const int cols = board.InnerCorners().width;
+  std::map<int, cv::Point2f> by_id;
+  for (size_t i = 0; i < observation.ids.size(); ++i) {
+    by_id[observation.ids[i]] = observation.pixels[i];
+  }
+  double spacing = std::numeric_limits<double>::infinity();
+  for (const auto& [id, pixel] : by_id) {
+    // The next corner along the row (not past its end) and the one below it.
+    for (const int next : {id % cols + 1 < cols ? id + 1 : -1, id + cols}) {
+      const auto neighbour = by_id.find(next);
+      if (next >= 0 && neighbour != by_id.end()) {
+        spacing = std::min(spacing, static_cast<double>(cv::norm(neighbour->second - pixel)));
+      }
+    }
+  }
+  if (!std::isfinite(spacing)) return largest;
+  return std::clamp(static_cast<int>((spacing - 1) / 2), 1, largest);
 }
 
 std::optional<cv::Size> FindChessboardSizeNear(const cv::Mat& image, cv::Size given) {

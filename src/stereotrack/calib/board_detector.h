@@ -53,6 +53,15 @@ class BoardDetector {
   std::unique_ptr<CharucoBoard> charuco_;
 };
 
+// The cornerSubPix half window (BoardDetectorOptions::subpix_window) that keeps each corner's
+// search within its own squares: half the smallest spacing of neighbouring corners in
+// `observation` (a board seen at a grazing angle, lying on the ground 3 m away, has corners 7 px
+// apart across its rows, where the default 11 pulls them a square's height off), at least 1 and
+// at most `largest`.
+int SubpixWindowFor(const BoardObservation& observation,
+                    const BoardSpec& board,
+                    int largest = BoardDetectorOptions().subpix_window);
+
 // The inner-corner count of a chessboard that `image` shows wholly, for the user whose count
 // `given` finds none: the counts within two of it in each direction (the usual slips: squares
 // counted instead of inner corners, a row too many), the largest first (the detector also finds
