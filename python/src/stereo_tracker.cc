@@ -30,19 +30,29 @@ BorrowedPair BorrowPair(const py::object& left,
   return pair;
 }
 
-BorrowedPair BorrowPairItem(const py::handle& item, int index) {
+BorrowedPair BorrowPairItem(const py::handle& item, size_t position, int index) {
   if (py::isinstance<StereoFrame>(item)) {
     // A source's frame holds its own images; nothing to borrow.
     return {BorrowedImage(), BorrowedImage(), item.cast<StereoFrame>()};
   }
-  const py::tuple t = py::reinterpret_borrow<py::object>(item).cast<py::tuple>();
-  if (t.size() != 3) {
-    throw UsageError(fmt::format(
-        "frames[{}]: expected a StereoFrame or a (left, right, time_s) tuple, got {} items",
-        index,
-        t.size()));
+  std::optional<double> time_s;
+  py::sequence t;
+  if (py::isinstance<py::sequence>(item) && !py::isinstance<py::str>(item)) {
+    t = py::reinterpret_borrow<py::sequence>(item);
+    if (t.size() == 3) {
+      try {
+        time_s = t[2].cast<double>();
+      } catch (const py::cast_error&) {
+      }
+    }
   }
-  return BorrowPair(t[0], t[1], t[2].cast<double>(), std::nullopt, index);
+  if (!time_s) {
+    throw UsageError(
+        fmt::format("frames: item {} is not a StereoFrame or a (left, right, time_s) tuple (a {})",
+                    position,
+                    py::str(py::type::of(item)).cast<std::string>()));
+  }
+  return BorrowPair(t[0], t[1], *time_s, std::nullopt, index);
 }
 
 }  // namespace stereotrack::python

@@ -33,8 +33,9 @@ BorrowedPair BorrowPair(const py::object& left,
                         std::optional<double> right_time_s,
                         int index);
 
-// An item of process_many's list: a StereoFrame, or a (left, right, time_s) tuple.
-BorrowedPair BorrowPairItem(const py::handle& item, int index);
+// Item `position` of process_many's list: a StereoFrame, or a (left, right, time_s) tuple,
+// numbered `index` in the latter case.
+BorrowedPair BorrowPairItem(const py::handle& item, size_t position, int index);
 
 template <typename Pipeline>
 class StereoTracker {
@@ -61,7 +62,8 @@ class StereoTracker {
   std::vector<Result> ProcessMany(const py::iterable& frames) {
     std::vector<BorrowedPair> pairs;
     for (const py::handle item : frames) {
-      pairs.push_back(BorrowPairItem(item, next_index_ + static_cast<int>(pairs.size())));
+      pairs.push_back(
+          BorrowPairItem(item, pairs.size(), next_index_ + static_cast<int>(pairs.size())));
     }
     std::vector<Result> results;
     results.reserve(pairs.size());

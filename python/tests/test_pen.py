@@ -117,6 +117,8 @@ def test_bad_input(scene):
         tracker.process(np.zeros((10, 10, 5), np.uint8), np.zeros((10, 10, 5), np.uint8), 0.0)
     small = tracker.process(np.zeros((10, 10, 3), np.uint8), np.zeros((10, 10, 3), np.uint8), 0.0)
     assert not small.found and small.message
+    with pytest.raises(stereotrack.UsageError, match="item 1 is not a StereoFrame"):
+        tracker.process_many([frames[0], [frames[0].left, frames[0].right]])
     missing = tracker.process(frames[0].left, None, 0.0)
     assert not missing.found
     with pytest.raises(stereotrack.Error, match="method|baseline"):
