@@ -55,4 +55,7 @@ def test_readme_first_example_runs_as_written(tmp_path):
     code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
     (tmp_path / "first.py").write_text(code)
     out = run(tmp_path / "first.py", cwd=tmp_path)
-    assert "tip RMS" in out
+    found, frames, rms = re.search(r"pen found in (\d+) of (\d+) frames, tip RMS ([\d.]+) mm",
+                                   out).groups()
+    # What the README says it prints.
+    assert f"pen found in {found} of {frames} frames, tip RMS {rms} mm" in readme
