@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 
-#include "stereotrack/calib/board.h"
 #include "stereotrack/sim/clutter.h"
 #include "stereotrack/sim/textures.h"
 #include "stereotrack/util/error.h"
@@ -171,8 +170,8 @@ BallScene::BallScene(const BallSceneOptions& options, const StereoRig& rig)
   }
   grass_ = NoiseTexture(Colour(0.14f, 0.42f, 0.18f), 400.0, 0.25f, options_.seed + 3);
   if (!options_.ground_board.empty()) {
-    ground_board_ = BoardTexture(
-        ParseBoardSpec(options_.ground_board), kGroundBoardMarginMm, kGroundBoardPxPerMm);
+    ground_board_spec_ = ParseBoardSpec(options_.ground_board);
+    ground_board_ = BoardTexture(ground_board_spec_, kGroundBoardMarginMm, kGroundBoardPxPerMm);
   }
   stand_ = NoiseTexture(Colour(0.35f, 0.30f, 0.28f), 900.0, 0.35f, options_.seed + 4);
   const auto pentagons = PentagonDirections();
@@ -280,20 +279,19 @@ Scene BallScene::SceneAt(double time_s) const {
   if (!options_.ground_board.empty()) {
     // Board x along goal +y, board y along goal +x, board z down (into the ground); the sheet
     // 1 mm above the grass.
-    const BoardSpec board = ParseBoardSpec(options_.ground_board);
-    const cv::Size2d pattern = board.SizeMm();
-    const cv::Point2d origin = board.OriginInPatternMm();
-    Eigen::Matrix3d goal_from_board;
-    goal_from_board << 0, 1, 0, 1, 0, 0, 0, 0, -1;
-    const Rigid3d board_in_goal(goal_from_board,
-                                options_.ground_board_origin_mm + Eigen::Vector3d(0, 0, 1));
+    const cv::Size2d pattern = ground_board_spec_.SizeMm();
+    const cv::Point2d origin = ground_board_spec_.OriginInPatternMm();
+    Eigen::Matrix3d rotation;
+    rotation << 0, 1, 0, 1, 0, 0, 0, 0, -1;
+    const Rigid3d goal_from_board(rotation,
+                                  options_.ground_board_origin_mm + Eigen::Vector3d(0, 0, 1));
     const Rigid3d board_from_sheet(
         identity,
         Eigen::Vector3d(-origin.x - kGroundBoardMarginMm, -origin.y - kGroundBoardMarginMm, 0));
     scene.Add({"ground board",
                Rectangle{Eigen::Vector2d(pattern.width + 2 * kGroundBoardMarginMm,
                                          pattern.height + 2 * kGroundBoardMarginMm)},
-               rig_from_goal * board_in_goal * board_from_sheet,
+               rig_from_goal * goal_from_board * board_from_sheet,
                ground_board_});
   }
   // The stand behind the field, a vertical plane at x = 40 m.

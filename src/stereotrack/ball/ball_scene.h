@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "stereotrack/calib/board.h"
 #include "stereotrack/core/stereo_rig.h"
 #include "stereotrack/sim/scene.h"
 
@@ -120,6 +121,7 @@ class BallScene {
   Rigid3d goal_from_rig_;
   std::vector<Shot> shots_;
   Texture grass_;
+  BoardSpec ground_board_spec_;
   Texture ground_board_;
   Texture stand_;
   Texture ball_;
