@@ -89,8 +89,8 @@ add_test(NAME ReadmeDemoTable
 set_tests_properties(ReadmeDemoTable PROPERTIES LABELS long
                      ENVIRONMENT "STEREOTRACK_DATA_DIR=${STEREOTRACK_DATA_DIR}")
 
-# The README's shell examples marked `<!-- runnable -->`, run as written in one scratch folder
-# (scripts/run-readme-examples): about a minute, so in the long evaluations.
+# The README's shell examples marked runnable, run as written in one scratch folder
+# (scripts/run-readme-examples): about five minutes on 2 cores, so in the long evaluations.
 add_test(NAME ReadmeExamples
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/run-readme-examples
                  --binary $<TARGET_FILE:stereotrack>)

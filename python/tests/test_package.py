@@ -70,3 +70,16 @@ def test_installs_into_a_venv_that_sees_the_system_packages(tmp_path):
                           env=env, capture_output=True, text=True, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert str(venv) in done.stdout
+
+
+def test_refuses_a_python_that_does_not_see_numpy_and_installs_nothing(tmp_path):
+    venv = tmp_path / "bare"  # no system site-packages: as a pyenv or conda Python would be
+    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True)
+    python = venv / "bin" / "python"
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    done = subprocess.run([str(REPO / "scripts" / "install-python"), str(PACKAGE.parent),
+                           str(python)], env=env, capture_output=True, text=True)
+    assert done.returncode == 1
+    assert "does not see numpy and cv2" in done.stderr
+    assert "/usr/bin/python3 -m venv --system-site-packages" in done.stderr
+    assert not list(venv.glob("lib/python*/site-packages/stereotrack"))
