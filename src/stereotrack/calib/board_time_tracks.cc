@@ -14,10 +14,6 @@ void OrderFromTopLeft(StampedBoardView* view) {
   if (first.sum() > last.sum()) std::reverse(view->pixels.begin(), view->pixels.end());
 }
 
-}  // namespace
-
-namespace {
-
 BoardDetectorOptions WithFastCheck(BoardDetectorOptions options) {
   options.fast_check = true;
   return options;
@@ -36,6 +32,7 @@ void BoardTimeTracks::Add(const StereoFrame& frame) {
     const BoardObservation observation = detector_.Detect(image);
     if (!observation.found) continue;
     StampedBoardView view;
+    view.name = side == RigSide::kLeft ? frame.left_name : frame.right_name;
     view.stamp_s = frame.Stamp(side);
     view.ids = observation.ids;
     for (const cv::Point2f& p : observation.pixels) view.pixels.emplace_back(p.x, p.y);
@@ -44,9 +41,10 @@ void BoardTimeTracks::Add(const StereoFrame& frame) {
   }
 }
 
-std::vector<ImageTrack> BoardTimeTracks::Tracks(RigSide side) const {
-  std::vector<ImageTrack> tracks(detector_.CornerPositions().size());
-  for (const StampedBoardView& view : Views(side)) {
+std::vector<ImageTrack> CornerTracks(const std::vector<StampedBoardView>& views,
+                                     size_t num_corners) {
+  std::vector<ImageTrack> tracks(num_corners);
+  for (const StampedBoardView& view : views) {
     for (size_t i = 0; i < view.ids.size(); ++i) {
       ImageTrack& track = tracks[view.ids[i]];
       track.stamp_s.push_back(view.stamp_s);

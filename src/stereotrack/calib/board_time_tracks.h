@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "stereotrack/calib/board_detector.h"
@@ -18,10 +19,16 @@ namespace stereotrack {
 
 // One camera's view of the board in one frame: its stamp, corner ids and raw pixels.
 struct StampedBoardView {
+  /// The frame's name (its file, as the source names it).
+  std::string name;
   double stamp_s = 0;
   std::vector<int> ids;
   std::vector<Eigen::Vector2d> pixels;
 };
+
+// One track per corner id of `views` (an empty one for a corner never seen), for CalibrateTime.
+std::vector<ImageTrack> CornerTracks(const std::vector<StampedBoardView>& views,
+                                     size_t num_corners);
 
 class BoardTimeTracks {
  public:
@@ -36,8 +43,9 @@ class BoardTimeTracks {
   const std::vector<StampedBoardView>& Views(RigSide side) const {
     return side == RigSide::kLeft ? left_ : right_;
   }
-  // One track per corner id (an empty one for a corner never seen), for CalibrateTime.
-  std::vector<ImageTrack> Tracks(RigSide side) const;
+  std::vector<ImageTrack> Tracks(RigSide side) const {
+    return CornerTracks(Views(side), detector_.CornerPositions().size());
+  }
   int frames() const { return frames_; }
 
  private:
