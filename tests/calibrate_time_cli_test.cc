@@ -1,8 +1,8 @@
 // stereotrack calibrate-time end to end: a ball run whose right camera is 6 ms late (its
 // timestamps jittering by 0.2 ms), its offset found from the footage alone, and the ball tracked
 // with the calibrated rig (which a rig without the timing cannot do at all); the same for the
-// pen writing; a waved board's offset and readouts; footage that cannot say is refused and
-// nothing is written.
+// pen writing; a waved board's offset and readouts, and `calibrate --time`'s rig and timing
+// from one video of it; footage that cannot say is refused and nothing is written.
 
 #include <gtest/gtest.h>
 
@@ -119,6 +119,78 @@ TEST(CalibrateTimeCli, FindsTheOffsetAndReadoutsOfAWavedBoard) {
   const RigTiming written = ReadRig(folder / "rig.yaml").timing();
   EXPECT_NEAR(written.readout_left_s, j["readout_left_s"].get<double>(), 1e-9);
   EXPECT_NEAR(written.readout_right_s, j["readout_right_s"].get<double>(), 1e-9);
+}
+
+double RotationBetweenDeg(const StereoRig& a, const StereoRig& b) {
+  return a.left_from_right().rotation.angularDistance(b.left_from_right().rotation) * 180 / M_PI;
+}
+
+// `calibrate --time` on a four-second video of a waved board whose right camera exposes 14 ms
+// after the left, both reading out in 20 ms, the stamps jittering by 0.3 ms: the rig and its
+// timing from the one video. The same frames calibrated as photographs (every tenth) are what
+// a user got before: the board's motion over the offset and the rows taken for one instant
+// (measured here: rotation 0.88 deg, baseline 8.3 mm, fx 31 px off; with --time 0.05 deg,
+// 0.48 mm, 0.6 px).
+TEST(CalibrateTimeCli, CalibrateTimeGivesARigAndItsTimingFromAVideoOfAWavedBoard) {
+  TestFolder folder;
+  const std::string scene = folder / "waved";
+  ASSERT_EQ(RunStereotrack("simulate calibration --wave-s 0.5 --frames 120 --seed 5 "
+                           "--time-offset-s 0.014 --readout-s 0.02 --timestamp-jitter-s 0.0003 "
+                           "--out " +
+                           scene)
+                .exit_code,
+            0);
+  const RunResult r =
+      RunStereotrack("calibrate --left " + scene + "/left --right " + scene +
+                     "/right --time --rolling --json --out " + (folder / "rig.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json timing = nlohmann::json::parse(r.out)["timing"];
+  EXPECT_NEAR(timing["time_offset_s"].get<double>(), 0.014, 0.0003) << r.out;
+  EXPECT_NEAR(timing["readout_left_s"].get<double>(), 0.020, 0.002) << r.out;
+  EXPECT_NEAR(timing["readout_right_s"].get<double>(), 0.020, 0.002) << r.out;
+  const StereoRig truth = ReadRig(scene + "/rig.yaml");
+  const StereoRig calibrated = ReadRig(folder / "rig.yaml");
+  EXPECT_NEAR(calibrated.timing().time_offset_s, timing["time_offset_s"].get<double>(), 1e-9);
+  const RunResult plain = RunStereotrack("calibrate --left '" + scene + "/left/*0.png' --right '" +
+                                         scene + "/right/*0.png' --out " + (folder / "plain.yaml"));
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const StereoRig photos = ReadRig(folder / "plain.yaml");
+  auto baseline_error = [&truth](const StereoRig& rig) {
+    return (rig.left_from_right().translation - truth.left_from_right().translation).norm();
+  };
+  EXPECT_LT(RotationBetweenDeg(calibrated, truth), 0.15);
+  EXPECT_LT(baseline_error(calibrated), 1.0);
+  EXPECT_LT(std::abs(calibrated.left().fx() - truth.left().fx()), 2.0);
+  EXPECT_LT(std::abs(calibrated.right().fx() - truth.right().fx()), 2.0);
+  EXPECT_GT(RotationBetweenDeg(photos, truth), 4 * RotationBetweenDeg(calibrated, truth));
+  EXPECT_GT(baseline_error(photos), 4 * baseline_error(calibrated));
+  EXPECT_GT(timing["rotation_change_deg"].get<double>(), 0.1) << r.out;
+}
+
+TEST(CalibrateTimeCli, CalibrateTimeRefusesWhatItCannotDo) {
+  TestFolder folder;
+  RunResult r = RunStereotrack("calibrate --images x --time");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("calibrate --time: give the video's two cameras as --left SRC --right SRC"),
+            std::string::npos)
+      << r.err;
+  r = RunStereotrack("calibrate --left a --right b --rolling");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--rolling goes with --time"), std::string::npos) << r.err;
+  // A board held all but still: the offset cannot be seen, and nothing is written.
+  const std::string still = folder / "board";
+  ASSERT_EQ(RunStereotrack("simulate calibration --wave-s 1000 --frames 20 --time-offset-s 0.01 "
+                           "--out " +
+                           still)
+                .exit_code,
+            0);
+  r = RunStereotrack("calibrate --left " + still + "/left --right " + still +
+                     "/right --time --out " + (folder / "rig.yaml"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("the time offset: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("found in 20 left and 20 right of 20 frames"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("rig.yaml not written"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(folder / "rig.yaml"));
 }
 
 TEST(CalibrateTimeCli, FootageThatCannotSayIsRefusedAndNothingIsWritten) {

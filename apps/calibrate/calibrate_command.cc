@@ -55,6 +55,22 @@ void AddCalibrateCommand(CLI::App& app) {
   command->add_flag("--refine-intrinsics",
                     job->calibration.refine_intrinsics,
                     "Stereo: refine the intrinsics jointly with the pose");
+  command->add_flag("--time",
+                    job->time,
+                    "Stereo from a video of a moving board: the right camera's time offset "
+                    "too (cameras that do not expose together), into the rig file");
+  command->add_flag(
+      "--rolling", job->rolling, "With --time: each camera's rolling-shutter readout too");
+  command
+      ->add_option("--max-views",
+                   job->max_views,
+                   "With --time: views per camera (and pairs) that calibrate, the stillest "
+                   "of each stretch of the video")
+      ->capture_default_str();
+  command
+      ->add_option("--fps", job->fps, "With --time: frame rate of folders without timestamps.csv")
+      ->check(kPositive)
+      ->capture_default_str();
   command->add_flag("--json", *json_output, "Print the summary as JSON on stdout");
   command->callback([job, json_output] {
     job->calibration.max_view_error_px = job->calibration.mono.max_view_error_px;

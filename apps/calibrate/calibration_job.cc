@@ -8,7 +8,9 @@
 
 #include "common/summary_json.h"
 #include "stereotrack/calib/board_detector.h"
+#include "stereotrack/calib/board_time_tracks.h"
 #include "stereotrack/calib/coverage.h"
+#include "stereotrack/calib/moving_board_calibration.h"
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/frame_source.h"
@@ -190,6 +192,39 @@ std::string CoveragePath(const CalibrationJob& job) {
   return (out.parent_path() / (out.stem().string() + "_coverage.png")).string();
 }
 
+// The stereo summary, with the rig file and the coverage picture written where the job asks.
+json StereoSummary(const CalibrationJob& job,
+                   const BoardSpec& board,
+                   const StereoCalibration& result,
+                   const std::vector<CalibrationView>& left_views,
+                   const std::vector<CalibrationView>& right_views,
+                   cv::Size size) {
+  json summary = {{"mode", "stereo"},
+                  {"board", board.ToString()},
+                  {"image_width", size.width},
+                  {"image_height", size.height},
+                  {"rms_px", result.rms_px},
+                  {"epipolar_px", result.epipolar_px},
+                  {"baseline_mm", result.rig.BaselineMm()},
+                  {"rectification", RectificationJson(result.rig)},
+                  {"views", ViewsJson(result.views)},
+                  {"left", CameraJson(result.left, left_views, size)},
+                  {"right", CameraJson(result.right, right_views, size)}};
+  if (!job.out.empty()) {
+    WriteRig(job.out, result.rig, result.rms_px);
+    summary["output"] = job.out;
+  }
+  if (const std::string coverage = CoveragePath(job); !coverage.empty()) {
+    cv::Mat picture;
+    cv::hconcat(DrawCoverage(left_views, result.left.views, size, "left"),
+                DrawCoverage(right_views, result.right.views, size, "right"),
+                picture);
+    WriteImageFile(coverage, picture);
+    summary["coverage_png"] = coverage;
+  }
+  return summary;
+}
+
 json RunMono(const CalibrationJob& job, const BoardDetector& detector) {
   FrameSourceOptions source_options;
   source_options.grayscale = true;
@@ -277,37 +312,85 @@ json RunStereo(const CalibrationJob& job, const BoardDetector& detector) {
   std::vector<std::string> not_found = detections.left.not_found;
   not_found.insert(
       not_found.end(), detections.right.not_found.begin(), detections.right.not_found.end());
-  json summary = {{"mode", "stereo"},
-                  {"board", detector.spec().ToString()},
-                  {"image_width", size.size().width},
-                  {"image_height", size.size().height},
-                  {"pairs", num_pairs},
-                  {"unpaired", source->unpaired()},
-                  {"not_found", not_found},
-                  {"warnings", warnings},
-                  {"rms_px", result.rms_px},
-                  {"epipolar_px", result.epipolar_px},
-                  {"baseline_mm", result.rig.BaselineMm()},
-                  {"rectification", RectificationJson(result.rig)},
-                  {"views", ViewsJson(result.views)},
-                  {"left", CameraJson(result.left, detections.left.views, size.size())},
-                  {"right", CameraJson(result.right, detections.right.views, size.size())}};
-  if (!job.out.empty()) {
-    WriteRig(job.out, result.rig, result.rms_px);
-    summary["output"] = job.out;
-  }
+  json summary = StereoSummary(
+      job, detector.spec(), result, detections.left.views, detections.right.views, size.size());
+  summary["pairs"] = num_pairs;
+  summary["unpaired"] = source->unpaired();
+  summary["not_found"] = not_found;
+  summary["warnings"] = warnings;
   if (!job.poses.empty()) {
     WritePoses(job.poses, detections.left, result.left);
     summary["poses"] = job.poses;
   }
-  if (const std::string coverage = CoveragePath(job); !coverage.empty()) {
-    cv::Mat picture;
-    cv::hconcat(DrawCoverage(detections.left.views, result.left.views, size.size(), "left"),
-                DrawCoverage(detections.right.views, result.right.views, size.size(), "right"),
-                picture);
-    WriteImageFile(coverage, picture);
-    summary["coverage_png"] = coverage;
+  return summary;
+}
+
+// A stereo rig, its timing too, from a video of a moving board (calib/moving_board_calibration.h).
+json RunStereoVideo(const CalibrationJob& job, const BoardDetectorOptions& detector_options) {
+  FrameSourceOptions source_options;
+  source_options.grayscale = true;
+  source_options.fps = job.fps;
+  source_options.deliver_unpaired = true;
+  source_options.steady_times = true;
+  std::unique_ptr<StereoSource> source = OpenStereoSource(job.left, job.right, source_options);
+  const BoardSpec board = ParseBoardSpec(job.board);
+  BoardTimeTracks tracks(board, detector_options);
+  ProgressBar progress("detecting", source->NumFrames().value_or(0));
+  ImageSizeCheck size;
+  StereoFrame frame;
+  while (source->Read(&frame)) {
+    if (!frame.left.empty()) size.Check(frame.left, frame.left_name);
+    if (!frame.right.empty()) size.Check(frame.right, frame.right_name);
+    tracks.Add(frame);
+    progress.Step();
   }
+  progress.Finish();
+  const int found_left = static_cast<int>(tracks.Views(RigSide::kLeft).size());
+  const int found_right = static_cast<int>(tracks.Views(RigSide::kRight).size());
+  const std::string seen = fmt::format("the board {} found in {} left and {} right of {} frames",
+                                       board.ToString(),
+                                       found_left,
+                                       found_right,
+                                       tracks.frames());
+  MovingBoardCalibrationOptions options;
+  options.calibration = job.calibration;
+  options.rolling = job.rolling;
+  options.max_views = job.max_views;
+  MovingBoardCalibration result;
+  try {
+    result = CalibrateMovingBoard(tracks.detector().CornerPositions(),
+                                  tracks.Views(RigSide::kLeft),
+                                  tracks.Views(RigSide::kRight),
+                                  size.size(),
+                                  options);
+  } catch (const Error& e) {
+    throw Error(fmt::format("calibrate --time: {} ({}){}",
+                            e.what(),
+                            seen,
+                            job.out.empty() ? "" : fmt::format("; {} not written", job.out)));
+  }
+  json summary =
+      StereoSummary(job, board, result.stereo, result.left_views, result.right_views, size.size());
+  const RigTiming& timing = result.stereo.rig.timing();
+  summary["pairs"] = tracks.frames();
+  summary["unpaired"] = source->unpaired();
+  summary["not_found"] = json::array();
+  summary["warnings"] = json::array();
+  summary["timing"] = {{"time_offset_s", timing.time_offset_s},
+                       {"time_offset_sigma_s", result.time.offset_sigma_s},
+                       {"rolling", job.rolling},
+                       {"readout_left_s", timing.readout_left_s},
+                       {"readout_right_s", timing.readout_right_s},
+                       {"readout_left_sigma_s", result.readout_left_sigma_s},
+                       {"readout_right_sigma_s", result.readout_right_sigma_s},
+                       {"epipolar_rms_before_px", result.time.rms_before_px},
+                       {"epipolar_rms_after_px", result.time.rms_after_px},
+                       {"points", result.time.points},
+                       {"frames", tracks.frames()},
+                       {"found_left", found_left},
+                       {"found_right", found_right},
+                       {"rotation_change_deg", result.rotation_change_deg},
+                       {"translation_change_mm", result.translation_change_mm}};
   return summary;
 }
 
@@ -350,6 +433,33 @@ std::string DescribeCamera(const std::string& name, const json& camera) {
   return text;
 }
 
+std::string DescribeTiming(const json& timing) {
+  std::string text =
+      fmt::format("timing: the right camera exposes {:.3f} +- {:.3f} ms after the left",
+                  1e3 * timing["time_offset_s"].get<double>(),
+                  1e3 * timing["time_offset_sigma_s"].get<double>());
+  if (timing["rolling"].get<bool>()) {
+    text += fmt::format("; readouts {:.2f} +- {:.2f} (left) and {:.2f} +- {:.2f} ms (right)",
+                        1e3 * timing["readout_left_s"].get<double>(),
+                        1e3 * timing["readout_left_sigma_s"].get<double>(),
+                        1e3 * timing["readout_right_s"].get<double>(),
+                        1e3 * timing["readout_right_sigma_s"].get<double>());
+  }
+  text += fmt::format(
+      "\n  epipolar RMS {:.3f} -> {:.3f} px over {} corner sightings; the board found in {} "
+      "left and {} right of {} frames; moving the views to one instant turned the pose by "
+      "{:.3f} deg and moved the baseline by {:.3f} mm\n",
+      timing["epipolar_rms_before_px"].get<double>(),
+      timing["epipolar_rms_after_px"].get<double>(),
+      timing["points"].get<int>(),
+      timing["found_left"].get<int>(),
+      timing["found_right"].get<int>(),
+      timing["frames"].get<int>(),
+      timing["rotation_change_deg"].get<double>(),
+      timing["translation_change_mm"].get<double>());
+  return text;
+}
+
 }  // namespace
 
 void CalibrationJob::Check() const {
@@ -362,6 +472,20 @@ void CalibrationJob::Check() const {
   if (left.empty() != right.empty()) {
     throw UsageError("calibrate: --left and --right go together");
   }
+  if (time && (left.empty() || !list.empty())) {
+    throw UsageError(
+        "calibrate --time: give the video's two cameras as --left SRC --right SRC (image "
+        "folders with timestamps.csv, or videos)");
+  }
+  if (rolling && !time) throw UsageError("calibrate: --rolling goes with --time");
+  if (time && !poses.empty()) {
+    throw UsageError(
+        "calibrate: --poses is not written with --time (a video's views are moved "
+        "to one instant, not the frames' own poses)");
+  }
+  if (max_views < 3) {
+    throw UsageError(fmt::format("--max-views: expected 3 or more, got {}", max_views));
+  }
   if (subpix_window < 1) {
     throw UsageError(
         fmt::format("--subpix-window: expected a positive half window, got {}", subpix_window));
@@ -372,6 +496,7 @@ json RunCalibration(const CalibrationJob& job) {
   job.Check();
   BoardDetectorOptions detector_options;
   detector_options.subpix_window = job.subpix_window;
+  if (job.time) return RunStereoVideo(job, detector_options);
   const BoardDetector detector(ParseBoardSpec(job.board), detector_options);
   return job.IsStereo() ? RunStereo(job, detector) : RunMono(job, detector);
 }
@@ -397,6 +522,7 @@ std::string DescribeCalibration(const json& summary) {
         summary["rms_px"].get<double>(),
         summary["epipolar_px"].get<double>(),
         summary["baseline_mm"].get<double>());
+    if (summary.contains("timing")) text += DescribeTiming(summary["timing"]);
     for (const json& view : summary["views"]) {
       if (view["rejected"].get<bool>()) {
         text += fmt::format("  rejected pair {} ({:.3f} px)\n",

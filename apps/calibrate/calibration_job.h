@@ -30,6 +30,13 @@ struct CalibrationJob {
   std::string poses;
   /// Coverage PNG to write (empty: beside `out` as <stem>_coverage.png, or none).
   std::string coverage;
+  /// Stereo from a video of a moving board whose cameras need not expose together: the time
+  /// offset too, and with `rolling` each camera's readout (calib/moving_board_calibration.h);
+  /// `max_views` views per camera and pairs calibrate; `fps` for folders without timestamps.csv.
+  bool time = false;
+  bool rolling = false;
+  int max_views = 30;
+  double fps = 30;
 
   bool IsStereo() const { return images.empty(); }
   // Throws UsageError for a contradictory or incomplete set of sources.

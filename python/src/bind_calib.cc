@@ -208,7 +208,9 @@ void BindCalibration(py::module_& m) {
          const std::string& out,
          const std::string& poses,
          const std::string& coverage,
-         bool rational_model) {
+         bool rational_model,
+         bool time,
+         bool rolling) {
         apps::CalibrationJob job;
         job.images = images;
         job.left = left;
@@ -219,6 +221,8 @@ void BindCalibration(py::module_& m) {
         job.poses = poses;
         job.coverage = coverage;
         job.calibration.mono.rational_model = rational_model;
+        job.time = time;
+        job.rolling = rolling;
         job.Check();
         std::string summary;
         {
@@ -237,9 +241,13 @@ void BindCalibration(py::module_& m) {
       py::arg("poses") = "",
       py::arg("coverage") = "",
       py::arg("rational_model") = false,
+      py::arg("time") = false,
+      py::arg("rolling") = false,
       "`stereotrack calibrate` from images: one camera (images) or a rig (left and right, or "
       "list: OpenCV's stereo image list); writes out (rig or camera file), poses and the "
-      "coverage picture where named, and returns the summary that `calibrate --json` prints.");
+      "coverage picture where named, and returns the summary that `calibrate --json` prints. "
+      "time: left and right are a video of a moving board, and the rig's time offset is found "
+      "too (rolling: each camera's readout too), as `calibrate --time [--rolling]`.");
   m.def(
       "corner_coverage",
       [](const std::vector<BoardObservation>& observations,

@@ -50,6 +50,24 @@ def test_calibrate_from_images_is_the_command(scene, tmp_path):
     assert (ours.left.camera_matrix == theirs.left.camera_matrix).all()
 
 
+def test_calibrate_from_a_video_finds_the_timing_as_the_command_does(scenes, tmp_path):
+    video = scenes("calibration", frames=60, seed=7, wave_s=0.5, time_offset_s=0.01)
+    summary = stereotrack.calibrate(left=str(video / "left"), right=str(video / "right"),
+                                    time=True, out=str(tmp_path / "rig.yaml"))
+    cli = json.loads(run_binary("calibrate", "--left", video / "left", "--right",
+                                video / "right", "--time", "--json"))
+    # Not bit for bit: OpenCV's calibration differs in the 12th digit with where its inputs lie
+    # in memory (the same command on the same frames gives 0.009975714726420004 named by a
+    # relative path and ...448657 by an absolute one).
+    assert summary["timing"]["time_offset_s"] == pytest.approx(cli["timing"]["time_offset_s"],
+                                                               rel=1e-9)
+    assert abs(summary["timing"]["time_offset_s"] - 0.01) < 0.0003
+    rig = stereotrack.read_rig(str(tmp_path / "rig.yaml"))
+    assert rig.timing.time_offset_s == summary["timing"]["time_offset_s"]
+    with pytest.raises(stereotrack.UsageError, match="--rolling goes with --time"):
+        stereotrack.calibrate(left=str(video / "left"), right=str(video / "right"), rolling=True)
+
+
 def test_bad_input(scene):
     with pytest.raises(stereotrack.Error, match="chessboard"):
         stereotrack.Board("chessboard:9:25")

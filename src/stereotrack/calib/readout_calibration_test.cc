@@ -5,54 +5,19 @@
 #include <cmath>
 
 #include "stereotrack/calib/board.h"
-#include "stereotrack/util/random.h"
+#include "stereotrack/calib/waved_board_for_tests.h"
 
 namespace stereotrack {
 namespace {
 
 const Camera kCamera(1280, 720, {1000, 1000, 639.5, 359.5, -0.1, 0.02, 0, 0, 0, 0, 0, 0});
 
-// A 9x6 chessboard waved 400 mm in front of the camera (sideways, up and down, nearer and
-// further at up to 130 mm/s, turning by up to 20 degrees at up to 26 degrees/s; `speed` scales
-// it), filmed at 30 fps for `seconds` by a camera whose rows expose `readout_s` apart from top
-// to bottom, its corners found with `noise_px` noise.
+// The board waved in front of kCamera (calib/waved_board_for_tests.h).
 std::vector<StampedBoardView> Film(double readout_s,
                                    double speed,
                                    double seconds,
                                    double noise_px) {
-  const std::vector<cv::Point3f> corners = ParseBoardSpec("chessboard:9x6:25").CornerPositions();
-  auto pose = [speed](double t) {
-    const Eigen::Matrix3d rotation =
-        (Eigen::AngleAxisd(speed * 0.35 * std::sin(1.3 * t), Eigen::Vector3d::UnitX()) *
-         Eigen::AngleAxisd(speed * 0.3 * std::sin(0.9 * t + 1), Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(speed * 0.2 * std::sin(1.7 * t), Eigen::Vector3d::UnitZ()))
-            .toRotationMatrix();
-    const Eigen::Vector3d translation(-100 + speed * 60 * std::sin(2.1 * t),
-                                      -60 + speed * 40 * std::sin(2.9 * t + 0.3),
-                                      400 + speed * 50 * std::sin(1.1 * t));
-    return Rigid3d(rotation, translation);
-  };
-  Random random(3);
-  std::vector<StampedBoardView> views;
-  for (int frame = 0; frame < seconds * 30; ++frame) {
-    StampedBoardView view;
-    view.stamp_s = frame / 30.0;
-    for (size_t id = 0; id < corners.size(); ++id) {
-      const Eigen::Vector3d corner(corners[id].x, corners[id].y, corners[id].z);
-      // The row the corner is seen in sets its time: iterate time and row together.
-      double t = view.stamp_s;
-      Eigen::Vector2d pixel;
-      for (int pass = 0; pass < 4; ++pass) {
-        pixel = kCamera.Project(pose(t) * corner);
-        t = view.stamp_s + pixel.y() * readout_s / kCamera.height();
-      }
-      view.ids.push_back(static_cast<int>(id));
-      view.pixels.push_back(pixel +
-                            noise_px * Eigen::Vector2d(random.Gaussian(), random.Gaussian()));
-    }
-    views.push_back(view);
-  }
-  return views;
+  return FilmWavedBoard(kCamera, Rigid3d(), 0, readout_s, speed, seconds, noise_px, 3);
 }
 
 TEST(ReadoutCalibration, FindsTheReadoutOfAWavedBoard) {
