@@ -51,6 +51,38 @@ TEST(Cli, MonoCalibrationOfTheSampleMatchesOpenCvsTest) {
   EXPECT_NE(text.out.find("left02.jpg 1.207 (rejected)"), std::string::npos) << text.out;
 }
 
+// More views than --max-views are thinned to that many, spread evenly, and the summary says so
+// (OpenCV's solver takes time with the count cubed: all 300 frames of a video were stopped after
+// 30 minutes; 60 of them calibrate in 26 s, detection included).
+TEST(Cli, ManyViewsAreThinnedAndTheSummarySaysSo) {
+  REQUIRE_SAMPLE();
+  const std::string sample = " --left '" + kSample + "/left*.jpg' --right '" + kSample +
+                             "/right*.jpg' --board chessboard:9x6:25 --json";
+  RunResult r = RunStereotrack("calibrate" + sample + " --max-views 6");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["views"].size(), 6u);
+  EXPECT_EQ(summary["left"]["views"].size(), 6u);
+  EXPECT_EQ(summary["left"]["views"][0]["name"], kSample + "/left01.jpg");
+  EXPECT_EQ(summary["left"]["views"][5]["name"], kSample + "/left14.jpg");
+  ASSERT_EQ(summary["warnings"].size(), 1u) << r.out;
+  EXPECT_NE(summary["warnings"][0].get<std::string>().find(
+                "6 of the 13 left views, 6 of the 13 right views, 6 of the 13 pairs found "
+                "calibrate, spread evenly over them (--max-views"),
+            std::string::npos)
+      << r.out;
+  // The sample's 13 are under the default, so nothing is thinned.
+  r = RunStereotrack("calibrate" + sample);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["views"].size(), 13u);
+  EXPECT_TRUE(summary["warnings"].empty()) << r.out;
+  r = RunStereotrack("calibrate" + sample + " --max-views 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--max-views: expected 3 or more (or 0: all), got 2"), std::string::npos)
+      << r.err;
+}
+
 void ExpectStereoSummary(const nlohmann::json& summary) {
   EXPECT_EQ(summary["pairs"].get<int>(), 13);
   // Per image, at OpenCV's default 11 px window: about 0.45 px RMS and 0.15 px epipolar.

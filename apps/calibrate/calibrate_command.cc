@@ -61,12 +61,11 @@ void AddCalibrateCommand(CLI::App& app) {
                     "too (cameras that do not expose together), into the rig file");
   command->add_flag(
       "--rolling", job->rolling, "With --time: each camera's rolling-shutter readout too");
-  command
-      ->add_option("--max-views",
-                   job->max_views,
-                   "With --time: views per camera (and pairs) that calibrate, the stillest "
-                   "of each stretch of the video")
-      ->capture_default_str();
+  command->add_option("--max-views",
+                      job->max_views,
+                      "Views per camera (and pairs) that calibrate, spread evenly over those "
+                      "found (0: all; default 60), with --time the stillest of each stretch of "
+                      "the video (default 30); OpenCV's solver takes time with their count cubed");
   command
       ->add_option("--fps", job->fps, "With --time: frame rate of folders without timestamps.csv")
       ->check(kPositive)

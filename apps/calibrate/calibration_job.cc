@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
+#include <tuple>
 
 #include "common/summary_json.h"
 #include "stereotrack/calib/board_detector.h"
@@ -83,6 +85,45 @@ void Add(const BoardDetector& detector,
   detections->views.push_back(MakeView(name, detector.CornerPositions(), found));
   detections->observations.push_back(std::move(found));
   detections->frames.emplace_back(frame, time_s);
+}
+
+// `count` of `items` spread evenly over them (all where there are no more).
+template <typename T>
+std::vector<T> Spread(const std::vector<T>& items, int count) {
+  if (static_cast<int>(items.size()) <= count) return items;
+  std::vector<T> kept;
+  for (int i = 0; i < count; ++i) {
+    kept.push_back(items[std::lround(double(i) * (items.size() - 1) / (count - 1))]);
+  }
+  return kept;
+}
+
+// Keeps `max_views` of the views spread evenly over them (0: all), with their observations and
+// frames; returns how many there were.
+int Thin(int max_views, Detections* detections) {
+  const int found = static_cast<int>(detections->views.size());
+  if (max_views == 0) return found;
+  detections->views = Spread(detections->views, max_views);
+  detections->observations = Spread(detections->observations, max_views);
+  detections->frames = Spread(detections->frames, max_views);
+  return found;
+}
+
+// The warning for views thinned by Thin (each: how many were found, how many calibrate, of
+// what), or none.
+std::vector<std::string> ThinningWarning(
+    const std::vector<std::tuple<int, size_t, std::string>>& thinned) {
+  std::vector<std::string> parts;
+  for (const auto& [found, used, what] : thinned) {
+    if (found != static_cast<int>(used)) {
+      parts.push_back(fmt::format("{} of the {} {}", used, found, what));
+    }
+  }
+  if (parts.empty()) return {};
+  return {
+      fmt::format("{} found calibrate, spread evenly over them (--max-views; OpenCV's solver "
+                  "takes time with the cube of the count; 0 uses all)",
+                  fmt::join(parts, ", "))};
 }
 
 // The board pose of every kept view in the (left) camera, as a trajectory CSV that
@@ -242,6 +283,11 @@ json RunMono(const CalibrationJob& job, const BoardDetector& detector) {
   }
   progress.Finish();
   RequireBoard(detections, num_images, detector.spec(), "");
+  std::vector<std::string> warnings = BoardWarnings(detections, num_images, detector.spec(), "");
+  const int found = Thin(job.MaxViews(), &detections);
+  for (std::string& w : ThinningWarning({{found, detections.views.size(), "views"}})) {
+    warnings.push_back(std::move(w));
+  }
   const MonoCalibration result = CalibrateMono(detections.views, size.size(), job.calibration.mono);
   json summary = {{"mode", "mono"},
                   {"board", detector.spec().ToString()},
@@ -249,7 +295,7 @@ json RunMono(const CalibrationJob& job, const BoardDetector& detector) {
                   {"image_height", size.size().height},
                   {"images", num_images},
                   {"not_found", detections.not_found},
-                  {"warnings", BoardWarnings(detections, num_images, detector.spec(), "")},
+                  {"warnings", warnings},
                   {"rms_px", result.rms_px},
                   {"camera", CameraJson(result, detections.views, size.size())}};
   if (!job.out.empty()) {
@@ -298,17 +344,28 @@ json RunStereo(const CalibrationJob& job, const BoardDetector& detector) {
   progress.Finish();
   RequireBoard(detections.left, num_pairs, detector.spec(), "left camera: ");
   RequireBoard(detections.right, num_pairs, detector.spec(), "right camera: ");
-  const StereoCalibration result = CalibrateStereo(detections.left.views,
-                                                   detections.right.views,
-                                                   detections.stereo,
-                                                   size.size(),
-                                                   job.calibration);
   std::vector<std::string> warnings =
       BoardWarnings(detections.left, num_pairs, detector.spec(), "left camera: ");
   for (std::string& w :
        BoardWarnings(detections.right, num_pairs, detector.spec(), "right camera: ")) {
     warnings.push_back(std::move(w));
   }
+  const int max_views = job.MaxViews();
+  const int found_left = Thin(max_views, &detections.left);
+  const int found_right = Thin(max_views, &detections.right);
+  const int found_pairs = static_cast<int>(detections.stereo.size());
+  if (max_views > 0) detections.stereo = Spread(detections.stereo, max_views);
+  for (std::string& w :
+       ThinningWarning({{found_left, detections.left.views.size(), "left views"},
+                        {found_right, detections.right.views.size(), "right views"},
+                        {found_pairs, detections.stereo.size(), "pairs"}})) {
+    warnings.push_back(std::move(w));
+  }
+  const StereoCalibration result = CalibrateStereo(detections.left.views,
+                                                   detections.right.views,
+                                                   detections.stereo,
+                                                   size.size(),
+                                                   job.calibration);
   std::vector<std::string> not_found = detections.left.not_found;
   not_found.insert(
       not_found.end(), detections.right.not_found.begin(), detections.right.not_found.end());
@@ -355,7 +412,7 @@ json RunStereoVideo(const CalibrationJob& job, const BoardDetectorOptions& detec
   MovingBoardCalibrationOptions options;
   options.calibration = job.calibration;
   options.rolling = job.rolling;
-  options.max_views = job.max_views;
+  options.max_views = job.MaxViews();
   MovingBoardCalibration result;
   try {
     result = CalibrateMovingBoard(tracks.detector().CornerPositions(),
@@ -483,8 +540,9 @@ void CalibrationJob::Check() const {
         "calibrate: --poses is not written with --time (a video's views are moved "
         "to one instant, not the frames' own poses)");
   }
-  if (max_views < 3) {
-    throw UsageError(fmt::format("--max-views: expected 3 or more, got {}", max_views));
+  if (max_views != -1 && (max_views < 3 && !(max_views == 0 && !time))) {
+    throw UsageError(fmt::format(
+        "--max-views: expected 3 or more{}, got {}", time ? "" : " (or 0: all)", max_views));
   }
   if (subpix_window < 1) {
     throw UsageError(

@@ -32,13 +32,18 @@ struct CalibrationJob {
   std::string coverage;
   /// Stereo from a video of a moving board whose cameras need not expose together: the time
   /// offset too, and with `rolling` each camera's readout (calib/moving_board_calibration.h);
-  /// `max_views` views per camera and pairs calibrate; `fps` for folders without timestamps.csv.
+  /// `fps` for folders without timestamps.csv.
   bool time = false;
   bool rolling = false;
-  int max_views = 30;
   double fps = 30;
+  /// Views per camera, and pairs, that calibrate (OpenCV's solver takes time with the cube of
+  /// their count): with `time` the stillest of each of that many stretches of the video, else
+  /// that many spread evenly over the views found; 0 keeps all (not with `time`), -1 the
+  /// default of the mode.
+  int max_views = -1;
 
   bool IsStereo() const { return images.empty(); }
+  int MaxViews() const { return max_views >= 0 ? max_views : time ? 30 : 60; }
   // Throws UsageError for a contradictory or incomplete set of sources.
   void Check() const;
 };
