@@ -4,7 +4,10 @@
 //  - BM_ReadFrames: touching every byte of both frames once (the memory floor);
 //  - BM_DefaultTracking: the default method on frames where it tracks (window + epipolar band);
 //  - BM_DefaultAcquisition: the default method on frames where it searches the whole frame;
-//  - BM_Baseline: the reference algorithm on every frame (remap, equalise, YCrCb, Hough).
+//  - BM_Baseline: the reference algorithm on every frame (remap, equalise, YCrCb, Hough);
+//  - BM_MeasureBall/0 and /1: the detector on the ball's window of every in-flight frame
+//    against the first frame as background, without and with skipping the outline points on
+//    the background's own edges.
 // Run: build/bench/ball_bench. Compare ratios within one run (items/s = stereo pairs/s).
 
 #include <benchmark/benchmark.h>
@@ -13,6 +16,7 @@
 #include <memory>
 #include <opencv2/core/utility.hpp>
 
+#include "stereotrack/ball/ball_detector.h"
 #include "stereotrack/ball/ball_pipeline.h"
 #include "stereotrack/ball/ball_scene.h"
 #include "stereotrack/sim/default_rig.h"
@@ -86,10 +90,38 @@ void BM_DefaultAcquisition(benchmark::State& state) {
 }
 void BM_Baseline(benchmark::State& state) { RunShot(state, "baseline", Count::kAll); }
 
+void BM_MeasureBall(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const Shot& shot = RenderedShot();
+  const cv::Mat& background = shot.frames.front().left;
+  // The windows where a whole-frame search finds the ball, as the tracker would search them
+  // (the same windows for both settings).
+  std::vector<std::pair<const cv::Mat*, cv::Rect>> windows;
+  const cv::Rect whole(0, 0, background.cols, background.rows);
+  BallDetectorOptions options;
+  options.skip_background_edges = false;
+  for (const StereoFrame& frame : shot.frames) {
+    for (const BallBlob& blob :
+         FindBalls(frame.left, background, shot.rig.left(), whole, options)) {
+      const cv::Rect grown(
+          blob.box.x - 20, blob.box.y - 20, blob.box.width + 40, blob.box.height + 40);
+      windows.emplace_back(&frame.left, grown & whole);
+    }
+  }
+  options.skip_background_edges = state.range(0) != 0;
+  size_t i = 0;
+  for (auto _ : state) {
+    const auto& [image, window] = windows[i++ % windows.size()];
+    benchmark::DoNotOptimize(FindBalls(*image, background, shot.rig.left(), window, options));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 BENCHMARK(BM_ReadFrames);
 BENCHMARK(BM_DefaultTracking)->UseManualTime();
 BENCHMARK(BM_DefaultAcquisition)->UseManualTime();
 BENCHMARK(BM_Baseline)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MeasureBall)->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace stereotrack

@@ -11,7 +11,7 @@ stereotrack_add_library(ball
        opencv_calib3d)
 
 stereotrack_add_test(ball_test
-  SRCS goal_file_test.cc kick_detector_test.cc ball_filter_test.cc goal_crossing_test.cc
+  SRCS goal_file_test.cc ball_detector_test.cc kick_detector_test.cc ball_filter_test.cc goal_crossing_test.cc
        arm_test.cc ball_tracker_test.cc ball_runner_test.cc ball_scene_test.cc
        ball_overlay_test.cc ball_evaluation_test.cc
   DEPS stereotrack::ball stereotrack::runner)

@@ -31,9 +31,30 @@ bool FitOnce(const std::vector<Eigen::Vector3d>& rays,
   return w->allFinite() && w->norm() > 1;
 }
 
+// True where the background itself changes across q by more than the foreground threshold:
+// there the outline may be the background's edge (a crossbar in front of the ball, or one the
+// ball's colour matches) rather than the ball's.
+bool OnBackgroundEdge(const cv::Mat& background, const cv::Point& q, int threshold) {
+  const int x0 = std::max(q.x - 1, 0), x1 = std::min(q.x + 1, background.cols - 1);
+  const int y0 = std::max(q.y - 1, 0), y1 = std::min(q.y + 1, background.rows - 1);
+  int low[3] = {255, 255, 255}, high[3] = {0, 0, 0};
+  for (int y = y0; y <= y1; ++y) {
+    const uchar* row = background.ptr<uchar>(y);
+    for (int x = 3 * x0; x <= 3 * x1 + 2; x += 3) {
+      for (int c = 0; c < 3; ++c) {
+        low[c] = std::min<int>(low[c], row[x + c]);
+        high[c] = std::max<int>(high[c], row[x + c]);
+      }
+    }
+  }
+  return high[0] - low[0] > threshold || high[1] - low[1] > threshold ||
+         high[2] - low[2] > threshold;
+}
+
 // Measures the blob of `mask` (full resolution, covering `box` of the image) that contains the
 // most foreground pixels.
 bool MeasureBlob(const cv::Mat& mask,
+                 const cv::Mat& background,
                  const cv::Rect& box,
                  const cv::Rect& search,
                  const Camera& camera,
@@ -68,6 +89,8 @@ bool MeasureBlob(const cv::Mat& mask,
       continue;
     const cv::Point2f pf(static_cast<float>(p.x), static_cast<float>(p.y));
     if (std::abs(cv::pointPolygonTest(hull, pf, true)) > options.hull_tolerance_px) continue;
+    if (options.skip_background_edges && OnBackgroundEdge(background, q, options.threshold))
+      continue;
     rays.push_back(camera.Unproject(Eigen::Vector2d(q.x, q.y)));
   }
   double half_angle = 0, rms = 0;
@@ -172,7 +195,7 @@ std::vector<BallBlob> FindBalls(const cv::Mat& bgr,
     const cv::Mat mask = step == 1 ? (labels(box - search.tl()) == i)
                                    : ForegroundMask(bgr, background, box, options.threshold);
     BallBlob blob;
-    if (MeasureBlob(mask, box, search, camera, options, &blob)) balls.push_back(blob);
+    if (MeasureBlob(mask, background, box, search, camera, options, &blob)) balls.push_back(blob);
   }
   return balls;
 }

@@ -6,7 +6,8 @@
 // centre's ray (free of the off-axis bias of a blob's centroid) and the ball's angular size.
 // Edge points that a dark patch of the ball leaves inside the true outline (where it matches
 // the background) are dropped: only points on the silhouette's convex hull are fitted, and so
-// are points cut by the image border or the search window.
+// are points cut by the image border or the search window, and points on an edge of the
+// background itself (a crossbar in front of the ball, or one of its colour behind it).
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -30,6 +31,10 @@ struct BallDetectorOptions {
   double hull_tolerance_px = 1.0;
   /// At most about this many edge points are fitted (evenly spaced along the outline).
   int max_edge_points = 96;
+  /// Outline points where the background itself has an edge stronger than `threshold` are
+  /// not fitted: there a goal frame in front of the ball, or one of its colour behind it, may
+  /// make the outline.
+  bool skip_background_edges = true;
   /// Balls cut by the image border are measured from their visible arc when it is at least
   /// this share of the whole outline (and accept_cut is set).
   bool accept_cut = false;
