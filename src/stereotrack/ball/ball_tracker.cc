@@ -126,7 +126,8 @@ std::optional<BallTracker::Measurement> BallTracker::MatchRight(
     const BallBlob& left,
     double min_depth_mm,
     double max_depth_mm,
-    const RightShift& right_shift) const {
+    const RightShift& right_shift,
+    const BallDetectorOptions& detector) const {
   const Rigid3d right_from_left = rig_.right_from_left();
   const Camera& right_camera = rig_.right();
   const double left_time = SeenAt(frame, RigSide::kLeft, left.centre_px.y());
@@ -147,7 +148,7 @@ std::optional<BallTracker::Measurement> BallTracker::MatchRight(
       std::min(near_radius, options_.detector.max_radius_px) + options_.epipolar_tolerance_px + 2;
   const cv::Rect window = BoxAround(segment, margin);
   const std::vector<BallBlob> blobs =
-      FindBalls(frame.right, background_[1].image(), right_camera, window, options_.detector, 1);
+      FindBalls(frame.right, background_[1].image(), right_camera, window, detector, 1);
   std::optional<Measurement> best;
   double best_score = 1e18;
   for (const BallBlob& blob : blobs) {
@@ -194,12 +195,14 @@ std::optional<BallTracker::Measurement> BallTracker::MatchRight(
 std::vector<BallTracker::Measurement> BallTracker::Acquire(const StereoFrame& frame) {
   std::vector<Measurement> found;
   const cv::Rect whole(0, 0, frame.left.cols, frame.left.rows);
-  std::vector<BallBlob> blobs = FindBalls(frame.left,
-                                          background_[0].image(),
-                                          rig_.left(),
-                                          whole,
-                                          options_.detector,
-                                          options_.acquire_step);
+  // The whole outline is fitted here, the background's edges included: a kicked ball still
+  // overlaps its ghost (the ball in the background), and measured from the rest of its outline
+  // it was found a frame earlier but started the track from a worse triple (the 40-shot run:
+  // one shot fewer within 5 cm 200 ms ahead).
+  BallDetectorOptions detector = options_.detector;
+  detector.skip_background_edges = false;
+  std::vector<BallBlob> blobs = FindBalls(
+      frame.left, background_[0].image(), rig_.left(), whole, detector, options_.acquire_step);
   const bool lagging = !frame.SeenTogether(rig_.timing());
   for (const BallBlob& left : blobs) {
     // Still objects: their depth jitters, their image does not.
@@ -222,11 +225,13 @@ std::vector<BallTracker::Measurement> BallTracker::Acquire(const StereoFrame& fr
         motion = (left.centre_px - before.centre_px) / dt;
       }
     }
-    auto m = MatchRight(frame,
-                        left,
-                        options_.min_depth_mm,
-                        options_.max_depth_mm,
-                        [motion](double lag_s) -> Eigen::Vector2d { return motion * lag_s; });
+    auto m = MatchRight(
+        frame,
+        left,
+        options_.min_depth_mm,
+        options_.max_depth_mm,
+        [motion](double lag_s) -> Eigen::Vector2d { return motion * lag_s; },
+        detector);
     if (m) found.push_back(*m);
   }
   previous_left_ = std::move(blobs);
@@ -256,7 +261,7 @@ std::optional<BallTracker::Measurement> BallTracker::MeasureNear(const StereoFra
   const RightShift right_shift = TrackedRightShift();
   for (const BallBlob& left :
        FindBalls(frame.left, background_[0].image(), rig_.left(), *window, options_.detector, 1)) {
-    auto m = MatchRight(frame, left, near, far, right_shift);
+    auto m = MatchRight(frame, left, near, far, right_shift, options_.detector);
     if (!m) continue;
     const double chi2 = filter_->Mahalanobis(m->goal_mm, m->covariance);
     if (chi2 >= best_chi2) continue;

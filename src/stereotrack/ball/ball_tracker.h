@@ -52,12 +52,13 @@ class BallTracker : public BallPipeline {
   using RightShift = std::function<Eigen::Vector2d(double)>;
   // The right-image partner of a left blob with depth (rig frame) in [min, max] mm. Each right
   // centre is moved back by `right_shift` over the time from the left camera's exposure to the
-  // right's before it is triangulated.
+  // right's before it is triangulated. The right image is searched with `detector`.
   std::optional<Measurement> MatchRight(const StereoFrame& frame,
                                         const BallBlob& left,
                                         double min_depth_mm,
                                         double max_depth_mm,
-                                        const RightShift& right_shift) const;
+                                        const RightShift& right_shift,
+                                        const BallDetectorOptions& detector) const;
   // The tracked ball's right-image motion: its straight-line flight from the filter's state,
   // projected (exact for the few milliseconds of a lag, where a speed in px/s is not: an
   // approaching ball's image speeds up). Widening the match's tolerance and covariance by the
