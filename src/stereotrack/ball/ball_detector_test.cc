@@ -19,15 +19,10 @@ Camera PinholeCamera() {
 // Pixel (x, y) of the shrunk image covers [kSub x, kSub x + kSub) of the drawn one.
 int Big(double px) { return static_cast<int>(std::lround((px + 0.5) * kSub - 0.5)); }
 
-// Grass with a horizontal bar (a crossbar's image) whose top edge is at row bar_top.
-cv::Mat Field(double bar_top, const cv::Scalar& bar_colour) {
-  cv::Mat big(kHeight * kSub, kWidth * kSub, CV_8UC3, cv::Scalar(40, 120, 50));
-  cv::rectangle(big,
-                cv::Point(0, Big(bar_top)),
-                cv::Point(big.cols, Big(bar_top + 8)),
-                bar_colour,
-                cv::FILLED);
-  return big;
+// A horizontal bar (a crossbar's image), 8 px high, whose top edge is at row bar_top.
+void DrawBar(double bar_top, const cv::Scalar& colour, cv::Mat* big) {
+  cv::rectangle(
+      *big, cv::Point(0, Big(bar_top)), cv::Point(big->cols, Big(bar_top + 8)), colour, cv::FILLED);
 }
 
 cv::Mat Shrink(const cv::Mat& big) {
@@ -53,16 +48,11 @@ struct Seen {
 // bar_in_front, else behind it), measured with and without skipping the background's edges.
 Seen Measure(double bar_top, const cv::Scalar& bar_colour, bool bar_in_front, bool skip) {
   const cv::Point2d centre(160.3, 100.6);
-  cv::Mat big = Field(bar_top, bar_colour);
+  cv::Mat big(kHeight * kSub, kWidth * kSub, CV_8UC3, cv::Scalar(40, 120, 50));  // grass
+  DrawBar(bar_top, bar_colour, &big);
   const cv::Mat background = Shrink(big);
   DrawBall(centre, 6, &big);
-  if (bar_in_front) {
-    cv::rectangle(big,
-                  cv::Point(0, Big(bar_top)),
-                  cv::Point(big.cols, Big(bar_top + 8)),
-                  bar_colour,
-                  cv::FILLED);
-  }
+  if (bar_in_front) DrawBar(bar_top, bar_colour, &big);
   BallDetectorOptions options;
   options.skip_background_edges = skip;
   const std::vector<BallBlob> balls =
