@@ -1,8 +1,9 @@
 // stereotrack calibrate-time end to end: a ball run whose right camera is 6 ms late (its
 // timestamps jittering by 0.2 ms), its offset found from the footage alone, and the ball tracked
 // with the calibrated rig (which a rig without the timing cannot do at all); the same for the
-// pen writing; a waved board's offset and readouts, and `calibrate --time`'s rig and timing
-// from one video of it; footage that cannot say is refused and nothing is written.
+// pen writing; a waved board's offset and readouts, a drifting clock's offset and drift, and
+// `calibrate --time`'s rig and timing from one video of it; footage that cannot say is refused
+// and nothing is written.
 
 #include <gtest/gtest.h>
 
@@ -119,6 +120,41 @@ TEST(CalibrateTimeCli, FindsTheOffsetAndReadoutsOfAWavedBoard) {
   const RigTiming written = ReadRig(folder / "rig.yaml").timing();
   EXPECT_NEAR(written.readout_left_s, j["readout_left_s"].get<double>(), 1e-9);
   EXPECT_NEAR(written.readout_right_s, j["readout_right_s"].get<double>(), 1e-9);
+}
+
+// A right clock 800 ppm fast whose driver reports nominal times: over the five seconds the
+// offset grows from 8 to 12 ms. --drift follows it; one constant offset lands in the middle.
+TEST(CalibrateTimeCli, FindsTheDriftOfAClockThatRunsFast) {
+  TestFolder folder;
+  const std::string scene = folder / "waved";
+  ASSERT_EQ(RunStereotrack("simulate calibration --wave-s 0.7 --frames 150 --seed 4 "
+                           "--time-offset-s 0.008 --clock-drift-ppm 800 --out " +
+                           scene)
+                .exit_code,
+            0);
+  const RunResult r = RunStereotrack("calibrate-time --pipeline board --drift --input " + scene +
+                                     " --out " + (folder / "rig.yaml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["time_offset_s"].get<double>(), 0.008, 0.0003) << r.out;
+  EXPECT_NEAR(j["clock_drift_ppm"].get<double>(), 800, 80) << r.out;
+  EXPECT_GT(j["clock_drift_sigma_ppm"].get<double>(), 0) << r.out;
+  const RigTiming written = ReadRig(folder / "rig.yaml").timing();
+  EXPECT_NEAR(written.clock_drift_ppm, j["clock_drift_ppm"].get<double>(), 1e-9);
+  EXPECT_NE(RunStereotrack("rig " + (folder / "rig.yaml")).out.find("clock drift"),
+            std::string::npos);
+  const RunResult constant = RunStereotrack("calibrate-time --pipeline board --input " + scene +
+                                            " --out " + (folder / "constant.yaml") + " --json");
+  ASSERT_EQ(constant.exit_code, 0) << constant.err;
+  const nlohmann::json c = nlohmann::json::parse(constant.out);
+  EXPECT_GT(std::abs(c["time_offset_s"].get<double>() - 0.008), 0.001) << constant.out;
+  EXPECT_GT(c["epipolar_rms_after_px"].get<double>(), 2 * j["epipolar_rms_after_px"].get<double>());
+  // The pen's calibration tracks under one offset per trial: it keeps a rig's drift, finds none.
+  const RunResult pen = RunStereotrack("calibrate-time --pipeline pen --drift --input " + scene +
+                                       " --out " + (folder / "pen.yaml"));
+  EXPECT_EQ(pen.exit_code, 2) << pen.err;
+  EXPECT_NE(pen.err.find("--drift is for --pipeline ball or board"), std::string::npos) << pen.err;
+  EXPECT_FALSE(fs::exists(folder / "pen.yaml"));
 }
 
 double RotationBetweenDeg(const StereoRig& a, const StereoRig& b) {

@@ -48,6 +48,7 @@ void WriteAndReport(const CalibrateTimeArgs& args,
                     const RigTiming& timing,
                     double offset_sigma_s,
                     double readout_sigma_s,
+                    double drift_sigma_ppm,
                     nlohmann::json figures,
                     const std::string& text) {
   rig.set_timing(timing);
@@ -58,16 +59,25 @@ void WriteAndReport(const CalibrateTimeArgs& args,
   figures["readout_right_s"] = timing.readout_right_s;
   figures["readout_sigma_s"] = readout_sigma_s;
   figures["rolling"] = args.options.rolling;
+  figures["clock_drift_ppm"] = timing.clock_drift_ppm;
+  figures["clock_drift_sigma_ppm"] = drift_sigma_ppm;
   figures["output"] = args.out;
   if (args.json) {
     std::cout << figures.dump(2) << std::endl;
     return;
   }
   std::cout << fmt::format(
-      "the right camera exposes {:.3f} +- {:.3f} ms after the left{}; {}; "
+      "the right camera exposes {:.3f} +- {:.3f} ms after the left{}{}; {}; "
       "wrote {}\n",
       1e3 * timing.time_offset_s,
       1e3 * offset_sigma_s,
+      args.options.drift ? fmt::format(" at stamp 0, its clock drifting {:.1f} +- {:.1f} ppm",
+                                       timing.clock_drift_ppm,
+                                       drift_sigma_ppm)
+      : timing.clock_drift_ppm != 0
+          ? fmt::format(" at stamp 0, with the rig's clock drift of {:.1f} ppm",
+                        timing.clock_drift_ppm)
+          : std::string(),
       !args.options.rolling ? std::string()
       : timing.readout_left_s == timing.readout_right_s
           ? fmt::format(
@@ -85,6 +95,7 @@ void CalibrateFromBall(const CalibrateTimeArgs& args, StereoSource& source, cons
   TemporalCalibrationOptions options = args.options;
   options.readout_left_s = rig.timing().readout_left_s;
   options.readout_right_s = rig.timing().readout_right_s;
+  options.clock_drift_ppm = rig.timing().clock_drift_ppm;
   const BallTimeTracks tracks = MeasureBallTimeTracks(source, rig);
   const TemporalCalibrationResult r = CalibrateTime(rig, tracks.left, tracks.right, options);
   if (!r.success) {
@@ -102,6 +113,7 @@ void CalibrateFromBall(const CalibrateTimeArgs& args, StereoSource& source, cons
                  r.timing,
                  r.offset_sigma_s,
                  r.readout_sigma_s,
+                 r.drift_sigma_ppm,
                  {{"epipolar_rms_before_px", r.rms_before_px},
                   {"epipolar_rms_after_px", r.rms_after_px},
                   {"points", r.points},
@@ -136,6 +148,7 @@ void CalibrateFromPen(const CalibrateTimeArgs& args, StereoSource& source, const
                  r.timing,
                  r.offset_sigma_s,
                  r.readout_sigma_s,
+                 0,
                  {{"disagreement_rms_before_mm", r.rms_before_mm},
                   {"disagreement_rms_after_mm", r.rms_after_mm},
                   {"found_before", r.frames_before},
@@ -170,6 +183,7 @@ void CalibrateFromBoard(const CalibrateTimeArgs& args, StereoSource& source, con
   options.rolling = false;
   options.readout_left_s = rig.timing().readout_left_s;
   options.readout_right_s = rig.timing().readout_right_s;
+  options.clock_drift_ppm = rig.timing().clock_drift_ppm;
   nlohmann::json figures = {
       {"frames", tracks.frames()}, {"found_left", found_left}, {"found_right", found_right}};
   double readout_sigma_s = 0;
@@ -209,6 +223,7 @@ void CalibrateFromBoard(const CalibrateTimeArgs& args, StereoSource& source, con
                  r.timing,
                  r.offset_sigma_s,
                  readout_sigma_s,
+                 r.drift_sigma_ppm,
                  figures,
                  fmt::format("epipolar RMS {:.3f} -> {:.3f} px over {} corner sightings; {}",
                              r.rms_before_px,
@@ -236,6 +251,11 @@ void RunCalibrateTime(CalibrateTimeArgs args) {
   source_options.deliver_unpaired = true;
   source_options.steady_times = true;
   std::unique_ptr<StereoSource> source = OpenStereoSource(args.left, args.right, source_options);
+  if (args.pipeline == "pen" && args.options.drift) {
+    throw UsageError(
+        "calibrate-time: --drift is for --pipeline ball or board (the pen's calibration tracks "
+        "the footage under one offset per trial)");
+  }
   if (args.pipeline == "pen") {
     CalibrateFromPen(args, *source, rig);
   } else if (args.pipeline == "board") {
@@ -270,6 +290,10 @@ void AddCalibrateTimeCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_flag(
       "--rolling", args->options.rolling, "Also estimate the rolling-shutter readout");
+  command->add_flag("--drift",
+                    args->options.drift,
+                    "Also estimate the right clock's drift (ppm; the offset grows with the stamps: "
+                    "ball and board)");
   command
       ->add_option(
           "--max-offset-s", args->options.max_offset_s, "Search the offset within +-this (s)")

@@ -64,6 +64,7 @@ json Summary(const CalibrationFile& file, const std::string& path) {
   summary["left_from_right_translation_mm"] = {t.x(), t.y(), t.z()};
   summary["rectification"] = RectificationJson(rig);
   summary["timing"] = {{"time_offset_s", rig.timing().time_offset_s},
+                       {"clock_drift_ppm", rig.timing().clock_drift_ppm},
                        {"readout_left_s", rig.timing().readout_left_s},
                        {"readout_right_s", rig.timing().readout_right_s}};
   // A stereo rig's cameras stand a centimetre to a few metres apart: outside that, T is in
@@ -123,14 +124,22 @@ std::string Describe(const json& s) {
         100 * r["valid_area_fraction_alpha1"].get<double>());
     const json& timing = s["timing"];
     const double offset = timing["time_offset_s"].get<double>();
+    const double drift = timing["clock_drift_ppm"].get<double>();
     const double readout_left = timing["readout_left_s"].get<double>();
     const double readout_right = timing["readout_right_s"].get<double>();
-    text += offset == 0 && readout_left == 0 && readout_right == 0
+    const std::string drifting =
+        drift == 0
+            ? std::string()
+            : fmt::format(" at stamp 0, {:+.1f} ms more every 100 s (clock drift {:.1f} ppm)",
+                          1e-1 * drift,
+                          drift);
+    text += offset == 0 && drift == 0 && readout_left == 0 && readout_right == 0
                 ? "  timing: synchronised global shutters (no timing keys)\n"
                 : fmt::format(
-                      "  timing: the right camera exposes {:.3f} ms after the left; readout "
+                      "  timing: the right camera exposes {:.3f} ms after the left{}; readout "
                       "(rolling shutter, top to bottom) left {:.3f} ms, right {:.3f} ms\n",
                       1e3 * offset,
+                      drifting,
                       1e3 * readout_left,
                       1e3 * readout_right);
   }

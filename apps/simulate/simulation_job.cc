@@ -71,6 +71,7 @@ SceneRendering::SceneRendering(const SimulationJob& args) : job_(args) {
   rig_ = recipe_.rig;
   RigTiming timing;
   timing.time_offset_s = args.right_time_offset_s;
+  timing.clock_drift_ppm = args.clock_drift_ppm;
   timing.readout_left_s = args.readout_left_s;
   timing.readout_right_s = args.readout_right_s;
   timing.Check("simulate (--time-offset-s, --readout-s)");

@@ -169,27 +169,39 @@ void BindRig(py::module_& m) {
   py::class_<RigTiming>(m,
                         "RigTiming",
                         "When a rig's cameras expose: camera c exposes row v of a frame at "
-                        "stamp_c + offset_c + v * readout_c / image_height (offset_left = 0).")
-      .def(py::init([](double time_offset_s, double readout_left_s, double readout_right_s) {
-             RigTiming timing{time_offset_s, readout_left_s, readout_right_s};
+                        "stamp_c + offset_c + v * readout_c / image_height (offset_left = 0, "
+                        "offset_right = time_offset_s + clock_drift_ppm * 1e-6 * stamp_right).")
+      .def(py::init([](double time_offset_s,
+                       double readout_left_s,
+                       double readout_right_s,
+                       double clock_drift_ppm) {
+             RigTiming timing{time_offset_s, readout_left_s, readout_right_s, clock_drift_ppm};
              timing.Check("RigTiming");
              return timing;
            }),
            py::arg("time_offset_s") = 0.0,
            py::arg("readout_left_s") = 0.0,
-           py::arg("readout_right_s") = 0.0)
+           py::arg("readout_right_s") = 0.0,
+           py::arg("clock_drift_ppm") = 0.0)
       .def_readonly("time_offset_s",
                     &RigTiming::time_offset_s,
                     "The right camera's exposure minus the left's, for frames paired together "
                     "(s).")
       .def_readonly("readout_left_s", &RigTiming::readout_left_s, "Left rolling readout (s).")
       .def_readonly("readout_right_s", &RigTiming::readout_right_s, "Right rolling readout (s).")
+      .def_readonly("clock_drift_ppm",
+                    &RigTiming::clock_drift_ppm,
+                    "The right clock's rate minus the left's (ppm): the offset grows with the "
+                    "stamps.")
       .def_property_readonly("synchronised", &RigTiming::Synchronised)
       .def("__repr__", [](const RigTiming& t) {
-        return fmt::format("RigTiming(time_offset_s={}, readout_left_s={}, readout_right_s={})",
-                           t.time_offset_s,
-                           t.readout_left_s,
-                           t.readout_right_s);
+        return fmt::format(
+            "RigTiming(time_offset_s={}, readout_left_s={}, readout_right_s={}, "
+            "clock_drift_ppm={})",
+            t.time_offset_s,
+            t.readout_left_s,
+            t.readout_right_s,
+            t.clock_drift_ppm);
       });
 
   py::class_<StereoRig>(m,

@@ -45,8 +45,9 @@ def test_rig_geometry_and_rectification(scene):
     np.testing.assert_allclose(r.r2 @ r.r2.T, np.eye(3), atol=1e-12)
     assert r.image_size == rig.image_size and 0 < r.valid_area_fraction <= 1
     assert len(r.valid_left) == len(r.valid_right) == 4
-    timing = stereotrack.RigTiming(0.01, 0.02, 0.03)
+    timing = stereotrack.RigTiming(0.01, 0.02, 0.03, clock_drift_ppm=50.0)
     assert (timing.readout_left_s, timing.readout_right_s) == (0.02, 0.03)
+    assert timing.clock_drift_ppm == 50.0 and not timing.synchronised
     with pytest.raises(AttributeError):
         timing.readout_left_s = 0.0  # a new RigTiming is assigned, so it is checked
 

@@ -38,7 +38,9 @@ class EpipolarCost {
 
   // Signed epipolar distances (px, right image) of every left point that pairs under the timing
   // (offset, readouts), each tagged with its index so that two evaluations line up.
+  // A drift (ppm) grows the offset with the right stamps: offset_s holds at stamp 0.
   std::vector<std::pair<int, double>> Residuals(double offset_s,
+                                                double drift_ppm,
                                                 double readout_left_s,
                                                 double readout_right_s) const {
     const double height = rig_.image_size().height;
@@ -49,7 +51,8 @@ class EpipolarCost {
       const TrackSamples& r = right_[k];
       std::vector<double> right_times(r.stamp_s.size());
       for (size_t j = 0; j < r.stamp_s.size(); ++j) {
-        right_times[j] = r.stamp_s[j] + offset_s + r.row[j] * readout_right_s / height;
+        right_times[j] =
+            r.stamp_s[j] * (1 + 1e-6 * drift_ppm) + offset_s + r.row[j] * readout_right_s / height;
       }
       std::vector<double> left_times(l.stamp_s.size());
       for (size_t i = 0; i < l.stamp_s.size(); ++i) {
@@ -113,6 +116,9 @@ void TemporalCalibrationOptions::Check() const {
   THROW_CHECK(
       readout_left_s >= 0 && readout_left_s < 1 && readout_right_s >= 0 && readout_right_s < 1,
       "calibrate-time: the readouts must be in [0, 1) s");
+  THROW_CHECK(max_drift_ppm > 0 && max_drift_ppm <= 1e4 && std::abs(clock_drift_ppm) <= 1e4,
+              "calibrate-time: the drift range must be in (0, 10000] ppm, a given drift at most "
+              "10000 ppm either way");
   THROW_CHECK(max_gap_s > 0 && min_points >= 3 && min_speed_across_px_s >= 0,
               "calibrate-time: max gap, fewest points and least speed must be positive");
 }
@@ -136,15 +142,29 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
               left.size(),
               right.size());
   const EpipolarCost cost(rig, left, right, options);
-  // The residuals at (offset, readout): with --rolling one trial readout for both cameras, else
-  // the readouts given.
-  auto residuals = [&](double offset_s, double readout_s) {
+  // The drift is estimated about the middle of the right stamps, where the offset and the
+  // drift are uncorrelated.
+  double first_stamp = std::numeric_limits<double>::infinity(), last_stamp = -first_stamp;
+  for (const ImageTrack& track : right) {
+    for (double stamp : track.stamp_s) {
+      first_stamp = std::min(first_stamp, stamp);
+      last_stamp = std::max(last_stamp, stamp);
+    }
+  }
+  const double middle = std::isfinite(first_stamp) ? 0.5 * (first_stamp + last_stamp) : 0.0;
+  const double half_span = std::isfinite(first_stamp) ? 0.5 * (last_stamp - first_stamp) : 0.0;
+  // The residuals at (offset in the middle, readout, drift): with --rolling one trial readout
+  // for both cameras, else the readouts given.
+  const double given_drift_ppm = options.drift ? 0.0 : options.clock_drift_ppm;
+  auto residuals = [&](double middle_offset_s, double readout_s, double drift_ppm) {
+    const double offset_s = middle_offset_s - 1e-6 * drift_ppm * middle;
     return options.rolling
-               ? cost.Residuals(offset_s, readout_s, readout_s)
-               : cost.Residuals(offset_s, options.readout_left_s, options.readout_right_s);
+               ? cost.Residuals(offset_s, drift_ppm, readout_s, readout_s)
+               : cost.Residuals(
+                     offset_s, drift_ppm, options.readout_left_s, options.readout_right_s);
   };
   TemporalCalibrationResult result;
-  result.rms_before_px = EpipolarCost::Rms(residuals(0, 0));
+  result.rms_before_px = EpipolarCost::Rms(residuals(0, 0, given_drift_ppm));
 
   // The basin: a search over the offsets (and readouts) in steps of half a millisecond.
   const double step = 0.0005;
@@ -154,7 +174,7 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
   for (double readout = 0; readout <= last_readout + 1e-12; readout += 2 * step) {
     for (double offset = -options.max_offset_s; offset <= options.max_offset_s + 1e-12;
          offset += step) {
-      const std::vector<std::pair<int, double>> r = residuals(offset, readout);
+      const std::vector<std::pair<int, double>> r = residuals(offset, readout, given_drift_ppm);
       if (static_cast<int>(r.size()) < options.min_points) continue;
       const double robust = EpipolarCost::RobustCost(r);
       if (robust < best_rms) best_rms = robust, best_offset = offset, best_readout = readout;
@@ -168,29 +188,34 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
     return result;
   }
 
-  // Gauss-Newton on (offset[, readout]) with central differences, over the inliers that pair at
-  // every trial value.
-  const int n_params = options.rolling ? 2 : 1;
-  Eigen::Vector2d x(best_offset, best_readout);
+  // Gauss-Newton on (offset[, readout][, drift]) with central differences, over the inliers
+  // that pair at every trial value. Each parameter's step moves the right times by about 0.1 ms.
+  std::vector<int> active = {0};
+  if (options.rolling) active.push_back(1);
+  if (options.drift) {
+    THROW_CHECK(half_span > 0, "calibrate-time: a drift needs footage that spans some time");
+    active.push_back(2);
+  }
+  const int n_params = static_cast<int>(active.size());
+  const Eigen::Vector3d steps(1e-4, 1e-4, 1e-4 / (1e-6 * std::max(half_span, 1e-3)));
+  Eigen::Vector3d x(best_offset, best_readout, given_drift_ppm);
   Eigen::MatrixXd jtj;
   double variance = 0;
   int used = 0;
   for (int iteration = 0; iteration < 10; ++iteration) {
-    const double h = 1e-4;
-    const std::vector<std::pair<int, double>> r0 = residuals(x[0], x[1]);
+    const std::vector<std::pair<int, double>> r0 = residuals(x[0], x[1], x[2]);
     std::vector<std::vector<std::pair<int, double>>> plus(n_params), minus(n_params);
     for (int p = 0; p < n_params; ++p) {
-      Eigen::Vector2d d = Eigen::Vector2d::Zero();
-      d[p] = h;
-      plus[p] = residuals(x[0] + d[0], x[1] + d[1]);
-      minus[p] = residuals(x[0] - d[0], x[1] - d[1]);
+      Eigen::Vector3d d = Eigen::Vector3d::Zero();
+      d[active[p]] = steps[active[p]];
+      plus[p] = residuals(x[0] + d[0], x[1] + d[1], x[2] + d[2]);
+      minus[p] = residuals(x[0] - d[0], x[1] - d[1], x[2] - d[2]);
     }
     // Points present in every evaluation.
-    std::vector<int> indices;
     std::vector<double> r;
-    std::vector<Eigen::Vector2d> gradient;
+    std::vector<Eigen::Vector3d> gradient;
     for (const auto& [index, value] : r0) {
-      Eigen::Vector2d g = Eigen::Vector2d::Zero();
+      Eigen::Vector3d g = Eigen::Vector3d::Zero();
       bool everywhere = true;
       for (int p = 0; p < n_params && everywhere; ++p) {
         auto find = [index = index](const std::vector<std::pair<int, double>>& v) {
@@ -201,7 +226,7 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
         if (!a || !b)
           everywhere = false;
         else
-          g[p] = (*a - *b) / (2 * h);
+          g[p] = (*a - *b) / (2 * steps[active[p]]);
       }
       if (!everywhere || std::abs(value) >= EpipolarCost::kInlierPx) continue;
       r.push_back(value);
@@ -220,10 +245,15 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
     }
     variance = sum / std::max(1, used - n_params);
     const Eigen::VectorXd delta = -jtj.ldlt().solve(jtr);
-    x.head(n_params) += delta;
+    for (int p = 0; p < n_params; ++p) x[active[p]] += delta[p];
     x[0] = std::clamp(x[0], -options.max_offset_s, options.max_offset_s);
     x[1] = std::clamp(x[1], 0.0, options.max_readout_s);
-    if (delta.norm() < 1e-7) break;
+    if (options.drift) x[2] = std::clamp(x[2], -options.max_drift_ppm, options.max_drift_ppm);
+    // Converged when no parameter moves the right times by more than 0.1 us.
+    double moved = 0;
+    for (int p = 0; p < n_params; ++p)
+      moved = std::max(moved, std::abs(delta[p]) / steps[active[p]] * 1e-4);
+    if (moved < 1e-7) break;
   }
   result.points = used;
   if (used < options.min_points || jtj.size() == 0) {
@@ -241,12 +271,17 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
     return result;
   }
   const Eigen::MatrixXd covariance = variance * jtj.inverse();
-  result.timing.time_offset_s = x[0];
+  // The offset at stamp 0 (the rig file's), its sigma in the middle of the footage.
+  result.timing.time_offset_s = x[0] - 1e-6 * x[2] * middle;
   result.offset_sigma_s = std::sqrt(covariance(0, 0));
+  result.timing.clock_drift_ppm = x[2];
+  if (options.drift) {
+    result.drift_sigma_ppm = std::sqrt(covariance(n_params - 1, n_params - 1));
+  }
   result.timing.readout_left_s = options.rolling ? x[1] : options.readout_left_s;
   result.timing.readout_right_s = options.rolling ? x[1] : options.readout_right_s;
   if (options.rolling) {
-    result.readout_sigma_s = std::sqrt(covariance(1, 1));
+    result.readout_sigma_s = std::sqrt(covariance(1, 1));  // rolling: the second parameter
     // Equal readouts delay the same rows of both images alike: a rig whose epipolar lines run
     // along the rows (a ZED, a rectified pair) cannot see them.
     if (result.readout_sigma_s > 0.25 * std::max(x[1], 0.005)) {
@@ -254,7 +289,7 @@ TemporalCalibrationResult CalibrateTime(const StereoRig& rig,
       return result;
     }
   }
-  result.rms_after_px = EpipolarCost::Rms(residuals(x[0], x[1]));
+  result.rms_after_px = EpipolarCost::Rms(residuals(x[0], x[1], x[2]));
   result.success = true;
   return result;
 }

@@ -13,6 +13,9 @@
 // delay) and Oth et al. 2013 (rolling-shutter calibration) estimate the same quantities from a
 // calibration target.
 //
+// With `drift`, the offset may grow with the stamps (a right clock that runs fast or slow while
+// its driver reports nominal times): a third parameter, estimated about the footage's middle.
+//
 // Only motion across the epipolar lines carries the offset (a point sliding along its epipolar
 // line looks the same at any offset); footage without enough of it is refused, not guessed.
 
@@ -40,6 +43,12 @@ struct TemporalCalibrationOptions {
   double max_readout_s = 0.04;
   double readout_left_s = 0;
   double readout_right_s = 0;
+  /// Also estimate the right clock's drift (ppm; the offset grows with the stamps), within
+  /// +-max_drift_ppm.
+  bool drift = false;
+  double max_drift_ppm = 2000;
+  /// Without `drift`, the drift the clocks are known to have (ppm; 0: one rate).
+  double clock_drift_ppm = 0;
   /// Right samples further apart than this around a left point leave it unpaired (s).
   double max_gap_s = 0.2;
   /// Fewest paired points, and smallest spread of the offset's derivative (px/s, the RMS speed
@@ -54,10 +63,12 @@ struct TemporalCalibrationResult {
   bool success = false;
   /// Why not, when not.
   std::string message;
-  /// The estimate (time_offset_s, and both readouts when rolling), with standard deviations.
+  /// The estimate (time_offset_s, both readouts when rolling, clock_drift_ppm with drift),
+  /// with standard deviations (the offset's where the footage's stamps are in the middle).
   RigTiming timing;
   double offset_sigma_s = 0;
   double readout_sigma_s = 0;
+  double drift_sigma_ppm = 0;
   /// Epipolar RMS (px, right image) of the points within 3 px of their lines, at offset 0 (the
   /// given readout) and with the estimate.
   double rms_before_px = 0;

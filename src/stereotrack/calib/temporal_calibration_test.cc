@@ -46,7 +46,7 @@ void Film(const StereoRig& rig,
       const double stamp = nominal + jitter_s * random.Gaussian();
       for (int k = 0; k < 4; ++k) {
         // The row the point is seen in sets its time: iterate time and row together.
-        double t = nominal + truth.Offset(rig_side);
+        double t = nominal + truth.Offset(rig_side, nominal);
         Eigen::Vector2d pixel;
         for (int pass = 0; pass < 4; ++pass) {
           pixel = rig.camera(rig_side).Project(cam_from_rig * position(k, t));
@@ -99,6 +99,40 @@ TEST(TemporalCalibration, FindsTheReadoutOfRollingShuttersWithinTenPercent) {
   EXPECT_NEAR(r.timing.time_offset_s, 0.0121, 0.0003);
   EXPECT_NEAR(r.timing.readout_left_s, 0.025, 0.0025);
   EXPECT_GT(r.readout_sigma_s, 0);
+}
+
+// A right clock 300 ppm fast whose driver reports nominal times: over 20 s the offset grows by
+// 6 ms, which one constant offset cannot follow.
+TEST(TemporalCalibration, FollowsAnOffsetThatGrowsWithADriftingClock) {
+  const StereoRig rig = TestRig();
+  RigTiming truth;
+  truth.time_offset_s = 0.008;
+  truth.clock_drift_ppm = 300;
+  std::vector<ImageTrack> left, right;
+  Film(rig, truth, 20, 0.05, 0, &left, &right);
+  TemporalCalibrationOptions options;
+  options.drift = true;
+  const TemporalCalibrationResult r = CalibrateTime(rig, left, right, options);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_NEAR(r.timing.time_offset_s, 0.008, 0.0003);
+  EXPECT_NEAR(r.timing.clock_drift_ppm, 300, 15);
+  EXPECT_GT(r.drift_sigma_ppm, 0);
+  EXPECT_LT(r.drift_sigma_ppm, 15);
+  EXPECT_LT(r.rms_after_px, 0.2);
+  // One constant offset: the footage's middle (8 + 3 ms), off by 3 ms at either end.
+  const TemporalCalibrationResult constant = CalibrateTime(rig, left, right);
+  ASSERT_TRUE(constant.success) << constant.message;
+  EXPECT_NEAR(constant.timing.time_offset_s, 0.011, 0.001);
+  EXPECT_GT(constant.rms_after_px, 2 * r.rms_after_px);
+  RecordProperty("drift",
+                 fmt::format("{:.5f} s + {:.1f} +- {:.1f} ppm, RMS {:.3f} px; constant {:.5f} s, "
+                             "RMS {:.3f} px",
+                             r.timing.time_offset_s,
+                             r.timing.clock_drift_ppm,
+                             r.drift_sigma_ppm,
+                             r.rms_after_px,
+                             constant.timing.time_offset_s,
+                             constant.rms_after_px));
 }
 
 TEST(TemporalCalibration, RefusesFootageThatCannotDetermineTheOffset) {

@@ -23,6 +23,21 @@ TEST(RigTiming, RowTimesFollowTheLineDelayModel) {
   EXPECT_DOUBLE_EQ(timing.RowTime(RigSide::kRight, 1.0, 720, 720), 1.033);
 }
 
+TEST(RigTiming, ADriftingClockGrowsTheOffsetWithTheStamps) {
+  RigTiming timing;
+  timing.clock_drift_ppm = 100;
+  EXPECT_FALSE(timing.Synchronised());
+  EXPECT_TRUE(timing.ExposesAtStamp(RigSide::kLeft));
+  EXPECT_FALSE(timing.ExposesAtStamp(RigSide::kRight));
+  timing.time_offset_s = 0.013;
+  // 100 ppm: 1 ms more offset after 10 s of stamps; the left camera keeps its stamps.
+  EXPECT_DOUBLE_EQ(timing.RowTime(RigSide::kRight, 0.0, 0, 720), 0.013);
+  EXPECT_DOUBLE_EQ(timing.RowTime(RigSide::kRight, 10.0, 0, 720), 10.014);
+  EXPECT_DOUBLE_EQ(timing.RowTime(RigSide::kLeft, 10.0, 0, 720), 10.0);
+  timing.clock_drift_ppm = 2e4;
+  EXPECT_THROW(timing.Check("rig.yaml"), Error);
+}
+
 TEST(RigTiming, OutOfRangeValuesNameTheSourceAndTheKey) {
   RigTiming timing;
   timing.readout_right_s = -0.001;

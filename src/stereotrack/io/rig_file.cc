@@ -70,11 +70,12 @@ std::optional<double> OptionalReal(const FileStorageReader& reader, const std::s
   return reader.Real(key);
 }
 
-// The optional timing keys (rig_timing.h): time_offset_s, and readout_s for both cameras or
-// readout_left_s / readout_right_s; absent keys are 0.
+// The optional timing keys (rig_timing.h): time_offset_s, clock_drift_ppm, and readout_s for
+// both cameras or readout_left_s / readout_right_s; absent keys are 0.
 RigTiming ReadRigTiming(const FileStorageReader& reader, const std::string& path) {
   RigTiming timing;
   timing.time_offset_s = OptionalReal(reader, "time_offset_s").value_or(0.0);
+  timing.clock_drift_ppm = OptionalReal(reader, "clock_drift_ppm").value_or(0.0);
   const std::optional<double> both = OptionalReal(reader, "readout_s");
   const std::optional<double> left = OptionalReal(reader, "readout_left_s");
   const std::optional<double> right = OptionalReal(reader, "readout_right_s");
@@ -184,6 +185,7 @@ void WriteRig(const std::string& path, const StereoRig& rig, std::optional<doubl
   // The timing keys only where they say something, so a synchronised rig's file is as before.
   const RigTiming& timing = rig.timing();
   if (timing.time_offset_s != 0) fs << "time_offset_s" << timing.time_offset_s;
+  if (timing.clock_drift_ppm != 0) fs << "clock_drift_ppm" << timing.clock_drift_ppm;
   if (timing.readout_left_s == timing.readout_right_s) {
     if (timing.readout_left_s != 0) fs << "readout_s" << timing.readout_left_s;
   } else {

@@ -2,8 +2,9 @@
 
 // Rig (stereo) and camera (mono) files, DESIGN.md "Files users exchange":
 //  - OpenCV: rig keys M1 D1 M2 D2 R T E F R1 R2 P1 P2 Q image_width image_height rms, with
-//    R, T = right_from_left (T in mm), and the optional timing keys time_offset_s, readout_s or
-//    readout_left_s / readout_right_s (core/rig_timing.h; absent = 0); camera keys
+//    R, T = right_from_left (T in mm), and the optional timing keys time_offset_s,
+//    clock_drift_ppm, readout_s or readout_left_s / readout_right_s (core/rig_timing.h;
+//    absent = 0); camera keys
 //    camera_matrix distortion_coefficients image_width image_height (avg_reprojection_error);
 //  - OpenCV's stereo_calib sample pair intrinsics.yml (M1 D1 M2 D2) + extrinsics.yml (R T ...,
 //    and the timing keys);

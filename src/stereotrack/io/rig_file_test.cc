@@ -186,7 +186,8 @@ TEST(RigFile, TimingKeysRoundTripAndAbsentKeysMeanASynchronisedRig) {
   StereoRig rig = SomeRig();
   WriteRig(folder / "plain.yaml", rig);
   cv::FileStorage plain(folder / "plain.yaml", cv::FileStorage::READ);
-  for (const char* key : {"time_offset_s", "readout_s", "readout_left_s", "readout_right_s"}) {
+  for (const char* key :
+       {"time_offset_s", "clock_drift_ppm", "readout_s", "readout_left_s", "readout_right_s"}) {
     EXPECT_TRUE(plain[key].empty()) << key << ": a synchronised rig's file is as before";
   }
   EXPECT_TRUE(ReadRig(folder / "plain.yaml").timing().Synchronised());
@@ -204,11 +205,13 @@ TEST(RigFile, TimingKeysRoundTripAndAbsentKeysMeanASynchronisedRig) {
   EXPECT_DOUBLE_EQ(read.readout_right_s, 0.0113);
 
   timing.readout_right_s = 0.03;
+  timing.clock_drift_ppm = -123.5;
   rig.set_timing(timing);
   WriteRig(folder / "webcams.yaml", rig);
   const RigTiming webcams = ReadRig(folder / "webcams.yaml").timing();
   EXPECT_DOUBLE_EQ(webcams.readout_left_s, 0.0113);
   EXPECT_DOUBLE_EQ(webcams.readout_right_s, 0.03);
+  EXPECT_DOUBLE_EQ(webcams.clock_drift_ppm, -123.5);
 }
 
 TEST(RigFile, BadTimingKeysNameTheFile) {
@@ -221,7 +224,8 @@ TEST(RigFile, BadTimingKeysNameTheFile) {
   }
   for (const std::string& keys : {std::string("readout_s: 0.01\nreadout_left_s: 0.02\n"),
                                   std::string("readout_s: -0.01\n"),
-                                  std::string("time_offset_s: 2.5\n")}) {
+                                  std::string("time_offset_s: 2.5\n"),
+                                  std::string("clock_drift_ppm: 20000\n")}) {
     const std::string path = Write(folder, "bad.yaml", text + keys);
     try {
       ReadRig(path);

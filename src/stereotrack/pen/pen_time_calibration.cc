@@ -46,6 +46,7 @@ StereoRig Mirrored(const StereoRig& rig) {
   RigTiming timing = rig.timing();
   std::swap(timing.readout_left_s, timing.readout_right_s);
   timing.time_offset_s = -timing.time_offset_s;
+  timing.clock_drift_ppm = -timing.clock_drift_ppm;
   mirrored.set_timing(timing);
   return mirrored;
 }

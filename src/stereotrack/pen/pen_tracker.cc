@@ -334,9 +334,8 @@ PenResult PenTracker::Process(const StereoFrame& frame) {
   // apart): it seeds the track and is not reported.
   for (int side = 0; side < 2; ++side) {
     const RigSide rig_side = side == 0 ? RigSide::kLeft : RigSide::kRight;
-    const bool at_frame_time = rig_.timing().Readout(rig_side) == 0 &&
-                               rig_.timing().Offset(rig_side) == 0 &&
-                               frame.Stamp(rig_side) == frame.time_s;
+    const bool at_frame_time =
+        rig_.timing().ExposesAtStamp(rig_side) && frame.Stamp(rig_side) == frame.time_s;
     if (!at_frame_time && !image_motion_[side].has_velocity()) {
       result.message = fmt::format(
           "pen seen but not reported: the {} camera's image was taken at another time, and "
