@@ -1,6 +1,8 @@
 #include "stereotrack/ball/ball_detector.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -11,10 +13,11 @@
 namespace stereotrack {
 namespace {
 
-// One least-squares fit of r . w = 1 over the rays with `use` set.
+// One least-squares fit of r . w = 1 over the rays with `use` set (and its normal matrix).
 bool FitOnce(const std::vector<Eigen::Vector3d>& rays,
              const std::vector<bool>& use,
-             Eigen::Vector3d* w) {
+             Eigen::Vector3d* w,
+             Eigen::Matrix3d* normal_out) {
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   int n = 0;
@@ -28,6 +31,7 @@ bool FitOnce(const std::vector<Eigen::Vector3d>& rays,
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal);
   if (ldlt.info() != Eigen::Success) return false;
   *w = ldlt.solve(rhs);
+  *normal_out = normal;
   return w->allFinite() && w->norm() > 1;
 }
 
@@ -93,9 +97,9 @@ bool MeasureBlob(const cv::Mat& mask,
       continue;
     rays.push_back(camera.Unproject(Eigen::Vector2d(q.x, q.y)));
   }
-  double half_angle = 0, rms = 0;
+  double half_angle = 0, rms = 0, axis_sigma = 0;
   Eigen::Vector3d axis;
-  if (!FitSilhouetteCone(rays, &axis, &half_angle, &rms)) return false;
+  if (!FitSilhouetteCone(rays, &axis, &half_angle, &rms, &axis_sigma)) return false;
   const double focal = 0.5 * (camera.fx() + camera.fy());
   // Edge pixels lie half a pixel inside the outline.
   blob->radius_px = focal * std::tan(half_angle) + 0.5;
@@ -108,6 +112,7 @@ bool MeasureBlob(const cv::Mat& mask,
   blob->area_px = best_area;
   blob->edge_points = static_cast<int>(rays.size());
   blob->fit_rms_px = focal * rms;
+  blob->centre_sigma_px = focal * axis_sigma;
   blob->box = outline_box + box.tl();
   const double disc = M_PI * blob->radius_px * blob->radius_px;
   // A ball cut by the border covers less of its disc; judge only whole ones.
@@ -135,11 +140,13 @@ void BallDetectorOptions::Check() const {
 bool FitSilhouetteCone(const std::vector<Eigen::Vector3d>& rays,
                        Eigen::Vector3d* axis,
                        double* half_angle_rad,
-                       double* rms_rad) {
+                       double* rms_rad,
+                       double* axis_sigma_rad) {
   std::vector<bool> use(rays.size(), true);
   Eigen::Vector3d w;
+  Eigen::Matrix3d normal;
   for (int pass = 0; pass < 2; ++pass) {
-    if (!FitOnce(rays, use, &w)) return false;
+    if (!FitOnce(rays, use, &w, &normal)) return false;
     const Eigen::Vector3d a = w.normalized();
     const double cos_alpha = 1 / w.norm();
     double sum = 0;
@@ -155,7 +162,22 @@ bool FitSilhouetteCone(const std::vector<Eigen::Vector3d>& rays,
     *rms_rad = std::sqrt(sum / n);
     *axis = a;
     *half_angle_rad = std::acos(cos_alpha);
-    if (pass == 1) break;
+    if (pass == 1) {
+      if (axis_sigma_rad) {
+        // cov(w) = s^2 N^-1 for the fit's residuals r . w - 1; the axis w / |w| moves by the
+        // part of dw across it, over |w|.
+        double sum_e2 = 0;
+        for (size_t i = 0; i < rays.size(); ++i) {
+          if (use[i]) sum_e2 += std::pow(rays[i].dot(w) - 1, 2);
+        }
+        const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - a * a.transpose();
+        const Eigen::Matrix3d covariance = across * normal.inverse() * across.transpose() *
+                                           (sum_e2 / std::max(1, n - 3)) / w.squaredNorm();
+        *axis_sigma_rad = std::sqrt(std::max(
+            0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues()(2)));
+      }
+      break;
+    }
     for (size_t i = 0; i < rays.size(); ++i) use[i] = std::abs(residuals[i]) <= 3 * *rms_rad;
   }
   return true;

@@ -55,6 +55,9 @@ struct BallBlob {
   int area_px = 0;
   int edge_points = 0;
   double fit_rms_px = 0;
+  /// The centre's standard deviation (px, the worse direction) that the fit's residuals and
+  /// the outline's coverage give: a part of the outline pins the centre less than all of it.
+  double centre_sigma_px = 0;
   /// The silhouette's bounding box (image pixels).
   cv::Rect box;
 };
@@ -68,11 +71,13 @@ std::vector<BallBlob> FindBalls(const cv::Mat& bgr,
                                 const BallDetectorOptions& options,
                                 int step = 1);
 
-// The cone fit alone: unit rays on a sphere's silhouette -> the centre's unit ray and the
-// angular radius, refitted without points > 3 RMS off. False with fewer than 5 rays.
+// The cone fit alone: unit rays on a sphere's silhouette -> the centre's unit ray, the angular
+// radius and the axis's largest standard deviation (rad, from the residuals), refitted without
+// points > 3 RMS off. False with fewer than 5 rays.
 bool FitSilhouetteCone(const std::vector<Eigen::Vector3d>& rays,
                        Eigen::Vector3d* axis,
                        double* half_angle_rad,
-                       double* rms_rad);
+                       double* rms_rad,
+                       double* axis_sigma_rad = nullptr);
 
 }  // namespace stereotrack

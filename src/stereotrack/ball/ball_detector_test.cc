@@ -42,6 +42,7 @@ void DrawBall(const cv::Point2d& centre, double radius, cv::Mat* big) {
 struct Seen {
   bool found = false;
   double centre_error_px = 0;
+  double centre_sigma_px = 0;
 };
 
 // A ball of 6 px at (160.3, 100.6) whose lower part meets a bar (in front of it when
@@ -61,6 +62,7 @@ Seen Measure(double bar_top, const cv::Scalar& bar_colour, bool bar_in_front, bo
   if (balls.empty()) return seen;
   seen.found = true;
   seen.centre_error_px = (balls[0].centre_px - Eigen::Vector2d(centre.x, centre.y)).norm();
+  seen.centre_sigma_px = balls[0].centre_sigma_px;
   return seen;
 }
 
@@ -68,19 +70,27 @@ TEST(BallDetector, MeasuresABallOnGrassToATenthOfAPixel) {
   const Seen seen = Measure(200, cv::Scalar(200, 200, 200), false, true);
   ASSERT_TRUE(seen.found);
   EXPECT_LT(seen.centre_error_px, 0.1);
+  // The fit's own standard deviation of the centre (the tracker assumes 0.1 px at least).
+  EXPECT_GT(seen.centre_sigma_px, 0.01);
+  EXPECT_LT(seen.centre_sigma_px, 0.1);
 }
 
 // Where the background itself has an edge, the silhouette's outline may be that edge: a bar in
 // front of the ball cuts it flat, and a bar of the ball's colour behind it hides its lower rim.
-// Those outline points are not the ball's and are left out of the fit.
+// Those outline points are not the ball's and are left out of the fit; the centre's standard
+// deviation grows with what is left out.
 TEST(BallDetector, LeavesOutTheOutlineThatTheBackgroundsEdgesMake) {
   const cv::Scalar light_grey(215, 215, 215);
+  const Seen whole = Measure(200, light_grey, false, true);
   for (const bool in_front : {true, false}) {
     SCOPED_TRACE(in_front ? "bar in front of the ball" : "bar of the ball's colour behind it");
     const Seen skipped = Measure(103, light_grey, in_front, true);
     const Seen fitted = Measure(103, light_grey, in_front, false);
     ASSERT_TRUE(skipped.found);
     EXPECT_LT(skipped.centre_error_px, 0.25);
+    // What is left of the outline pins the centre less, and the fit says so.
+    EXPECT_GT(skipped.centre_sigma_px, 2 * whole.centre_sigma_px);
+    EXPECT_LT(skipped.centre_error_px, 3 * skipped.centre_sigma_px);
     // Fitted as outline, the bar's edge pulls the centre off (or loses the ball).
     EXPECT_TRUE(!fitted.found || fitted.centre_error_px > 0.5) << fitted.centre_error_px;
   }

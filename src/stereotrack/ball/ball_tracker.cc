@@ -179,8 +179,13 @@ std::optional<BallTracker::Measurement> BallTracker::MatchRight(
     if (score >= best_score) continue;
     best_score = score;
     Measurement m;
-    const Eigen::Matrix3d rig_cov = StereoPointCovariance(
-        point->point, rig_.left().fx(), rig_.BaselineMm(), options_.centre_sigma_px);
+    // The centres' noise, or what their fits say where that is more (a partial outline).
+    const double sigma_px =
+        std::max(options_.centre_sigma_px,
+                 std::sqrt(0.5 * (left.centre_sigma_px * left.centre_sigma_px +
+                                  blob.centre_sigma_px * blob.centre_sigma_px)));
+    const Eigen::Matrix3d rig_cov =
+        StereoPointCovariance(point->point, rig_.left().fx(), rig_.BaselineMm(), sigma_px);
     const Eigen::Matrix3d r = goal_.goal_from_rig.rotation.toRotationMatrix();
     m.goal_mm = goal_.goal_from_rig * point->point;
     m.covariance = r * rig_cov * r.transpose();
