@@ -27,6 +27,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# cairo draws the printable PDFs (viz/vector_sheet); Debian ships no CMake config for it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 include(cmake/stereotrack_helpers.cmake)
 

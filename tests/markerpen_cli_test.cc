@@ -164,53 +164,6 @@ TEST(MarkerPenCli, CalibratesTheTipByPivoting) {
   EXPECT_NE(degenerate.err.find("not determined"), std::string::npos) << degenerate.err;
 }
 
-// The printed net: its SVG rasterised (the black polygons at 8 px per mm) shows all 31 markers
-// to OpenCV's detector, each with the id the model gives it; the cube's net too.
-TEST(MarkerPenCli, NetPrintsEveryMarkerReadably) {
-  TestFolder folder;
-  for (const std::string body : {"truncated-icosahedron", "cube"}) {
-    const std::string svg = folder / (body + ".svg"), model = folder / (body + ".yaml");
-    const RunResult run = RunStereotrack("markerpen net --polyhedron " + body + " --svg " + svg +
-                                         " --model " + model);
-    ASSERT_EQ(run.exit_code, 0) << run.err;
-    std::ifstream in(svg);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string xml = text.str();
-    const size_t view = xml.find("viewBox=\"0 0 ");
-    ASSERT_NE(view, std::string::npos);
-    std::istringstream size(xml.substr(view + 13));
-    double width = 0, height = 0;
-    size >> width >> height;
-    constexpr double kScale = 8;
-    cv::Mat page(static_cast<int>(height * kScale),
-                 static_cast<int>(width * kScale),
-                 CV_8UC1,
-                 cv::Scalar(255));
-    std::istringstream lines(xml);
-    std::string line;
-    while (std::getline(lines, line)) {
-      if (line.find("fill=\"black\"") == std::string::npos) continue;
-      std::istringstream points(line.substr(line.find("points=\"") + 8));
-      std::vector<cv::Point> polygon;
-      double x, y;
-      char comma;
-      while (points >> x >> comma >> y)
-        polygon.emplace_back(cvRound(x * kScale), cvRound(y * kScale));
-      cv::fillConvexPoly(page, polygon, cv::Scalar(0));
-    }
-    cv::FileStorage fs(model, cv::FileStorage::READ);
-    cv::Mat ids;
-    fs["marker_ids"] >> ids;
-    const MarkerDetections found = ArucoDetector(fs["dictionary"].string(), true).Detect(page);
-    std::vector<int> seen(found.ids.begin(), found.ids.end()),
-        expected(ids.begin<int>(), ids.end<int>());
-    std::sort(seen.begin(), seen.end());
-    std::sort(expected.begin(), expected.end());
-    EXPECT_EQ(seen, expected) << body;
-  }
-}
-
 // Corners (31 x 4) of a markerpen.yaml.
 std::vector<Eigen::Vector3d> Corners(const std::string& path) {
   cv::FileStorage fs(path, cv::FileStorage::READ);

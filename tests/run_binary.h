@@ -21,12 +21,12 @@ struct RunResult {
   std::string err;  ///< stderr
 };
 
-// `env` (e.g. "DISPLAY= ") goes before the command, as a shell reads it.
-inline RunResult RunStereotrack(const std::string& args, const std::string& env = "") {
+// Any command line, as a shell reads it.
+inline RunResult RunCommand(const std::string& command_line) {
   const std::string err_path =
       (std::filesystem::temp_directory_path() / ("stereotrack_err_" + std::to_string(::getpid())))
           .string();
-  const std::string command = env + STEREOTRACK_BINARY + " " + args + " 2>" + err_path;
+  const std::string command = command_line + " 2>" + err_path;
   RunResult result;
   FILE* pipe = popen(command.c_str(), "r");
   std::array<char, 4096> buffer;
@@ -39,6 +39,11 @@ inline RunResult RunStereotrack(const std::string& args, const std::string& env 
   result.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
   std::filesystem::remove(err_path);
   return result;
+}
+
+// `env` (e.g. "DISPLAY= ") goes before the command, as a shell reads it.
+inline RunResult RunStereotrack(const std::string& args, const std::string& env = "") {
+  return RunCommand(env + STEREOTRACK_BINARY + " " + args);
 }
 
 // A run in the background (for signals and live outputs): stdout and stderr go to files.

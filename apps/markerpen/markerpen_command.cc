@@ -73,7 +73,8 @@ void AddMarkerPenCommand(CLI::App& app) {
 
   auto net = std::make_shared<NetArgs>();
   CLI::App* net_command = command->add_subcommand(
-      "net", "The printable net of the marker body (SVG at true size) and its markerpen.yaml");
+      "net",
+      "The printable net of the marker body (SVG or PDF at true size) and its markerpen.yaml");
   net_command
       ->add_option("--polyhedron", net->polyhedron, "truncated-icosahedron, dodecahedron or cube")
       ->check(CLI::IsMember({"truncated-icosahedron", "dodecahedron", "cube"}))
@@ -88,7 +89,11 @@ void AddMarkerPenCommand(CLI::App& app) {
       ->capture_default_str();
   net_command->add_option("--dictionary", net->dictionary, "ArUco dictionary")
       ->capture_default_str();
-  net_command->add_option("--svg", net->svg, "The net to print");
+  net_command->add_option("--svg", net->svg, "The whole net on one sheet (SVG)");
+  net_command->add_option("--pdf", net->pdf, "The net in pieces on pages, with glue tabs (PDF)");
+  net_command->add_option("--paper", net->paper, "Page size of --pdf: a4 or letter")
+      ->check(CLI::IsMember({"a4", "letter"}, CLI::ignore_case))
+      ->capture_default_str();
   net_command->add_option("--model", net->model, "markerpen.yaml of the body as designed");
   net_command->callback([net] { RunNet(*net); });
 

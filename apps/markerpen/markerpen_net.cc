@@ -10,8 +10,11 @@
 #include "stereotrack/io/atomic_file.h"
 #include "stereotrack/markerpen/markerpen_file.h"
 #include "stereotrack/markerpen/markerpen_scene.h"
+#include "stereotrack/markerpen/net_drawing.h"
+#include "stereotrack/markerpen/net_pages.h"
 #include "stereotrack/markerpen/polyhedron_net.h"
 #include "stereotrack/util/error.h"
+#include "stereotrack/viz/vector_sheet.h"
 
 namespace stereotrack::apps {
 namespace {
@@ -24,18 +27,13 @@ sim::Polyhedron Body(const NetArgs& args) {
       "--polyhedron {}: expected truncated-icosahedron, dodecahedron or cube", args.polyhedron));
 }
 
-std::string Polygon(const std::vector<Eigen::Vector2d>& points, const std::string& style) {
-  std::string text = "<polygon points=\"";
-  for (const Eigen::Vector2d& p : points) text += fmt::format("{:.3f},{:.3f} ", p.x(), p.y());
-  return text + "\" " + style + "/>\n";
-}
-
 }  // namespace
 
 void RunNet(const NetArgs& args) {
-  if (args.svg.empty() && args.model.empty()) {
-    throw UsageError("markerpen net: give --svg FILE and/or --model FILE");
+  if (args.svg.empty() && args.pdf.empty() && args.model.empty()) {
+    throw UsageError("markerpen net: give --svg FILE, --pdf FILE and/or --model FILE");
   }
+  const PaperSize paper = PaperByName(args.paper);
   const sim::Polyhedron body = Body(args);
   double smallest_inradius = INFINITY;
   for (size_t f = 0; f < body.faces.size(); ++f) {
@@ -65,66 +63,41 @@ void RunNet(const NetArgs& args) {
          << layout.shaft_face;
     });
   }
+  const std::string caption = fmt::format(
+      "stereotrack markerpen net: {}, {:g} mm edges, {:g} mm "
+      "markers ({})",
+      args.polyhedron,
+      args.edge_mm,
+      options.marker_length_mm,
+      args.dictionary);
   if (!args.svg.empty()) {
     const sim::PolyhedronNet net = UnfoldPolyhedron(body, 10);
-    const double height = net.size.y() + 20;  // room for the scale bar
-    std::string svg = fmt::format(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.2f}mm\" height=\"{1:.2f}mm\" "
-        "viewBox=\"0 0 {0:.2f} {1:.2f}\">\n"
-        "<!-- stereotrack markerpen net: {2}, {3} mm edges, {4} mm markers ({5}); print at 100 "
-        "%; {6} -->\n",
-        net.size.x(),
-        height,
-        args.polyhedron,
-        args.edge_mm,
-        options.marker_length_mm,
-        args.dictionary,
-        net.joined ? "cut along the outline, fold along the inner edges"
-                   : "cut out each face and glue it on the body");
-    for (size_t f = 0; f < body.faces.size(); ++f) {
-      svg += Polygon(net.outlines[f], "fill=\"none\" stroke=\"black\" stroke-width=\"0.15\"");
-    }
-    for (size_t m = 0; m < layout.ids.size(); ++m) {
-      const sim::PolyhedronNet::Placement& place = net.faces[layout.faces[m]];
-      const cv::Mat bits = detector.MarkerBits(layout.ids[m]);
-      const int cells = bits.rows;
-      const Eigen::Vector2d c0 = place.Map(layout.corners[m][0]);
-      const Eigen::Vector2d dx = (place.Map(layout.corners[m][1]) - c0) / cells;
-      const Eigen::Vector2d dy = (place.Map(layout.corners[m][3]) - c0) / cells;
-      for (int r = 0; r < cells; ++r) {
-        for (int c = 0; c < cells; ++c) {
-          if (bits.at<uint8_t>(r, c) != 0) continue;  // white: the paper
-          const Eigen::Vector2d o = c0 + c * dx + r * dy;
-          // A hair larger than the cell, so neighbouring black cells print without seams.
-          svg += Polygon({o - 0.01 * (dx + dy),
-                          o + 1.01 * dx - 0.01 * dy,
-                          o + 1.01 * (dx + dy),
-                          o - 0.01 * dx + 1.01 * dy},
-                         "fill=\"black\"");
-        }
-      }
-    }
-    const Eigen::Vector2d shaft =
-        net.faces[layout.shaft_face].Map(body.faces[layout.shaft_face].centre);
-    svg += fmt::format(
-        "<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"3\" text-anchor=\"middle\">shaft</text>\n",
-        shaft.x(),
-        shaft.y());
-    svg += fmt::format(
-        "<line x1=\"10\" y1=\"{0:.2f}\" x2=\"110\" y2=\"{0:.2f}\" stroke=\"black\" "
-        "stroke-width=\"0.5\"/>\n<text x=\"10\" y=\"{1:.2f}\" font-size=\"4\">100 mm</text>\n",
-        net.size.y() + 10,
-        net.size.y() + 16);
-    svg += "</svg>\n";
-    WriteTextFile(args.svg, svg);
+    const std::string comment = caption + "; print at 100 %; " +
+                                (net.joined ? "cut along the outline, fold along the inner edges"
+                                            : "cut out each face and glue it on the body");
+    WriteTextFile(args.svg, viz::SheetSvg(DrawNetSheet(body, layout, detector, net), comment));
   }
-  std::cout << fmt::format("{} with {} markers of {} mm ({}){}{}\n",
+  std::string pages_written;
+  if (!args.pdf.empty()) {
+    sim::NetPagesOptions pages_options;
+    pages_options.area_mm = paper.PrintableArea();
+    const sim::NetPages pages = LayOutNetOnPages(body, pages_options);
+    viz::WriteSheetsPdf(args.pdf, DrawNetPages(body, layout, detector, pages, paper, caption));
+    pages_written = fmt::format("; wrote {} ({} {} page{}, {} piece{})",
+                                args.pdf,
+                                pages.page_count,
+                                paper.name == "a4" ? "A4" : "Letter",
+                                pages.page_count == 1 ? "" : "s",
+                                pages.piece_count,
+                                pages.piece_count == 1 ? "" : "s");
+  }
+  std::cout << fmt::format("{} with {} markers of {} mm ({}){}{}{}\n",
                            args.polyhedron,
                            layout.ids.size(),
                            options.marker_length_mm,
                            args.dictionary,
                            args.svg.empty() ? "" : "; wrote " + args.svg,
+                           pages_written,
                            args.model.empty() ? "" : "; wrote " + args.model);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 
-// stereotrack markerpen net: the printable net of a marker body (SVG at true size: print at
-// 100 %, the scale bar is 100 mm) and its markerpen.yaml, so a user can build one.
+// stereotrack markerpen net: the printable net of a marker body (SVG, one sheet, or PDF pages
+// of A4 or Letter with glue tabs; at true size: print at 100 %, the scale bar is 100 mm) and
+// its markerpen.yaml, so a user can build one.
 
 #include <string>
 
@@ -16,7 +17,12 @@ struct NetArgs {
   double marker_mm = 0;
   double shaft_length_mm = 120;
   std::string dictionary = "DICT_4X4_50";
+  /// The whole unfolding on one sheet, at true size.
   std::string svg;
+  /// The net cut into pieces that fit `paper`, with glue tabs, one page each, at true size.
+  std::string pdf;
+  /// a4 or letter.
+  std::string paper = "a4";
   std::string model;
 };
 

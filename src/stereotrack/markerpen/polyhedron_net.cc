@@ -6,14 +6,10 @@
 #include <queue>
 
 namespace stereotrack::sim {
-namespace {
 
 using Placement = PolyhedronNet::Placement;
 
-// The face's own isometry onto the sheet as it looks from outside the body with the sheet's y
-// running down (as SVG's and an image's do): x along its first edge, y = that x normal. (The
-// other hand prints every marker mirrored, which no detector reads.)
-Placement Flatten(const Polyhedron& body, int face) {
+Placement FlattenFace(const Polyhedron& body, int face) {
   const Polyhedron::Face& f = body.faces[face];
   const Eigen::Vector3d a = body.vertices[f.vertex_ids[0]];
   const Eigen::Vector3d u = (body.vertices[f.vertex_ids[1]] - a).normalized();
@@ -25,11 +21,10 @@ Placement Flatten(const Polyhedron& body, int face) {
   return p;
 }
 
-// `p` moved rigidly in the plane so that body points a, b land where `target` puts them.
-Placement Attach(const Placement& p,
-                 const Placement& target,
-                 const Eigen::Vector3d& a,
-                 const Eigen::Vector3d& b) {
+Placement AttachFace(const Placement& p,
+                     const Placement& target,
+                     const Eigen::Vector3d& a,
+                     const Eigen::Vector3d& b) {
   const Eigen::Vector2d from_a = p.Map(a), from_b = p.Map(b);
   const Eigen::Vector2d to_a = target.Map(a), to_b = target.Map(b);
   const double angle = std::atan2((to_b - to_a).y(), (to_b - to_a).x()) -
@@ -41,13 +36,14 @@ Placement Attach(const Placement& p,
   return q;
 }
 
-std::vector<Eigen::Vector2d> Outline(const Polyhedron& body, int face, const Placement& p) {
+std::vector<Eigen::Vector2d> FaceOutline(const Polyhedron& body, int face, const Placement& p) {
   std::vector<Eigen::Vector2d> outline;
   for (int v : body.faces[face].vertex_ids) outline.push_back(p.Map(body.vertices[v]));
   return outline;
 }
 
-bool Overlap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+bool ConvexPolygonsOverlap(const std::vector<Eigen::Vector2d>& a,
+                           const std::vector<Eigen::Vector2d>& b) {
   // Shrunk a little towards their centres, so faces that merely share an edge do not count.
   auto shrunk = [](const std::vector<Eigen::Vector2d>& polygon) {
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
@@ -63,21 +59,28 @@ bool Overlap(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vec
   return cv::intersectConvexConvex(shrunk(a), shrunk(b), meet, true) > 1e-3;
 }
 
-// Breadth-first unfolding from `root`; empty if two faces overlap.
-std::vector<Placement> UnfoldFrom(const Polyhedron& body, int root) {
-  const int n = static_cast<int>(body.faces.size());
+std::map<std::pair<int, int>, std::vector<int>> FacesByEdge(const Polyhedron& body) {
   std::map<std::pair<int, int>, std::vector<int>> edge_faces;
-  for (int f = 0; f < n; ++f) {
+  for (size_t f = 0; f < body.faces.size(); ++f) {
     const std::vector<int>& ids = body.faces[f].vertex_ids;
     for (size_t k = 0; k < ids.size(); ++k) {
       const int a = ids[k], b = ids[(k + 1) % ids.size()];
-      edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
+      edge_faces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(f));
     }
   }
+  return edge_faces;
+}
+
+namespace {
+
+// Breadth-first unfolding from `root`; empty if two faces overlap.
+std::vector<Placement> UnfoldFrom(const Polyhedron& body, int root) {
+  const int n = static_cast<int>(body.faces.size());
+  std::map<std::pair<int, int>, std::vector<int>> edge_faces = FacesByEdge(body);
   std::vector<Placement> placed(n);
   std::vector<char> done(n, 0);
   std::queue<int> queue;
-  placed[root] = Flatten(body, root);
+  placed[root] = FlattenFace(body, root);
   done[root] = 1;
   queue.push(root);
   while (!queue.empty()) {
@@ -88,17 +91,17 @@ std::vector<Placement> UnfoldFrom(const Polyhedron& body, int root) {
       const int a = ids[k], b = ids[(k + 1) % ids.size()];
       for (int g : edge_faces[{std::min(a, b), std::max(a, b)}]) {
         if (done[g]) continue;
-        placed[g] = Attach(Flatten(body, g), placed[f], body.vertices[a], body.vertices[b]);
+        placed[g] = AttachFace(FlattenFace(body, g), placed[f], body.vertices[a], body.vertices[b]);
         done[g] = 1;
         queue.push(g);
       }
     }
   }
   std::vector<std::vector<Eigen::Vector2d>> outlines;
-  for (int f = 0; f < n; ++f) outlines.push_back(Outline(body, f, placed[f]));
+  for (int f = 0; f < n; ++f) outlines.push_back(FaceOutline(body, f, placed[f]));
   for (int f = 0; f < n; ++f) {
     for (int g = f + 1; g < n; ++g) {
-      if (Overlap(outlines[f], outlines[g])) return {};
+      if (ConvexPolygonsOverlap(outlines[f], outlines[g])) return {};
     }
   }
   return placed;
@@ -118,7 +121,7 @@ PolyhedronNet UnfoldPolyhedron(const Polyhedron& body, double margin_mm) {
     const int cols = static_cast<int>(std::ceil(std::sqrt(n)));
     const double cell = 2 * body.edge_mm * 1.2 + margin_mm;
     for (int f = 0; f < n; ++f) {
-      Placement p = Flatten(body, f);
+      Placement p = FlattenFace(body, f);
       const Eigen::Vector2d centre = p.Map(body.faces[f].centre);
       p.offset += Eigen::Vector2d((f % cols + 0.5) * cell, (f / cols + 0.5) * cell) - centre;
       net.faces.push_back(p);
@@ -126,14 +129,14 @@ PolyhedronNet UnfoldPolyhedron(const Polyhedron& body, double margin_mm) {
   }
   Eigen::Vector2d low = Eigen::Vector2d::Constant(INFINITY), high = -low;
   for (int f = 0; f < n; ++f) {
-    for (const Eigen::Vector2d& p : Outline(body, f, net.faces[f])) {
+    for (const Eigen::Vector2d& p : FaceOutline(body, f, net.faces[f])) {
       low = low.cwiseMin(p);
       high = high.cwiseMax(p);
     }
   }
   const Eigen::Vector2d shift = Eigen::Vector2d::Constant(margin_mm) - low;
   for (Placement& p : net.faces) p.offset += shift;
-  for (int f = 0; f < n; ++f) net.outlines.push_back(Outline(body, f, net.faces[f]));
+  for (int f = 0; f < n; ++f) net.outlines.push_back(FaceOutline(body, f, net.faces[f]));
   net.size = high - low + Eigen::Vector2d::Constant(2 * margin_mm);
   return net;
 }

@@ -6,6 +6,8 @@
 // tried overlaps, the faces are laid out apart on a grid instead (cut out one by one).
 
 #include <Eigen/Core>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "stereotrack/sim/polyhedra.h"
@@ -31,5 +33,25 @@ struct PolyhedronNet {
 
 // `margin_mm` around everything.
 PolyhedronNet UnfoldPolyhedron(const Polyhedron& body, double margin_mm = 10);
+
+// The pieces an unfolding is built from, for other layouts of the same faces (net_pages.h).
+//
+// The face's own isometry onto the sheet as seen from outside the body, the sheet's y running
+// down (as in SVG, PDF and images): x along its first edge.
+PolyhedronNet::Placement FlattenFace(const Polyhedron& body, int face);
+// `p` moved rigidly in the plane so that body points a, b land where `target` puts them.
+PolyhedronNet::Placement AttachFace(const PolyhedronNet::Placement& p,
+                                    const PolyhedronNet::Placement& target,
+                                    const Eigen::Vector3d& a,
+                                    const Eigen::Vector3d& b);
+// The face's vertices on the sheet, in order.
+std::vector<Eigen::Vector2d> FaceOutline(const Polyhedron& body,
+                                         int face,
+                                         const PolyhedronNet::Placement& p);
+// Per edge (its two vertex ids, smaller first) the faces that meet there (two on a closed body).
+std::map<std::pair<int, int>, std::vector<int>> FacesByEdge(const Polyhedron& body);
+// Whether two convex polygons overlap by more than a touch (shared edges do not count).
+bool ConvexPolygonsOverlap(const std::vector<Eigen::Vector2d>& a,
+                           const std::vector<Eigen::Vector2d>& b);
 
 }  // namespace stereotrack::sim

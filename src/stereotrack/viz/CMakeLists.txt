@@ -1,3 +1,4 @@
 stereotrack_add_library(viz
-  SRCS coverage_image.cc overlay_video.cc trajectory_plot.cc viewer.cc
-  DEPS stereotrack::calib opencv_imgproc opencv_videoio opencv_highgui)
+  SRCS coverage_image.cc overlay_video.cc trajectory_plot.cc vector_sheet.cc viewer.cc
+  DEPS stereotrack::calib stereotrack::io opencv_imgproc opencv_videoio opencv_highgui
+  PRIVATE_DEPS PkgConfig::CAIRO)
