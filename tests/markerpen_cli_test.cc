@@ -179,6 +179,40 @@ std::vector<Eigen::Vector3d> Corners(const std::string& path) {
   return corners;
 }
 
+// The worst corner of the markers a calibrate-geometry summary says were seen in 10 frames or
+// more, against the scene's true layout (the two aligned as wholes), for `layout` (a
+// markerpen.yaml); and how many such markers there are.
+struct LayoutError {
+  double worst_mm = 0;
+  size_t markers = 0;
+};
+
+LayoutError WellSeenLayoutError(const nlohmann::json& summary,
+                                const std::string& truth_path,
+                                const std::string& layout_path) {
+  const std::vector<Eigen::Vector3d> truth = Corners(truth_path), layout = Corners(layout_path);
+  std::vector<int> well_seen;
+  for (int m = 0; m < 31; ++m) {
+    if (summary["frames_per_marker"][m].get<int>() >= 10) well_seen.push_back(m);
+  }
+  Eigen::Matrix3Xd a(3, 4 * well_seen.size()), b(3, 4 * well_seen.size());
+  for (size_t k = 0; k < well_seen.size(); ++k) {
+    for (int c = 0; c < 4; ++c) {
+      a.col(4 * k + c) = layout[4 * well_seen[k] + c];
+      b.col(4 * k + c) = truth[4 * well_seen[k] + c];
+    }
+  }
+  const Eigen::Matrix4d t = Eigen::umeyama(a, b, false);
+  LayoutError error;
+  error.markers = well_seen.size();
+  for (int i = 0; i < a.cols(); ++i) {
+    error.worst_mm =
+        std::max(error.worst_mm,
+                 (t.topLeftCorner<3, 3>() * a.col(i) + t.topRightCorner<3, 1>() - b.col(i)).norm());
+  }
+  return error;
+}
+
 // The glued layout from 30 frames of free motion, starting from the design.
 TEST(MarkerPenCli, CalibratesTheMarkerLayout) {
   TestFolder folder;
@@ -193,36 +227,45 @@ TEST(MarkerPenCli, CalibratesTheMarkerLayout) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json s = nlohmann::json::parse(run.out);
   EXPECT_LT(s["rms_px_after"].get<double>(), 0.5 * s["rms_px_before"].get<double>());
-  // Markers seen in 10 frames or more, against the true layout (aligned as a whole).
-  const std::vector<Eigen::Vector3d> truth = Corners(scene + "/markerpen.yaml");
-  const std::vector<Eigen::Vector3d> design = Corners(scene + "/markerpen_nominal.yaml");
-  const std::vector<Eigen::Vector3d> found = Corners(refined);
-  std::vector<int> well_seen;
-  for (int m = 0; m < 31; ++m) {
-    if (s["frames_per_marker"][m].get<int>() >= 10) well_seen.push_back(m);
-  }
-  ASSERT_GE(well_seen.size(), 8u);
-  auto worst = [&](const std::vector<Eigen::Vector3d>& layout) {
-    Eigen::Matrix3Xd a(3, 4 * well_seen.size()), b(3, 4 * well_seen.size());
-    for (size_t k = 0; k < well_seen.size(); ++k) {
-      for (int c = 0; c < 4; ++c) {
-        a.col(4 * k + c) = layout[4 * well_seen[k] + c];
-        b.col(4 * k + c) = truth[4 * well_seen[k] + c];
-      }
-    }
-    const Eigen::Matrix4d t = Eigen::umeyama(a, b, false);
-    double w = 0;
-    for (int i = 0; i < a.cols(); ++i) {
-      w = std::max(
-          w, (t.topLeftCorner<3, 3>() * a.col(i) + t.topRightCorner<3, 1>() - b.col(i)).norm());
-    }
-    return w;
-  };
-  const double before = worst(design), after = worst(found);
-  std::cout << "layout: worst corner of well-seen markers " << before << " mm as designed, "
-            << after << " mm calibrated\n";
-  EXPECT_LT(after, 0.1);
-  EXPECT_LT(after, 0.3 * before);
+  EXPECT_GT(s["oblique_views"].get<int>(), 0);  // views beyond 75 degrees left out
+  const LayoutError before =
+      WellSeenLayoutError(s, scene + "/markerpen.yaml", scene + "/markerpen_nominal.yaml");
+  const LayoutError after = WellSeenLayoutError(s, scene + "/markerpen.yaml", refined);
+  std::cout << "layout: worst corner of " << after.markers << " well-seen markers "
+            << before.worst_mm << " mm as designed, " << after.worst_mm << " mm calibrated\n";
+  ASSERT_GE(after.markers, 8u);
+  EXPECT_LT(after.worst_mm, 0.1);
+  EXPECT_LT(after.worst_mm, 0.3 * before.worst_mm);
+}
+
+// The same with two cameras 250 mm apart, both views of each frame in one adjustment: more
+// markers seen well, each within the 0.03 mm.
+TEST(MarkerPenCli, CalibratesTheMarkerLayoutWithTwoCameras) {
+  TestFolder folder;
+  const std::string scene = folder / "rig";
+  ASSERT_EQ(RunStereotrack("simulate markerpen --motion free --frames 30 --fps 3 "
+                           "--stereo-baseline-mm 250 --out " +
+                           scene)
+                .exit_code,
+            0);
+  const std::string refined = folder / "refined.yaml";
+  const RunResult run =
+      RunStereotrack("markerpen calibrate-geometry --input " + scene + " --model " + scene +
+                     "/markerpen_nominal.yaml --out " + refined + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json s = nlohmann::json::parse(run.out);
+  EXPECT_EQ(s["cameras"].get<int>(), 2);
+  const LayoutError after = WellSeenLayoutError(s, scene + "/markerpen.yaml", refined);
+  std::cout << "layout, two cameras: worst corner of " << after.markers << " well-seen markers "
+            << after.worst_mm << " mm\n";
+  EXPECT_GE(after.markers, 12u);
+  EXPECT_LT(after.worst_mm, 0.03);
+  // A rig without its right frames: the flag named.
+  const RunResult missing =
+      RunStereotrack("markerpen calibrate-geometry --rig " + scene + "/rig.yaml --left " + scene +
+                     "/left --model " + scene + "/markerpen_nominal.yaml --out " + refined);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("--right"), std::string::npos) << missing.err;
 }
 
 // Camera-to-robot from 7 tip points with 0.1 mm noise, one pair mistyped by 20 mm.

@@ -142,13 +142,15 @@ void AddMarkerPenCommand(CLI::App& app) {
   auto geometry_json = std::make_shared<bool>(false);
   CLI::App* calibrate_geometry = command->add_subcommand(
       "calibrate-geometry", "Where the markers really sit on the body (bundle adjustment)");
-  calibrate_geometry
-      ->add_option("--input",
-                   geometry->input,
-                   "Folder with camera.yaml, markerpen.yaml (the design), cam/; or frames with "
-                   "--camera and --model")
-      ->required();
+  calibrate_geometry->add_option("--input",
+                                 geometry->input,
+                                 "Folder with camera.yaml (or rig.yaml, left/, right/), "
+                                 "markerpen.yaml, cam/; or frames with --camera and --model");
   calibrate_geometry->add_option("--camera", geometry->camera, "Camera file");
+  calibrate_geometry->add_option(
+      "--rig", geometry->rig, "Two cameras in one adjustment: rig.yaml, with --left and --right");
+  calibrate_geometry->add_option("--left", geometry->left, "Left frames with --rig");
+  calibrate_geometry->add_option("--right", geometry->right, "Right frames with --rig");
   calibrate_geometry->add_option("--model", geometry->model, "markerpen.yaml as designed");
   calibrate_geometry->add_option("--out", geometry->out, "markerpen.yaml to write (required)");
   calibrate_geometry->add_flag("--json", *geometry_json, "Print the summary as JSON on stdout");

@@ -118,12 +118,15 @@ namespace {
 // The frames of one or two cameras, one call per instant, and the tracker for them.
 struct TrackInput {
   std::vector<Camera> cameras;
+  /// Per camera: from the first camera's frame, in which the poses are.
+  std::vector<Rigid3d> cam_from_ref;
   std::function<bool(std::vector<Frame>*)> read;
   std::function<MarkerPenResult(const std::vector<Frame>&)> process;
   std::function<void()> reset;
 };
 
-TrackInput OpenTrackInput(MarkerPenJob* job, MarkerPenModel* model) {
+// `command` (track, calibrate-geometry) names the command in messages.
+TrackInput OpenTrackInput(MarkerPenJob* job, MarkerPenModel* model, const std::string& command) {
   const bool rig_folder = job->rig.empty() && !job->input.empty() &&
                           fs::exists(fs::path(job->input) / "rig.yaml") &&
                           fs::exists(fs::path(job->input) / "markerpen.yaml");
@@ -138,22 +141,22 @@ TrackInput OpenTrackInput(MarkerPenJob* job, MarkerPenModel* model) {
       if (job->model.empty()) job->model = (fs::path(job->input) / "markerpen.yaml").string();
     }
     if (job->left.empty() || job->right.empty() || job->model.empty()) {
-      throw UsageError("markerpen track --rig: give --left, --right and --model too");
+      throw UsageError(
+          fmt::format("markerpen {} --rig: give --left, --right and --model too", command));
     }
     if (job->method != "default") {
       throw UsageError(
-          fmt::format("markerpen track --rig: only the default method uses two cameras, not '{}'",
+          fmt::format("markerpen {} --rig: only the default method uses two cameras, not '{}'",
+                      command,
                       job->method));
     }
-    if (job->out.empty()) throw UsageError("markerpen track: give --out FILE");
+    if (job->out.empty()) throw UsageError(fmt::format("markerpen {}: give --out FILE", command));
     const StereoRig rig = ReadRig(job->rig);
     input.cameras = {rig.left(), rig.right()};
+    input.cam_from_ref = {Rigid3d(), rig.right_from_left()};
     *model = ReadMarkerPenFile(job->model);
     auto tracker = std::make_shared<MarkerPenRigTracker>(
-        input.cameras,
-        std::vector<Rigid3d>{Rigid3d(), rig.right_from_left()},
-        *model,
-        job->options);
+        input.cameras, input.cam_from_ref, *model, job->options);
     std::shared_ptr<StereoSource> source = OpenStereoSource(job->left, job->right, source_options);
     input.read = [source](std::vector<Frame>* frames) {
       StereoFrame pair;
@@ -168,8 +171,9 @@ TrackInput OpenTrackInput(MarkerPenJob* job, MarkerPenModel* model) {
     input.reset = [tracker] { tracker->Reset(); };
     return input;
   }
-  const std::string frames = ResolveInput(job, "track");
+  const std::string frames = ResolveInput(job, command);
   input.cameras = {ReadCamera(job->camera)};
+  input.cam_from_ref = {Rigid3d()};
   *model = ReadMarkerPenFile(job->model);
   std::shared_ptr<MarkerPenPipeline> pipeline =
       CreateMarkerPenPipeline(job->method, input.cameras[0], *model, job->options);
@@ -190,7 +194,7 @@ TrackInput OpenTrackInput(MarkerPenJob* job, MarkerPenModel* model) {
 nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
   MarkerPenJob job = given;
   MarkerPenModel model;
-  TrackInput input = OpenTrackInput(&job, &model);
+  TrackInput input = OpenTrackInput(&job, &model, "track");
   const Camera& camera = input.cameras[0];
   LineOutputs outputs(job.outputs);
   CsvWriter table(job.out, MarkerPenColumns());
@@ -254,47 +258,51 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
 
 nlohmann::json RunMarkerPenGeometry(const MarkerPenJob& given) {
   MarkerPenJob job = given;
-  const std::string frames = ResolveInput(&job, "calibrate-geometry");
-  const Camera camera = ReadCamera(job.camera);
-  const MarkerPenModel model = ReadMarkerPenFile(job.model);
-  std::unique_ptr<MarkerPenPipeline> pipeline =
-      CreateMarkerPenPipeline("default", camera, model, job.options);
+  job.method = "default";
+  MarkerPenModel model;
+  TrackInput input = OpenTrackInput(&job, &model, "calibrate-geometry");
+  const std::string frames = job.rig.empty() ? job.input : job.left + " and " + job.right;
   const ArucoDetector detector(model.dictionary, true);
-  FrameSourceOptions source_options;
-  source_options.fps = job.fps;
-  std::unique_ptr<FrameSource> source = OpenFrameSource(frames, source_options);
   std::vector<Rigid3d> poses;
   std::vector<LayoutObservation> observations;
   int processed = 0;
-  Frame frame;
-  while (source->Read(&frame)) {
+  std::vector<Frame> views;
+  while (input.read(&views)) {
     ++processed;
-    pipeline->Reset();  // every frame on its own: the layout's errors must not carry over
-    const MarkerPenResult result = pipeline->Process(frame);
+    input.reset();  // every frame on its own: the layout's errors must not carry over
+    const MarkerPenResult result = input.process(views);
     if (!result.found || result.markers < 2) continue;
-    cv::Mat grey = frame.image;
-    if (grey.channels() == 3) cv::cvtColor(frame.image, grey, cv::COLOR_BGR2GRAY);
-    const MarkerDetections found =
-        DetectMarkers(detector, grey, cv::Rect(0, 0, grey.cols, grey.rows), camera, true);
-    for (size_t d = 0; d < found.ids.size(); ++d) {
-      const std::optional<int> m = model.IndexOf(found.ids[d]);
-      if (!m) continue;
-      LayoutObservation o;
-      o.frame = static_cast<int>(poses.size());
-      o.marker = *m;
-      for (int c = 0; c < 4; ++c) o.corners_px[c] = {found.corners[d][c].x, found.corners[d][c].y};
-      observations.push_back(o);
+    for (size_t c = 0; c < views.size(); ++c) {
+      cv::Mat grey = views[c].image;
+      if (grey.channels() == 3) cv::cvtColor(views[c].image, grey, cv::COLOR_BGR2GRAY);
+      const MarkerDetections found = DetectMarkers(
+          detector, grey, cv::Rect(0, 0, grey.cols, grey.rows), input.cameras[c], true);
+      for (size_t d = 0; d < found.ids.size(); ++d) {
+        const std::optional<int> m = model.IndexOf(found.ids[d]);
+        if (!m) continue;
+        LayoutObservation o;
+        o.frame = static_cast<int>(poses.size());
+        o.marker = *m;
+        o.camera = static_cast<int>(c);
+        for (int k = 0; k < 4; ++k) {
+          o.corners_px[k] = {found.corners[d][k].x, found.corners[d][k].y};
+        }
+        observations.push_back(o);
+      }
     }
     poses.push_back(result.cam_from_pen);
   }
-  const LayoutAdjustmentResult r = AdjustMarkerLayout(camera, model, poses, observations);
+  const LayoutAdjustmentResult r =
+      AdjustMarkerLayout(input.cameras, input.cam_from_ref, model, poses, observations);
   if (!r.success) throw Error(fmt::format("{}: {}", frames, r.message));
   WriteMarkerPenFile(job.out, r.model);
   int kept_nominal = 0;
   for (int n : r.frames_per_marker) kept_nominal += n < 3;
   return {{"frames", processed},
+          {"cameras", input.cameras.size()},
           {"frames_used", poses.size()},
           {"marker_views", r.observations},
+          {"oblique_views", r.oblique_views},
           {"rms_px_before", r.rms_px_before},
           {"rms_px_after", r.rms_px_after},
           {"markers_kept_nominal", kept_nominal},

@@ -20,7 +20,7 @@ struct MarkerPenJob {
   std::string input;
   std::string camera;
   std::string model;
-  /// Two calibrated cameras instead of one (track only): rig.yaml with the left and right
+  /// Two calibrated cameras instead of one (track, calibrate-geometry): rig.yaml with the left and right
   /// sources (--input DIR with rig.yaml finds them as DIR/rig.yaml, left/, right/). The pose
   /// is in the left camera's frame.
   std::string rig;

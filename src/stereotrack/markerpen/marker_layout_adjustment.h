@@ -24,9 +24,10 @@
 namespace stereotrack {
 
 struct LayoutObservation {
-  /// Index into the per-frame poses, and into the model's markers.
+  /// Index into the per-frame poses, into the model's markers, and into the cameras.
   int frame = 0;
   int marker = 0;
+  int camera = 0;
   /// The marker's corners (raw pixels), in the detector's order.
   std::array<Eigen::Vector2d, 4> corners_px;
 };
@@ -36,6 +37,9 @@ struct LayoutAdjustmentOptions {
   int max_iterations = 100;
   /// Markers seen in fewer frames keep their nominal pose.
   int min_frames_per_marker = 3;
+  /// Views farther than this from a marker's normal (at the starting pose) are left out: their
+  /// corners are biased.
+  double max_view_angle_deg = 75;
 };
 
 struct LayoutAdjustmentResult {
@@ -45,13 +49,25 @@ struct LayoutAdjustmentResult {
   MarkerPenModel model;
   double rms_px_before = 0;
   double rms_px_after = 0;
+  /// Marker views used, and those left out as too oblique.
   int observations = 0;
+  int oblique_views = 0;
   /// Per marker: frames it was seen in (0: kept nominal).
   std::vector<int> frames_per_marker;
 };
 
 // `poses`: cam_from_pen per frame, the starting values (from tracking with the nominal model).
 LayoutAdjustmentResult AdjustMarkerLayout(const Camera& camera,
+                                          const MarkerPenModel& nominal,
+                                          const std::vector<Rigid3d>& poses,
+                                          const std::vector<LayoutObservation>& observations,
+                                          const LayoutAdjustmentOptions& options = {});
+
+// The same over the calibrated cameras of a rig, all views of a frame in one adjustment:
+// `cam_from_ref` per camera (identity for the reference camera), `poses` ref_from_pen per frame.
+// The rig is held fixed: its extrinsics are what the views have in common.
+LayoutAdjustmentResult AdjustMarkerLayout(const std::vector<Camera>& cameras,
+                                          const std::vector<Rigid3d>& cam_from_ref,
                                           const MarkerPenModel& nominal,
                                           const std::vector<Rigid3d>& poses,
                                           const std::vector<LayoutObservation>& observations,
