@@ -137,31 +137,37 @@ TEST(MarkerPenCli, TracksWithTwoCamerasFromARigFolder) {
       << baseline.err;
 }
 
-// The tip by pivoting: 24 frames over 6 s of the pen turning about its tip.
+// The tip by pivoting: 24 frames over 6 s of the pen turning about its tip, seen by one camera
+// and by a rig (its poses in the left camera's frame).
 TEST(MarkerPenCli, CalibratesTheTipByPivoting) {
   TestFolder folder;
-  const std::string scene = folder / "pivot";
-  ASSERT_EQ(RunStereotrack("simulate markerpen --motion pivot --frames 24 --fps 4 --out " + scene)
-                .exit_code,
-            0);
-  const std::string poses = folder / "pose.csv";
-  ASSERT_EQ(RunStereotrack("markerpen track --input " + scene + " --out " + poses).exit_code, 0);
-  const std::string calibrated = folder / "calibrated.yaml";
-  const RunResult run = RunStereotrack("markerpen calibrate-tip --poses " + poses + " --model " +
-                                       scene + "/markerpen.yaml --out " + calibrated + " --json");
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  cv::FileStorage truth(scene + "/markerpen.yaml", cv::FileStorage::READ);
-  cv::FileStorage found(calibrated, cv::FileStorage::READ);
-  cv::Mat a, b;
-  truth["tip_mm"] >> a;
-  found["tip_mm"] >> b;
-  ASSERT_EQ(b.total(), 3u);
-  EXPECT_LE(cv::norm(a - b), 0.2);  // the target
-  // Asked for more rotation than the poses have: no number, a message.
-  const RunResult degenerate =
-      RunStereotrack("markerpen calibrate-tip --poses " + poses + " --min-rotation-deg 60");
-  EXPECT_EQ(degenerate.exit_code, 1);
-  EXPECT_NE(degenerate.err.find("not determined"), std::string::npos) << degenerate.err;
+  for (const std::string rig : {"", " --stereo-baseline-mm 250"}) {
+    const std::string scene = folder / (rig.empty() ? "pivot" : "pivot_rig");
+    ASSERT_EQ(RunStereotrack("simulate markerpen --motion pivot --frames 24 --fps 4" + rig +
+                             " --out " + scene)
+                  .exit_code,
+              0);
+    const std::string poses = scene + "_pose.csv";
+    ASSERT_EQ(RunStereotrack("markerpen track --input " + scene + " --out " + poses).exit_code, 0);
+    const std::string calibrated = scene + "_calibrated.yaml";
+    const RunResult run = RunStereotrack("markerpen calibrate-tip --poses " + poses + " --model " +
+                                         scene + "/markerpen.yaml --out " + calibrated + " --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    cv::FileStorage truth(scene + "/markerpen.yaml", cv::FileStorage::READ);
+    cv::FileStorage found(calibrated, cv::FileStorage::READ);
+    cv::Mat a, b;
+    truth["tip_mm"] >> a;
+    found["tip_mm"] >> b;
+    ASSERT_EQ(b.total(), 3u);
+    std::cout << (rig.empty() ? "one camera" : "two cameras") << ": tip " << cv::norm(a - b)
+              << " mm off\n";
+    EXPECT_LE(cv::norm(a - b), 0.2);  // the target
+    // Asked for more rotation than the poses have: no number, a message.
+    const RunResult degenerate =
+        RunStereotrack("markerpen calibrate-tip --poses " + poses + " --min-rotation-deg 60");
+    EXPECT_EQ(degenerate.exit_code, 1);
+    EXPECT_NE(degenerate.err.find("not determined"), std::string::npos) << degenerate.err;
+  }
 }
 
 // Corners (31 x 4) of a markerpen.yaml.
@@ -408,6 +414,20 @@ TEST(MarkerPenCli, BadInput) {
   EXPECT_EQ(rows.Number(0, "found"), 0);
   // No --model for a plain frame folder: a usage error.
   EXPECT_EQ(RunStereotrack("markerpen track --input " + blank + " --out " + out).exit_code, 2);
+}
+
+// bench markerpen --rig: beside the one-camera methods, the rig tracker on the same instants
+// seen by a second camera 250 mm to the right; the two views give a better rotation.
+TEST(MarkerPenCli, BenchesTwoCamerasBesideOne) {
+  const RunResult run =
+      RunStereotrack("bench markerpen --rig --frames 4 --repeats 1 --min-seconds 0 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json r = nlohmann::json::parse(run.out);
+  EXPECT_EQ(r["cameras"].get<int>(), 2);
+  EXPECT_GT(r["rig_fps"].get<double>(), 0);
+  EXPECT_GT(r["rig_ratio"].get<double>(), 0);
+  EXPECT_LT(r["rig_rotation_rms_deg"].get<double>(), r["default_rotation_rms_deg"].get<double>());
+  EXPECT_LT(r["rig_tip_rms_mm"].get<double>(), r["default_tip_rms_mm"].get<double>());
 }
 
 }  // namespace

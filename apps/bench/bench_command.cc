@@ -39,6 +39,9 @@ void AddBenchCommand(CLI::App& app) {
       ->add_option("--min-seconds", args->min_seconds, "Shortest timed run of the default method")
       ->check(kNonNegative)
       ->capture_default_str();
+  command->add_flag("--rig",
+                    args->rig,
+                    "markerpen: also track with two cameras, a second one 250 mm to the right");
   command->add_flag("--json", args->json, "Print one JSON object on stdout");
   command->callback([args] {
     if (args->pipeline == "ball") {

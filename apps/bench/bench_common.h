@@ -20,6 +20,8 @@ struct BenchArgs {
   int repeats = 5;
   /// Shortest timed run of the default method (s).
   double min_seconds = 0.3;
+  /// markerpen: also two cameras (a second one 250 mm to the right).
+  bool rig = false;
   bool json = false;
 };
 

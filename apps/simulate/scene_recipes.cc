@@ -315,11 +315,12 @@ SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double f
               args.stereo_baseline_mm);
   // One camera (the rig's right camera a placeholder, never rendered), or a second one to the
   // right looking at the pen's centre. The truth stays in the first camera's frame.
-  const double baseline = args.stereo_baseline_mm > 0 ? args.stereo_baseline_mm : 100;
-  const Eigen::Quaterniond turned_in(Eigen::AngleAxisd(
-      args.stereo_baseline_mm > 0 ? -std::atan(baseline / options.distance_mm) : 0,
-      Eigen::Vector3d::UnitY()));
-  recipe.rig = StereoRig(camera, camera, Rigid3d(turned_in, Eigen::Vector3d(baseline, 0, 0)));
+  recipe.rig =
+      StereoRig(camera,
+                camera,
+                args.stereo_baseline_mm > 0
+                    ? sim::SecondCameraLeftFromRight(args.stereo_baseline_mm, options.distance_mm)
+                    : Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(100, 0, 0)));
   recipe.mono = args.stereo_baseline_mm == 0;
   recipe.fps = fps > 0 ? fps : 30;
   recipe.frames = frames > 0 ? frames : static_cast<int>(4 * recipe.fps);

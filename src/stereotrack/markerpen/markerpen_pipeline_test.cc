@@ -105,10 +105,7 @@ std::pair<PenRun, PenRun> RunRig(const sim::MarkerPenSceneOptions& options,
                                  int frames) {
   const Camera camera = sim::MarkerPenCamera();
   const sim::MarkerPenScene scene(camera, options);
-  const Rigid3d left_from_right(
-      Eigen::Quaterniond(Eigen::AngleAxisd(-std::atan(baseline_mm / options.distance_mm),
-                                           Eigen::Vector3d::UnitY())),
-      Eigen::Vector3d(baseline_mm, 0, 0));
+  const Rigid3d left_from_right = sim::SecondCameraLeftFromRight(baseline_mm, options.distance_mm);
   MarkerPenRigTracker mono({camera}, {Rigid3d()}, scene.glued().Model(), {});
   MarkerPenRigTracker stereo(
       {camera, camera}, {Rigid3d(), left_from_right.Inverse()}, scene.glued().Model(), {});

@@ -61,6 +61,12 @@ MarkerPenModel MarkerLayout::Model() const {
   return model;
 }
 
+Rigid3d SecondCameraLeftFromRight(double baseline_mm, double distance_mm) {
+  return Rigid3d(Eigen::Quaterniond(Eigen::AngleAxisd(-std::atan(baseline_mm / distance_mm),
+                                                      Eigen::Vector3d::UnitY())),
+                 Eigen::Vector3d(baseline_mm, 0, 0));
+}
+
 MarkerLayout NominalLayout(const Polyhedron& body, const MarkerPenSceneOptions& options) {
   MarkerLayout layout;
   layout.marker_length_mm = options.marker_length_mm;

@@ -68,6 +68,11 @@ MarkerLayout GluedLayout(const MarkerLayout& nominal,
                          const Polyhedron& body,
                          const MarkerPenSceneOptions& options);
 
+// Where a second camera of the scene sits (`simulate markerpen --stereo-baseline-mm`,
+// `bench markerpen --rig`): `baseline_mm` to the first camera's right, turned in to look at the
+// pen's centre `distance_mm` ahead. Returns left_from_right.
+Rigid3d SecondCameraLeftFromRight(double baseline_mm, double distance_mm);
+
 class MarkerPenScene {
  public:
   MarkerPenScene(const Camera& camera, const MarkerPenSceneOptions& options);
