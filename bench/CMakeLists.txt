@@ -21,3 +21,7 @@ target_compile_options(matcher_bench PRIVATE ${STEREOTRACK_WARNINGS})
 add_executable(planes_bench planes_bench.cc)
 target_link_libraries(planes_bench PRIVATE stereotrack::planes benchmark::benchmark)
 target_compile_options(planes_bench PRIVATE ${STEREOTRACK_WARNINGS})
+
+add_executable(markerpen_bench markerpen_bench.cc)
+target_link_libraries(markerpen_bench PRIVATE stereotrack::markerpen benchmark::benchmark)
+target_compile_options(markerpen_bench PRIVATE ${STEREOTRACK_WARNINGS})

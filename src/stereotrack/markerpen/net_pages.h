@@ -7,7 +7,10 @@
 // is glued to which.
 //
 // A piece grows from one face by the neighbour nearest its middle that neither overlaps it nor
-// makes it too large for the page (glue tabs included), so pieces come out compact.
+// makes it too large for the page (glue tabs included), so pieces come out compact; it is grown
+// from every face not yet taken and the largest is kept, then the next piece from the rest.
+// Shelves pack compact pieces poorly: 40 mm edges take 7 A4 pages where the faces' area would
+// fill 3 (25 mm edges: 2, their faces alone covering 94 % of one page).
 
 #include <Eigen/Core>
 #include <vector>
