@@ -62,10 +62,19 @@ ArucoDetector::ArucoDetector(const std::string& dictionary_name, bool refine_cor
 
 ArucoDetector::~ArucoDetector() = default;
 
-MarkerDetections ArucoDetector::Detect(const cv::Mat& gray) const {
+MarkerDetections ArucoDetector::Detect(const cv::Mat& gray, int threshold_window_px) const {
+  THROW_CHECK(threshold_window_px == 0 || (threshold_window_px >= 3 && threshold_window_px % 2),
+              "ArUco threshold window: 0 or an odd size from 3 px, got {}",
+              threshold_window_px);
+  cv::Ptr<cv::aruco::DetectorParameters> parameters = impl_->parameters;
+  if (threshold_window_px > 0) {
+    parameters = cv::makePtr<cv::aruco::DetectorParameters>(*impl_->parameters);
+    parameters->adaptiveThreshWinSizeMin = threshold_window_px;
+    parameters->adaptiveThreshWinSizeMax = threshold_window_px;
+  }
   std::vector<std::vector<cv::Point2f>> corners;
   MarkerDetections detections;
-  cv::aruco::detectMarkers(gray, impl_->dictionary, corners, detections.ids, impl_->parameters);
+  cv::aruco::detectMarkers(gray, impl_->dictionary, corners, detections.ids, parameters);
   for (const std::vector<cv::Point2f>& c : corners) {
     detections.corners.push_back({c[0], c[1], c[2], c[3]});
   }

@@ -30,7 +30,10 @@ class ArucoDetector {
   explicit ArucoDetector(const std::string& dictionary_name, bool refine_corners = false);
   ~ArucoDetector();
 
-  MarkerDetections Detect(const cv::Mat& gray) const;
+  // With `threshold_window_px` 0, OpenCV's adaptive threshold at its three window sizes (3, 13
+  // and 23 px), each followed by a contour search; an odd size from 3 instead runs that one
+  // alone (a third of the work, for a caller who knows the markers' size in the image).
+  MarkerDetections Detect(const cv::Mat& gray, int threshold_window_px = 0) const;
   // The marker's bit matrix including its one-bit black border ((n + 2) x (n + 2), 1 = white).
   cv::Mat MarkerBits(int id) const;
   int marker_bits() const;

@@ -33,8 +33,9 @@ MarkerDetections DetectMarkers(const ArucoDetector& detector,
                                const cv::Mat& grey,
                                const cv::Rect& window,
                                const Camera& camera,
-                               bool edge_refinement) {
-  MarkerDetections found = detector.Detect(grey(window));
+                               bool edge_refinement,
+                               int threshold_window_px) {
+  MarkerDetections found = detector.Detect(grey(window), threshold_window_px);
   MarkerDetections refined;
   for (size_t k = 0; k < found.ids.size(); ++k) {
     for (cv::Point2f& p : found.corners[k]) p += cv::Point2f(window.x, window.y);

@@ -24,12 +24,14 @@ struct MarkerCorrespondences {
 // Markers found in `window` of `grey`, in whole-image pixels; with `edge_refinement` each
 // marker's corners moved onto its border lines where they are clear (RefineMarkerCorners), and
 // where two or more markers are refined so, the others (seen too obliquely or too small for
-// clear lines, whose corners are the least exact) left out.
+// clear lines, whose corners are the least exact) left out. `threshold_window_px` as
+// ArucoDetector::Detect takes it.
 MarkerDetections DetectMarkers(const ArucoDetector& detector,
                                const cv::Mat& grey,
                                const cv::Rect& window,
                                const Camera& camera,
-                               bool edge_refinement);
+                               bool edge_refinement,
+                               int threshold_window_px = 0);
 
 // The detections of markers the model carries (others ignored), shifted by `offset` (a window's
 // corner).

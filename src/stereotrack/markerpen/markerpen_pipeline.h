@@ -53,6 +53,10 @@ struct MarkerPenOptions {
   /// Corners from the markers' border lines (RefineMarkerCorners) rather than OpenCV's
   /// subpixel corners alone.
   bool edge_refinement = true;
+  /// While tracking, the window is thresholded at one size chosen from the markers' size at the
+  /// last pose (1.5 cells, 5-23 px) instead of OpenCV's three; where that finds fewer than two
+  /// markers the whole frame is searched at all three, as in acquisition.
+  bool one_threshold_while_tracking = true;
   /// The cameras' rolling-shutter readout, top row to bottom row (s; 0: global shutter). A
   /// corner in row v was seen v / height x readout after the frame's time; it is moved back
   /// along the pen's motion over the last two poses before the pose is fitted, so the pose holds

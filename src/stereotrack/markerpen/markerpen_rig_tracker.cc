@@ -90,10 +90,8 @@ MarkerPenResult MarkerPenRigTracker::Process(const std::vector<Frame>& frames) {
   std::set<int> markers;
   for (size_t v = 0; v < cameras_.size(); ++v) {
     CheckFrameSize(frames[v], cameras_[v]);
-    cv::Mat grey = frames[v].image;
-    if (grey.channels() == 3) cv::cvtColor(frames[v].image, grey, cv::COLOR_BGR2GRAY);
     bool whole = false;
-    const MarkerCorrespondences raw = See(static_cast<int>(v), grey, &whole);
+    const MarkerCorrespondences raw = See(static_cast<int>(v), frames[v].image, &whole);
     bool at_time = false;
     seen[v] = AtTime(static_cast<int>(v), raw, frames[v].time_s, frames[0].time_s, &at_time);
     moved_all &= at_time;
@@ -199,19 +197,42 @@ MarkerCorrespondences MarkerPenRigTracker::AtTime(int view,
   return moved;
 }
 
-MarkerCorrespondences MarkerPenRigTracker::See(int view, const cv::Mat& grey, bool* whole) const {
+MarkerCorrespondences MarkerPenRigTracker::See(int view, const cv::Mat& image, bool* whole) {
   const Camera& camera = cameras_[view];
-  auto detect = [&](const cv::Rect& window) {
-    return Correspond(DetectMarkers(detector_, grey, window, camera, options_.edge_refinement),
-                      model_);
+  const cv::Rect frame(0, 0, image.cols, image.rows);
+  cv::Mat grey = image;
+  if (image.channels() == 3) {
+    if (grey_.size() <= static_cast<size_t>(view)) grey_.resize(view + 1);
+    grey_[view].create(image.size(), CV_8UC1);
+    grey = grey_[view];
+  }
+  auto detect = [&](const cv::Rect& window, int threshold_window_px) {
+    if (image.channels() == 3) {
+      // The border lines are sampled a little beyond the markers, still inside the window's
+      // margin; a few pixels more keep every sample on converted pixels.
+      const int pad = 8;
+      const cv::Rect region =
+          cv::Rect(
+              window.x - pad, window.y - pad, window.width + 2 * pad, window.height + 2 * pad) &
+          frame;
+      cv::Mat target = grey(region);
+      cv::cvtColor(image(region), target, cv::COLOR_BGR2GRAY);
+    }
+    return Correspond(
+        DetectMarkers(
+            detector_, grey, window, camera, options_.edge_refinement, threshold_window_px),
+        model_);
   };
   MarkerCorrespondences c;
-  if (previous_) c = detect(Window(view, *previous_));
+  if (previous_) {
+    c = detect(Window(view, *previous_),
+               options_.one_threshold_while_tracking ? ThresholdWindow(view, *previous_) : 0);
+  }
   // The whole frame where the window shows fewer than two markers (the pen lost, or moved
   // further than the window's margin): one marker alone gives a weak pose.
   if (c.markers.size() < 2) {
     *whole = true;
-    MarkerCorrespondences all = detect(cv::Rect(0, 0, grey.cols, grey.rows));
+    MarkerCorrespondences all = detect(frame, 0);
     if (all.markers.size() > c.markers.size()) c = std::move(all);
   }
   return c;
@@ -237,6 +258,28 @@ cv::Rect MarkerPenRigTracker::Window(int view, const Rigid3d& reference_from_pen
                        cv::Point(static_cast<int>(x1 + mx) + 1, static_cast<int>(y1 + my) + 1));
   const cv::Rect clipped = grown & frame;
   return clipped.area() > 0 ? clipped : frame;
+}
+
+int MarkerPenRigTracker::ThresholdWindow(int view, const Rigid3d& reference_from_pen) const {
+  const Camera& camera = cameras_[view];
+  const Rigid3d cam_from_pen = view_from_reference_[view] * reference_from_pen;
+  double sides_px = 0;
+  int sides = 0;
+  for (const auto& marker : model_.corners) {
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d a = cam_from_pen * marker[k], b = cam_from_pen * marker[(k + 1) % 4];
+      if (a.z() <= 0 || b.z() <= 0) continue;
+      sides_px += (camera.Project(a) - camera.Project(b)).norm();
+      ++sides;
+    }
+  }
+  if (sides == 0) return 0;
+  // The mean over every marker, those turned away or edge-on included, runs short of the sides
+  // of the markers that are found. Measured on free motion at 0.35-1 m: the same tip and
+  // rotation errors and no extra acquisitions as with OpenCV's three sizes.
+  const double cell_px = sides_px / sides / (detector_.marker_bits() + 2);
+  const int window = 2 * static_cast<int>(std::lround((1.5 * cell_px - 1) / 2)) + 1;
+  return std::clamp(window, 5, 23);
 }
 
 }  // namespace stereotrack

@@ -42,12 +42,17 @@ class MarkerPenRigTracker {
   }
 
  private:
-  // The markers camera `view` shows in `grey`, around the previous pose where there is one;
-  // *whole set where the whole frame was searched.
-  MarkerCorrespondences See(int view, const cv::Mat& grey, bool* whole) const;
+  // The markers camera `view` shows in `image` (grey or BGR), around the previous pose where
+  // there is one; *whole set where the whole frame was searched. A BGR image is turned grey
+  // only where it is searched (into grey_[view]): the whole frame's conversion took 16 % of the
+  // tracking time.
+  MarkerCorrespondences See(int view, const cv::Mat& image, bool* whole);
   // The image box of every model corner in camera `view` under reference_from_pen, grown by
   // the window margin and clipped (the whole frame where the pen is not in front of it).
   cv::Rect Window(int view, const Rigid3d& reference_from_pen) const;
+  // The adaptive threshold's window for camera `view` under reference_from_pen: 1.5 of the
+  // markers' cells as they project (their mean side over the bits and border), odd, 5-23 px.
+  int ThresholdWindow(int view, const Rigid3d& reference_from_pen) const;
 
   std::vector<Camera> cameras_;
   std::vector<Rigid3d> view_from_reference_;
@@ -72,6 +77,8 @@ class MarkerPenRigTracker {
   double RowTime(int view, double stamp_s, double row) const;
 
   std::optional<Rigid3d> previous_;
+  /// Per camera: the grey frame, valid only where See converted it.
+  std::vector<cv::Mat> grey_;
   /// Each corner's last sighting (its row's time, raw pixel), by camera, marker, corner.
   using Corner = std::tuple<int, int, int>;
   std::map<Corner, std::pair<double, cv::Point2d>> sighting_;
