@@ -153,6 +153,140 @@ GrownPiece GrowPiece(const Polyhedron& body,
   return piece;
 }
 
+double Area(const Polygon& polygon) {
+  double twice = 0;
+  for (size_t k = 0; k < polygon.size(); ++k) {
+    const Eigen::Vector2d& a = polygon[k];
+    const Eigen::Vector2d& b = polygon[(k + 1) % polygon.size()];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5 * std::abs(twice);
+}
+
+// A small square standing in for a printed number.
+Polygon MarkBox(const Eigen::Vector2d& at, double half) {
+  return {at + Eigen::Vector2d(-half, -half),
+          at + Eigen::Vector2d(half, -half),
+          at + Eigen::Vector2d(half, half),
+          at + Eigen::Vector2d(-half, half)};
+}
+
+// Where a piece goes: page, and page = rotation * piece + offset (mm in the printable area).
+struct PiecePlacement {
+  int page = 0;
+  Eigen::Matrix2d rotation = Eigen::Matrix2d::Identity();
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+};
+
+// Packs pieces (each a set of convex polygons) onto as few pages of `area` as a bottom-left
+// fill finds: largest piece first, each at the first page where one of eight turns (its
+// smallest rectangle's sides along the page's, and those turned 45°) fits, at the topmost,
+// then leftmost, free place; `gap_mm` apart. The pages are rasters of 0.5 mm, and a place is
+// free where the page's occupancy correlates to nothing with the piece's (cv::matchTemplate).
+std::vector<PiecePlacement> PackPieces(const std::vector<std::vector<Polygon>>& pieces,
+                                       const Eigen::Vector2d& area,
+                                       double gap_mm) {
+  constexpr double kMmPerPx = 0.5;
+  const int gap_px = static_cast<int>(std::ceil(gap_mm / kMmPerPx));
+  const cv::Size page_px(static_cast<int>(area.x() / kMmPerPx),
+                         static_cast<int>(area.y() / kMmPerPx));
+  std::vector<cv::Mat> pages;  // occupancy, padded by gap_px all round
+  std::vector<size_t> order(pieces.size());
+  std::vector<double> sizes(pieces.size(), 0);
+  for (size_t p = 0; p < pieces.size(); ++p) {
+    order[p] = p;
+    for (const Polygon& polygon : pieces[p]) sizes[p] += Area(polygon);
+  }
+  std::stable_sort(
+      order.begin(), order.end(), [&](size_t a, size_t b) { return sizes[a] > sizes[b]; });
+  std::vector<PiecePlacement> placements(pieces.size());
+  for (size_t p : order) {
+    std::vector<Eigen::Vector2d> points;
+    for (const Polygon& polygon : pieces[p])
+      points.insert(points.end(), polygon.begin(), polygon.end());
+    const double angle = SmallestRectangle(points).angle * M_PI / 180;
+    // Per turn: the piece's raster (1 inside), its low corner (mm), and the raster grown by
+    // the gap (padded by gap_px).
+    struct Turn {
+      Eigen::Matrix2d rotation;
+      Eigen::Vector2d low;
+      cv::Mat mask, grown;
+    };
+    std::vector<Turn> turns;
+    for (int k = 0; k < 8; ++k) {
+      Turn turn;
+      turn.rotation = Eigen::Rotation2Dd(-angle + k * M_PI / 4).toRotationMatrix();
+      Eigen::Vector2d low = Eigen::Vector2d::Constant(INFINITY), high = -low;
+      for (const Eigen::Vector2d& x : points) {
+        low = low.cwiseMin(turn.rotation * x);
+        high = high.cwiseMax(turn.rotation * x);
+      }
+      turn.low = low - Eigen::Vector2d::Constant(kMmPerPx);
+      const cv::Size size(static_cast<int>(std::ceil((high.x() - turn.low.x()) / kMmPerPx)) + 2,
+                          static_cast<int>(std::ceil((high.y() - turn.low.y()) / kMmPerPx)) + 2);
+      if (size.width > page_px.width || size.height > page_px.height) continue;
+      turn.mask = cv::Mat::zeros(size, CV_8UC1);
+      for (const Polygon& polygon : pieces[p]) {
+        std::vector<cv::Point> pixels;
+        for (const Eigen::Vector2d& x : polygon) {
+          const Eigen::Vector2d q = (turn.rotation * x - turn.low) / kMmPerPx * 16;
+          pixels.emplace_back(static_cast<int>(std::lround(q.x())),
+                              static_cast<int>(std::lround(q.y())));
+        }
+        cv::fillConvexPoly(turn.mask, pixels, cv::Scalar(1), cv::LINE_8, 4);
+      }
+      cv::dilate(turn.mask, turn.mask, cv::Mat());  // no pixel of the piece left out
+      cv::Mat padded;
+      cv::copyMakeBorder(turn.mask, padded, gap_px, gap_px, gap_px, gap_px, cv::BORDER_CONSTANT, 0);
+      cv::dilate(
+          padded,
+          padded,
+          cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * gap_px + 1, 2 * gap_px + 1)));
+      padded.convertTo(turn.grown, CV_32F);
+      turns.push_back(std::move(turn));
+    }
+    CHECK(!turns.empty(), "a piece grown to fit the page fits it in some turn");
+    bool placed = false;
+    for (size_t page = 0; !placed; ++page) {
+      if (page == pages.size()) {
+        pages.push_back(
+            cv::Mat::zeros(page_px.height + 2 * gap_px, page_px.width + 2 * gap_px, CV_32F));
+      }
+      // The topmost, then leftmost, free place over the turns.
+      int best_turn = -1;
+      cv::Point best;
+      for (size_t t = 0; t < turns.size(); ++t) {
+        cv::Mat overlap;
+        cv::matchTemplate(pages[page], turns[t].grown, overlap, cv::TM_CCORR);
+        const int last_row = best_turn < 0 ? overlap.rows - 1 : std::min(best.y, overlap.rows - 1);
+        for (int y = 0; y <= last_row; ++y) {
+          const float* row = overlap.ptr<float>(y);
+          int x = 0;
+          while (x < overlap.cols && row[x] > 0.5f) ++x;
+          if (x == overlap.cols) continue;
+          if (best_turn < 0 || y < best.y || x < best.x) {
+            best_turn = static_cast<int>(t);
+            best = {x, y};
+          }
+          break;
+        }
+      }
+      if (best_turn < 0) continue;
+      const Turn& turn = turns[best_turn];
+      cv::Mat target =
+          pages[page](cv::Rect(best.x + gap_px, best.y + gap_px, turn.mask.cols, turn.mask.rows));
+      cv::Mat mask;
+      turn.mask.convertTo(mask, CV_32F);
+      cv::max(target, mask, target);
+      placements[p].page = static_cast<int>(page);
+      placements[p].rotation = turn.rotation;
+      placements[p].offset = Eigen::Vector2d(best.x, best.y) * kMmPerPx - turn.low;
+      placed = true;
+    }
+  }
+  return placements;
+}
+
 }  // namespace
 
 NetPages LayOutNetOnPages(const Polyhedron& body, const NetPagesOptions& options) {
@@ -251,90 +385,32 @@ NetPages LayOutNetOnPages(const Polyhedron& body, const NetPagesOptions& options
     }
   }
 
-  // Each piece turned to its smallest rectangle, then shelves: tallest pieces first, left to
-  // right, a new shelf below when a row is full, a new page when the page is.
-  struct Fit {
-    Eigen::Matrix2d rotation;
-    Eigen::Vector2d low, size;
-  };
-  std::vector<Fit> fits;
-  for (const Piece& piece : pieces) {
-    const std::vector<Eigen::Vector2d> points = piece.Points(outlines);
-    // The turn the piece was grown to fit (its faces' rectangle), and that of the faces with
-    // their tabs.
-    std::vector<Eigen::Vector2d> faces_only;
-    for (int f : piece.faces)
-      faces_only.insert(faces_only.end(), outlines[f].begin(), outlines[f].end());
-    const double grown_angle = SmallestRectangle(faces_only).angle * M_PI / 180;
-    const double angle = SmallestRectangle(points).angle * M_PI / 180;
-    Fit best{
-        Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(INFINITY)};
-    for (const double turn : {-angle, -angle + M_PI / 2, -grown_angle, -grown_angle + M_PI / 2}) {
-      const Eigen::Matrix2d r = Eigen::Rotation2Dd(turn).toRotationMatrix();
-      Eigen::Vector2d low = Eigen::Vector2d::Constant(INFINITY), high = -low;
-      for (const Eigen::Vector2d& x : points) {
-        low = low.cwiseMin(r * x);
-        high = high.cwiseMax(r * x);
-      }
-      low -= Eigen::Vector2d::Constant(mark_border);
-      high += Eigen::Vector2d::Constant(mark_border);
-      const Eigen::Vector2d size = high - low;
-      const bool fits = size.x() <= area.x() && size.y() <= area.y();
-      // Wide rather than tall where both fit: shelves fill better.
-      if (fits && (!std::isfinite(best.size.x()) || size.x() > best.size.x()))
-        best = {r, low, size};
-    }
-    CHECK(std::isfinite(best.size.x()), "a piece grown to fit the page fits it");
-    fits.push_back(best);
+  // Pieces onto pages by their shapes (PackPieces), marks' discs included.
+  std::vector<std::vector<Polygon>> shapes(pieces.size());
+  for (size_t p = 0; p < pieces.size(); ++p) {
+    for (int f : pieces[p].faces) shapes[p].push_back(outlines[f]);
+    for (const Polygon& t : pieces[p].tabs) shapes[p].push_back(t);
   }
-  std::vector<int> order(pieces.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return fits[a].size.y() > fits[b].size.y();
-  });
-  struct Shelf {
-    int page;
-    double y, height, x;
-  };
-  std::vector<Shelf> shelves;
-  std::vector<double> page_bottom;  // per page: where the next shelf starts
+  for (const PieceMark& m : marks)
+    shapes[m.piece].push_back(MarkBox(m.at, mark_border - options.mark_mm));
+  const std::vector<PiecePlacement> placements = PackPieces(shapes, area, options.gap_mm);
   std::vector<int> piece_page(pieces.size());
-  std::vector<Eigen::Vector2d> piece_at(pieces.size());
-  for (int p : order) {
-    const Eigen::Vector2d size = fits[p].size;
-    Shelf* shelf = nullptr;
-    for (Shelf& s : shelves) {
-      if (s.x + size.x() <= area.x() && size.y() <= s.height) {
-        shelf = &s;
-        break;
-      }
-    }
-    if (shelf == nullptr) {
-      int page = 0;
-      while (page < static_cast<int>(page_bottom.size()) &&
-             page_bottom[page] + size.y() > area.y()) {
-        ++page;
-      }
-      if (page == static_cast<int>(page_bottom.size())) page_bottom.push_back(0);
-      shelves.push_back({page, page_bottom[page], size.y(), 0});
-      page_bottom[page] += size.y() + options.gap_mm;
-      shelf = &shelves.back();
-    }
-    piece_page[p] = shelf->page;
-    piece_at[p] = Eigen::Vector2d(shelf->x, shelf->y) - fits[p].low;
-    shelf->x += size.x() + options.gap_mm;
+  int page_count = 0;
+  for (size_t p = 0; p < pieces.size(); ++p) {
+    piece_page[p] = placements[p].page;
+    page_count = std::max(page_count, placements[p].page + 1);
   }
 
   NetPages pages;
-  pages.page_count = static_cast<int>(page_bottom.size());
+  pages.page_count = page_count;
   pages.piece_count = static_cast<int>(pieces.size());
   auto to_page = [&](int p, const Eigen::Vector2d& x) -> Eigen::Vector2d {
-    return fits[p].rotation * x + piece_at[p];
+    return placements[p].rotation * x + placements[p].offset;
   };
   for (int f = 0; f < n; ++f) {
     const int p = piece_of[f];
     Placement q;
-    q.linear = fits[p].rotation * placed[f].linear;
+    q.linear = placements[p].rotation * placed[f].linear;
     q.offset = to_page(p, placed[f].offset);
     pages.face_page.push_back(piece_page[p]);
     pages.faces.push_back(q);
@@ -352,7 +428,7 @@ NetPages LayOutNetOnPages(const Polyhedron& body, const NetPagesOptions& options
     pages.tabs.push_back(tab);
   }
   for (const PieceMark& m : marks) {
-    const Eigen::Vector2d up = fits[m.piece].rotation * m.up;
+    const Eigen::Vector2d up = placements[m.piece].rotation * m.up;
     // The baseline runs so that the text's top (page -y before turning) points along `up`.
     pages.marks.push_back(
         {piece_page[m.piece], m.label, to_page(m.piece, m.at), std::atan2(up.x(), -up.y())});

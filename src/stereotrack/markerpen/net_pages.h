@@ -2,15 +2,17 @@
 
 // A marker body's net laid out for sheets of paper (A4, Letter): its faces cut into pieces that
 // each fit a page's printable area, each piece unfolded (its faces joined along fold edges), the
-// pieces packed onto pages by shelves. Every edge that is cut instead of folded carries one
+// pieces packed onto pages by their shapes. Every edge that is cut instead of folded carries one
 // number on both of its sides and a glue tab on one, so whoever builds the body knows which edge
 // is glued to which.
 //
 // A piece grows from one face by the neighbour nearest its middle that neither overlaps it nor
 // makes it too large for the page (glue tabs included), so pieces come out compact; it is grown
-// from every face not yet taken and the largest is kept, then the next piece from the rest.
-// Shelves pack compact pieces poorly: 40 mm edges take 7 A4 pages where the faces' area would
-// fill 3 (25 mm edges: 2, their faces alone covering 94 % of one page).
+// from every face not yet taken and the largest is kept, then the next piece from the rest. The
+// pieces go onto pages largest first, each at the topmost free place in one of eight turns (a
+// bottom-left fill on a 0.5 mm raster). Pieces grown to a page's size leave gaps no other piece
+// fills: 40 mm edges take 6 A4 pages where the faces' area would fill 3 (25 mm edges: 2, their
+// faces alone covering 94 % of one page).
 
 #include <Eigen/Core>
 #include <vector>

@@ -33,19 +33,20 @@ int FacesWithEdge(const NetPages& pages,
   return count;
 }
 
-// The 25 mm truncated icosahedron on A4 and on Letter: every face once, at true size, on its
-// page, no two overlapping; each fold joins two faces; each cut edge's two sides carry one
-// number, and one of them a tab that overlaps no face.
+// The 25 mm truncated icosahedron on A4 and on Letter, and a 40 mm one (several pieces to a
+// page): every face once, at true size, on its page, no two overlapping; each fold joins two
+// faces; each cut edge's two sides carry one number, and one of them a tab that overlaps no face.
 TEST(NetPages, LaysTheBodyOutOnPagesAtTrueSize) {
-  const Polyhedron body = TruncatedIcosahedron(25);
-  for (const std::string paper : {"a4", "letter"}) {
+  for (const auto& [edge_mm, paper, most_pages] : {std::make_tuple(25.0, "a4", 2),
+                                                   std::make_tuple(25.0, "letter", 2),
+                                                   std::make_tuple(40.0, "a4", 6)}) {
+    const Polyhedron body = TruncatedIcosahedron(edge_mm);
     const Eigen::Vector2d area = PaperByName(paper).PrintableArea();
     NetPagesOptions options;
     options.area_mm = area;
     const NetPages pages = LayOutNetOnPages(body, options);
     ASSERT_EQ(pages.faces.size(), body.faces.size());
-    EXPECT_LE(pages.page_count, 3);
-    EXPECT_LE(pages.piece_count, 8);
+    EXPECT_LE(pages.page_count, most_pages) << edge_mm << " mm on " << paper;
     for (size_t f = 0; f < body.faces.size(); ++f) {
       const Eigen::Matrix2d gram = pages.faces[f].linear * pages.faces[f].linear.transpose();
       EXPECT_TRUE(gram.isApprox(Eigen::Matrix2d::Identity(), 1e-12));
@@ -59,7 +60,7 @@ TEST(NetPages, LaysTheBodyOutOnPagesAtTrueSize) {
     std::map<int, int> sides, tabs, marks;
     int folds = 0;
     for (const NetPages::Edge& e : pages.edges) {
-      EXPECT_NEAR((e.b - e.a).norm(), 25, 1e-9);
+      EXPECT_NEAR((e.b - e.a).norm(), edge_mm, 1e-9);
       if (e.label == 0) {
         EXPECT_EQ(FacesWithEdge(pages, e.page, e.a, e.b), 2);
         ++folds;
@@ -72,6 +73,13 @@ TEST(NetPages, LaysTheBodyOutOnPagesAtTrueSize) {
     EXPECT_EQ(folds, 32 - pages.piece_count);
     EXPECT_EQ(sides.size(), 90u - folds);
     for (const auto& [label, count] : sides) EXPECT_EQ(count, 2) << label;
+    for (size_t t = 0; t < pages.tabs.size(); ++t) {
+      for (size_t u = t + 1; u < pages.tabs.size(); ++u) {
+        if (pages.tabs[t].page != pages.tabs[u].page) continue;
+        EXPECT_FALSE(ConvexPolygonsOverlap(pages.tabs[t].outline, pages.tabs[u].outline))
+            << pages.tabs[t].label << " " << pages.tabs[u].label;
+      }
+    }
     for (const NetPages::Tab& tab : pages.tabs) {
       ++tabs[tab.label];
       for (const Eigen::Vector2d& v : tab.outline) EXPECT_TRUE(Inside(v, area));
@@ -98,8 +106,9 @@ TEST(NetPages, LaysTheBodyOutOnPagesAtTrueSize) {
       EXPECT_EQ(tabs[label], slit ? 0 : 1) << "cut edge " << label;
       EXPECT_EQ(marks[label], slit ? 0 : 2) << "cut edge " << label;
     }
-    std::cout << paper << ": " << pages.page_count << " pages, " << pages.piece_count << " pieces, "
-              << sides.size() << " cut edges of which " << slits << " slits\n";
+    std::cout << edge_mm << " mm on " << paper << ": " << pages.page_count << " pages, "
+              << pages.piece_count << " pieces, " << sides.size() << " cut edges of which " << slits
+              << " slits\n";
   }
 }
 
