@@ -69,6 +69,11 @@ stereotrack_add_test(markerpen_cli_test
   DEPS stereotrack::detect stereotrack::io nlohmann_json::nlohmann_json opencv_imgcodecs)
 add_dependencies(markerpen_cli_test stereotrack)
 
+stereotrack_add_test(markerpen_hand_cli_test
+  SRCS markerpen_hand_cli_test.cc
+  DEPS stereotrack::io)
+add_dependencies(markerpen_hand_cli_test stereotrack)
+
 stereotrack_add_test(markerpen_net_cli_test
   SRCS markerpen_net_cli_test.cc
   DEPS stereotrack::detect stereotrack::io opencv_imgcodecs)

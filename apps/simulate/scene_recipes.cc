@@ -338,10 +338,16 @@ SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double f
                           "tip_y_mm",
                           "tip_z_mm",
                           "markers"};
+  const bool hand = options.hand;
+  if (hand) {
+    // Markers the first camera sees whole, and in part (MarkerVisibility).
+    recipe.truth_columns.push_back("markers_whole");
+    recipe.truth_columns.push_back("markers_partial");
+  }
   recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
   const Rigid3d right_from_left = recipe.rig.right_from_left();
   const bool stereo = !recipe.mono;
-  recipe.truth_rows = [scene, right_from_left, stereo](int frame, double time_s) {
+  recipe.truth_rows = [scene, right_from_left, stereo, hand](int frame, double time_s) {
     const Rigid3d cam_from_pen = scene->CamFromPen(time_s);
     const Eigen::Vector3d tip = cam_from_pen * scene->glued().tip_mm;
     const int markers = scene->VisibleMarkers(cam_from_pen);
@@ -349,29 +355,53 @@ SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double f
     // serves it under its pose).
     const bool found = markers > 0 && scene->InView(cam_from_pen) &&
                        (!stereo || scene->InView(right_from_left * cam_from_pen));
-    return OneRow({double(frame),
-                   time_s,
-                   found ? 1.0 : 0.0,
-                   cam_from_pen.translation.x(),
-                   cam_from_pen.translation.y(),
-                   cam_from_pen.translation.z(),
-                   cam_from_pen.rotation.w(),
-                   cam_from_pen.rotation.x(),
-                   cam_from_pen.rotation.y(),
-                   cam_from_pen.rotation.z(),
-                   tip.x(),
-                   tip.y(),
-                   tip.z(),
-                   double(markers)});
+    std::vector<double> row = {double(frame),
+                               time_s,
+                               found ? 1.0 : 0.0,
+                               cam_from_pen.translation.x(),
+                               cam_from_pen.translation.y(),
+                               cam_from_pen.translation.z(),
+                               cam_from_pen.rotation.w(),
+                               cam_from_pen.rotation.x(),
+                               cam_from_pen.rotation.y(),
+                               cam_from_pen.rotation.z(),
+                               tip.x(),
+                               tip.y(),
+                               tip.z(),
+                               double(markers)};
+    if (hand) {
+      double whole = 0, partial = 0;
+      for (double share : scene->MarkerVisibility(time_s)) {
+        whole += share == 1;
+        partial += share > 0 && share < 1;
+      }
+      row.push_back(whole);
+      row.push_back(partial);
+    }
+    return OneRow(row);
   };
-  recipe.write_files = [scene, options, args](const std::string& folder, cv::FileStorage& fs) {
+  const int frame_count = recipe.frames;
+  const double fps_used = recipe.fps;
+  recipe.write_files = [scene, options, args, frame_count, fps_used](const std::string& folder,
+                                                                     cv::FileStorage& fs) {
     const std::filesystem::path out(folder);
+    if (options.hand) {
+      // Per frame, each marker the first camera sees at least in part, and how much of it.
+      CsvWriter visibility((out / "visibility.csv").string(), {"frame", "marker_id", "visible"});
+      for (int f = 0; f < frame_count; ++f) {
+        const std::vector<double> shares = scene->MarkerVisibility(f / fps_used);
+        for (size_t m = 0; m < shares.size(); ++m) {
+          if (shares[m] > 0) visibility.Row({double(f), double(scene->glued().ids[m]), shares[m]});
+        }
+      }
+    }
     WriteMarkerPenYaml((out / "markerpen.yaml").string(), scene->glued(), options.edge_mm);
     WriteMarkerPenYaml(
         (out / "markerpen_nominal.yaml").string(), scene->nominal(), options.edge_mm);
     fs << "motion" << options.motion << "distance_mm" << options.distance_mm << "light"
        << options.light << "glue_offset_mm" << options.glue_offset_mm << "glue_angle_deg"
-       << options.glue_angle_deg << "stereo_baseline_mm" << args.stereo_baseline_mm << "layouts"
+       << options.glue_angle_deg << "stereo_baseline_mm" << args.stereo_baseline_mm << "hand"
+       << static_cast<int>(options.hand) << "layouts"
        << "markerpen.yaml: as glued (the truth); markerpen_nominal.yaml: as designed";
   };
   recipe.description = fmt::format("{} motion at {:.0f} mm, truth = camera_from_pen and tip",

@@ -143,6 +143,10 @@ void AddSimulateFlags(CLI::App* command, SimulationJob* args) {
       ->capture_default_str();
   command->add_option("--light", m.light, "Light level, 1 default, 0.4 dim (markerpen)")
       ->capture_default_str();
+  command->add_flag("--hand",
+                    m.hand,
+                    "A hand holds the shaft below the body (markerpen; truth gains markers_whole, "
+                    "markers_partial and visibility.csv)");
   command
       ->add_option("--stereo-baseline-mm",
                    args->markerpen.stereo_baseline_mm,

@@ -112,6 +112,9 @@ MarkerPenScene::MarkerPenScene(const Camera& camera, const MarkerPenSceneOptions
   options_.Check();
   nominal_ = NominalLayout(body_, options_);
   glued_ = GluedLayout(nominal_, body_, options_);
+  // The palm cups the body's side next to the shaft (its ball overlaps the body's, as a palm
+  // pressed on it would).
+  hand_ = RandomHand(options_.seed, 0.5 * options_.shaft_diameter_mm);
   // The shaft points down and away from the camera, so most markers face it.
   const Eigen::Vector3d shaft_axis = body_.faces[glued_.shaft_face].normal;
   base_ = Rigid3d(
@@ -157,6 +160,33 @@ Rigid3d MarkerPenScene::CamFromPen(double t) const {
       Eigen::AngleAxisd(0.35 * std::cos(1.2 * t), Eigen::Vector3d::UnitY()));
   const Eigen::Quaterniond rotation = turn * base_.rotation;
   return Rigid3d(rotation, tip - rotation * glued_.tip_mm);
+}
+
+std::vector<double> MarkerPenScene::MarkerVisibility(double time_s) const {
+  const Rigid3d cam_from_pen = CamFromPen(time_s);
+  const Scene scene = SceneAt(time_s);
+  const SceneView view(scene, Rigid3d());
+  constexpr int kSamples = 5;
+  std::vector<double> visible(glued_.ids.size(), 0);
+  for (size_t m = 0; m < glued_.ids.size(); ++m) {
+    const int face = glued_.faces[m];
+    const Eigen::Vector3d centre = cam_from_pen * body_.faces[face].centre;
+    const Eigen::Vector3d normal = cam_from_pen.rotation * body_.faces[face].normal;
+    if (normal.dot(-centre.normalized()) <= std::cos(70 * kDegToRad)) continue;
+    const auto& c = glued_.corners[m];
+    int seen = 0;
+    for (int i = 0; i < kSamples; ++i) {
+      for (int j = 0; j < kSamples; ++j) {
+        const Eigen::Vector3d point = cam_from_pen * (c[0] + (i + 0.5) / kSamples * (c[1] - c[0]) +
+                                                      (j + 0.5) / kSamples * (c[3] - c[0]));
+        double t = 0;
+        // The body is the scene's first object.
+        seen += view.FirstHit(point.normalized(), &t) == 0 && std::abs(t - point.norm()) < 0.5;
+      }
+    }
+    visible[m] = static_cast<double>(seen) / (kSamples * kSamples);
+  }
+  return visible;
 }
 
 int MarkerPenScene::VisibleMarkers(const Rigid3d& cam_from_pen) const {
@@ -227,6 +257,17 @@ Scene MarkerPenScene::SceneAt(double time_s) const {
                  Rigid3d(Eigen::Quaterniond::Identity(),
                          Eigen::Vector3d(0, 0, options_.shaft_length_mm + 2.0 - cone)),
              Uniform(Colour(0.4f, 0.4f, 0.42f))});
+  if (options_.hand) {
+    // The grip slides 4-22 mm below the shaft face and turns about the shaft (once in 8 s), so
+    // the palm comes round to every side of the body.
+    const double slide_mm = 13 + 9 * std::sin(0.6 * time_s + 1.0);
+    const double turn = 2 * M_PI * time_s / 8;
+    AddHand(hand_,
+            cam_from_pen * pen_from_shaft *
+                Rigid3d(Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())),
+                        Eigen::Vector3d(0, 0, 2.0 + slide_mm)),
+            &scene);
+  }
   ClutterOptions clutter;
   clutter.count = options_.clutter;
   clutter.seed = options_.seed;

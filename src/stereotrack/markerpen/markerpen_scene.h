@@ -15,6 +15,7 @@
 #include "stereotrack/core/camera.h"
 #include "stereotrack/core/rigid3.h"
 #include "stereotrack/markerpen/marker_pen_model.h"
+#include "stereotrack/sim/hand.h"
 #include "stereotrack/sim/polyhedra.h"
 #include "stereotrack/sim/scene.h"
 
@@ -57,6 +58,10 @@ struct MarkerPenSceneOptions {
   /// Objects of random shape and colour (half black or white, like the markers) between the
   /// pen and the wall, clear of the pen wherever it moves.
   int clutter = 0;
+  /// A hand holding the shaft just below the body (sim/hand.h, one per seed): its fingers
+  /// round the shaft, the palm beside it covering part of the body, the forearm beyond; the
+  /// grip slides along the shaft and turns about it over time.
+  bool hand = false;
   uint64_t seed = 1;
 
   void Check() const;
@@ -87,6 +92,10 @@ class MarkerPenScene {
   // True if the whole body and the tip are inside the image.
   bool InView(const Rigid3d& cam_from_pen) const;
   Scene SceneAt(double time_s) const;
+  // Per marker (the layout's order) at time t: the share of it the camera sees, from 5 x 5
+  // points over its square (0 where it faces away or more than 70 degrees off the line of
+  // sight; a hand or the shaft in front lowers it).
+  std::vector<double> MarkerVisibility(double time_s) const;
 
  private:
   Camera camera_;
@@ -97,6 +106,7 @@ class MarkerPenScene {
   Rigid3d base_;
   Texture faces_;
   Texture wall_;
+  HandOptions hand_;
 };
 
 }  // namespace stereotrack::sim
