@@ -179,11 +179,13 @@ struct PiecePlacement {
 };
 
 // Packs pieces (each a set of convex polygons) onto as few pages of `area` as a bottom-left
-// fill finds: largest piece first, each at the first page where one of eight turns (its
-// smallest rectangle's sides along the page's, and those turned 45°) fits, at the topmost,
-// then leftmost, free place; `gap_mm` apart. The pages are rasters of 0.5 mm, and a place is
-// free where the page's occupancy correlates to nothing with the piece's (cv::matchTemplate).
+// fill finds: largest piece first, each at the first page where one of its turns fits, at the
+// topmost, then leftmost, free place; `gap_mm` apart. The turns: its smallest rectangle's sides
+// along the page's, and those turned 45°; and the four of the rectangle of its `faces` alone,
+// the one it was grown to fit. The pages are rasters of 0.5 mm, and a place is free where the
+// page's occupancy correlates to nothing with the piece's (cv::matchTemplate).
 std::vector<PiecePlacement> PackPieces(const std::vector<std::vector<Polygon>>& pieces,
+                                       const std::vector<std::vector<Polygon>>& faces,
                                        const Eigen::Vector2d& area,
                                        double gap_mm) {
   constexpr double kMmPerPx = 0.5;
@@ -204,7 +206,14 @@ std::vector<PiecePlacement> PackPieces(const std::vector<std::vector<Polygon>>& 
     std::vector<Eigen::Vector2d> points;
     for (const Polygon& polygon : pieces[p])
       points.insert(points.end(), polygon.begin(), polygon.end());
+    std::vector<Eigen::Vector2d> face_points;
+    for (const Polygon& polygon : faces[p])
+      face_points.insert(face_points.end(), polygon.begin(), polygon.end());
+    std::vector<double> angles;
     const double angle = SmallestRectangle(points).angle * M_PI / 180;
+    const double grown_angle = SmallestRectangle(face_points).angle * M_PI / 180;
+    for (int k = 0; k < 8; ++k) angles.push_back(-angle + k * M_PI / 4);
+    for (int k = 0; k < 4; ++k) angles.push_back(-grown_angle + k * M_PI / 2);
     // Per turn: the piece's raster (1 inside), its low corner (mm), and the raster grown by
     // the gap (padded by gap_px).
     struct Turn {
@@ -213,9 +222,9 @@ std::vector<PiecePlacement> PackPieces(const std::vector<std::vector<Polygon>>& 
       cv::Mat mask, grown;
     };
     std::vector<Turn> turns;
-    for (int k = 0; k < 8; ++k) {
+    for (const double turn_angle : angles) {
       Turn turn;
-      turn.rotation = Eigen::Rotation2Dd(-angle + k * M_PI / 4).toRotationMatrix();
+      turn.rotation = Eigen::Rotation2Dd(turn_angle).toRotationMatrix();
       Eigen::Vector2d low = Eigen::Vector2d::Constant(INFINITY), high = -low;
       for (const Eigen::Vector2d& x : points) {
         low = low.cwiseMin(turn.rotation * x);
@@ -386,14 +395,16 @@ NetPages LayOutNetOnPages(const Polyhedron& body, const NetPagesOptions& options
   }
 
   // Pieces onto pages by their shapes (PackPieces), marks' discs included.
-  std::vector<std::vector<Polygon>> shapes(pieces.size());
+  std::vector<std::vector<Polygon>> shapes(pieces.size()), face_shapes(pieces.size());
   for (size_t p = 0; p < pieces.size(); ++p) {
     for (int f : pieces[p].faces) shapes[p].push_back(outlines[f]);
+    face_shapes[p] = shapes[p];
     for (const Polygon& t : pieces[p].tabs) shapes[p].push_back(t);
   }
   for (const PieceMark& m : marks)
     shapes[m.piece].push_back(MarkBox(m.at, mark_border - options.mark_mm));
-  const std::vector<PiecePlacement> placements = PackPieces(shapes, area, options.gap_mm);
+  const std::vector<PiecePlacement> placements =
+      PackPieces(shapes, face_shapes, area, options.gap_mm);
   std::vector<int> piece_page(pieces.size());
   int page_count = 0;
   for (size_t p = 0; p < pieces.size(); ++p) {

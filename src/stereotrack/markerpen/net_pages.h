@@ -9,7 +9,7 @@
 // A piece grows from one face by the neighbour nearest its middle that neither overlaps it nor
 // makes it too large for the page (glue tabs included), so pieces come out compact; it is grown
 // from every face not yet taken and the largest is kept, then the next piece from the rest. The
-// pieces go onto pages largest first, each at the topmost free place in one of eight turns (a
+// pieces go onto pages largest first, each at the topmost free place in one of twelve turns (a
 // bottom-left fill on a 0.5 mm raster). Pieces grown to a page's size leave gaps no other piece
 // fills: 40 mm edges take 6 A4 pages where the faces' area would fill 3 (25 mm edges: 2, their
 // faces alone covering 94 % of one page).
