@@ -33,6 +33,27 @@ TEST(ArucoDetector, FindsOpenCvsGoldMarkers) {
   }
 }
 
+// The real photograph with one threshold window of 13 px instead of OpenCV's three: the same
+// six markers, the same corners to a tenth of a pixel; an even window is refused.
+TEST(ArucoDetector, FindsTheSameMarkersWithOneThresholdWindow) {
+  if (!std::filesystem::exists(kData)) GTEST_SKIP() << "no data at " << kData;
+  const ArucoDetector detector("DICT_6X6_250", true);
+  const cv::Mat image = LoadGray("singlemarkersoriginal.jpg");
+  const MarkerDetections all = detector.Detect(image);
+  const MarkerDetections one = detector.Detect(image, 13);
+  ASSERT_EQ(std::set<int>(one.ids.begin(), one.ids.end()),
+            std::set<int>(all.ids.begin(), all.ids.end()));
+  for (size_t a = 0; a < all.ids.size(); ++a) {
+    for (size_t b = 0; b < one.ids.size(); ++b) {
+      if (one.ids[b] != all.ids[a]) continue;
+      for (int c = 0; c < 4; ++c) {
+        EXPECT_LT(cv::norm(one.corners[b][c] - all.corners[a][c]), 0.1) << all.ids[a] << " " << c;
+      }
+    }
+  }
+  EXPECT_THROW(detector.Detect(image, 12), Error);
+}
+
 TEST(CharucoBoard, InterpolatesTheCornersOfARealBoard) {
   if (!std::filesystem::exists(kData)) GTEST_SKIP() << "no data at " << kData;
   const CharucoBoard board(5, 7, 40, 20, "DICT_6X6_250");
