@@ -156,7 +156,13 @@ void RunEval(const EvalArgs& args) {
                   {"detected", e.detected},
                   {"detection_rate", e.DetectionRate()},
                   {"false_detections", e.false_detections}};
-  if (e.position_mm.count > 0) summary["position_mm"] = StatsJson(e.position_mm);
+  if (e.position_mm.count > 0) {
+    summary["position_mm"] = StatsJson(e.position_mm);
+    summary["position_over_1mm"] = e.position_over_1mm;
+  }
+  for (const Evaluation::VisibilityClass& c : e.visibility) {
+    summary["edges_visible"][c.name] = {{"frames", c.frames}, {"detected", c.detected}};
+  }
   if (e.rotation_deg.count > 0) summary["rotation_deg"] = StatsJson(e.rotation_deg);
   if (e.tip_mm.count > 0) summary["tip_mm"] = StatsJson(e.tip_mm);
   if (e.axis_deg.count > 0) summary["axis_deg"] = StatsJson(e.axis_deg);
@@ -206,7 +212,18 @@ void RunEval(const EvalArgs& args) {
                   e.truth_frames,
                   100 * e.DetectionRate(),
                   e.false_detections);
-  if (e.position_mm.count > 0) text += StatsText("3D position", "mm", e.position_mm);
+  if (e.position_mm.count > 0) {
+    text += StatsText("3D position", "mm", e.position_mm);
+    text += fmt::format("  {} detected frames more than 1 mm off\n", e.position_over_1mm);
+  }
+  for (const Evaluation::VisibilityClass& c : e.visibility) {
+    text += fmt::format(
+        "  band edges seen {:<16} detected {} of {} frames{}\n",
+        c.name,
+        c.detected,
+        c.frames,
+        c.frames ? fmt::format(" ({:.1f} %)", 100.0 * c.detected / c.frames) : std::string());
+  }
   if (e.rotation_deg.count > 0) text += StatsText("rotation", "deg", e.rotation_deg);
   if (e.tip_mm.count > 0) text += StatsText("tip", "mm", e.tip_mm);
   for (const auto& [column, stats] : e.angles_deg) text += StatsText(column, "deg", stats);

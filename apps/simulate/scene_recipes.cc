@@ -142,6 +142,7 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
   const StereoRig rig = sim::DefaultStereoRig();
   sim::PenSceneOptions options = args.options;
   options.seed = seed;
+  if (args.random_pen) options.pen = sim::RandomPen(seed);
   THROW_CHECK(args.ruler + args.pivot + !args.trajectory.empty() + !args.text.empty() <= 1,
               "simulate pen: give at most one of --ruler, --pivot, --trajectory and --text");
   std::vector<HandwritingSample> recording =
@@ -166,19 +167,31 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
                           "altitude_deg",
                           "azimuth_deg",
                           "pen_down"};
+  const bool hand = options.hand;
+  if (hand) {
+    // How many of the four band edges each camera sees past the hand (EdgesVisible).
+    recipe.truth_columns.push_back("edges_visible_left");
+    recipe.truth_columns.push_back("edges_visible_right");
+  }
   recipe.scene_at = [scene](int, double time_s) { return scene->SceneAt(time_s); };
-  recipe.truth_rows = [scene](int frame, double time_s) {
+  recipe.truth_rows = [scene, hand](int frame, double time_s) {
     const sim::PenState state = scene->StateAt(time_s);
     const Eigen::Vector3d tip = scene->RigFromDesk() * state.tip_in_desk;
-    return OneRow({double(frame),
-                   time_s,
-                   scene->BandsInView(state) ? 1.0 : 0.0,
-                   tip.x(),
-                   tip.y(),
-                   tip.z(),
-                   state.altitude_deg,
-                   state.azimuth_deg,
-                   state.pen_down ? 1.0 : 0.0});
+    std::vector<double> row = {double(frame),
+                               time_s,
+                               scene->BandsInView(state) ? 1.0 : 0.0,
+                               tip.x(),
+                               tip.y(),
+                               tip.z(),
+                               state.altitude_deg,
+                               state.azimuth_deg,
+                               state.pen_down ? 1.0 : 0.0};
+    if (hand) {
+      const std::array<int, 2> edges = scene->EdgesVisible(time_s);
+      row.push_back(edges[0]);
+      row.push_back(edges[1]);
+    }
+    return OneRow(row);
   };
   recipe.write_files = [scene, options, args](const std::string& folder, cv::FileStorage& fs) {
     WritePenYaml((std::filesystem::path(folder) / "pen.yaml").string(), options.pen);
@@ -195,7 +208,8 @@ SceneRecipe PenRecipe(const PenSceneArgs& args, int frames, double fps, uint64_t
        << "distance_mm" << options.distance_mm << "elevation_deg" << options.elevation_deg
        << "hover_mm" << options.hover_mm << "lift_s" << options.lift_s << "angle_smoothing_s"
        << options.angle_smoothing_s << "distractors" << options.distractors << "pen_clutter"
-       << options.clutter << "rig_from_desk" << rig_from_desk << "angles"
+       << options.clutter << "hand" << static_cast<int>(options.hand) << "rig_from_desk"
+       << rig_from_desk << "angles"
        << "altitude: pen axis above the desk plane; azimuth: in the desk plane, "
           "0 towards desk +y, clockwise towards +x (the tablet's convention)";
   };

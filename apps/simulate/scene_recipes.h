@@ -52,6 +52,8 @@ struct PenSceneArgs {
   bool ruler = false;
   /// A pivot about the tip (for tip calibration) instead of a recording.
   bool pivot = false;
+  /// A pen of its own per seed (sim::RandomPen) in place of options.pen.
+  bool random_pen = false;
   /// Text written in a single-stroke font (a Hershey .jhf file) instead of a recording.
   std::string text;
   std::string font = kDefaultHersheyFont;

@@ -89,6 +89,10 @@ void AddSimulateFlags(CLI::App* command, SimulationJob* args) {
   command->add_flag("--ruler",
                     args->pen.ruler,
                     "The ruler test: 50 mm lines along x and y (pen; vary --distance-mm)");
+  command->add_flag("--random-pen",
+                    args->pen.random_pen,
+                    "A pen of its own per seed: 7-12 mm thick, bands 10-20 mm long anywhere up "
+                    "to 90 mm from the tip; pen.yaml says where (pen)");
   command->add_flag(
       "--pivot", args->pen.pivot, "The pen turning about its still tip, for tip calibration (pen)");
   command
@@ -143,10 +147,12 @@ void AddSimulateFlags(CLI::App* command, SimulationJob* args) {
       ->capture_default_str();
   command->add_option("--light", m.light, "Light level, 1 default, 0.4 dim (markerpen)")
       ->capture_default_str();
-  command->add_flag("--hand",
-                    m.hand,
-                    "A hand holds the shaft below the body (markerpen; truth gains markers_whole, "
-                    "markers_partial and visibility.csv)");
+  command->add_flag_callback(
+      "--hand",
+      [args] { args->pen.options.hand = args->markerpen.options.hand = true; },
+      "A hand holds the pen (pen: a writer's grip 10-45 mm from the tip, truth gains "
+      "edges_visible_left/right; markerpen: the shaft below the body, truth gains "
+      "markers_whole, markers_partial and visibility.csv)");
   command
       ->add_option("--stereo-baseline-mm",
                    args->markerpen.stereo_baseline_mm,

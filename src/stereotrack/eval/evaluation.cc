@@ -211,6 +211,7 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
       }
       position_errors.push_back(std::hypot(
           m.truth[0] - m.estimate[0], m.truth[1] - m.estimate[1], m.truth[2] - m.estimate[2]));
+      result.position_over_1mm += position_errors.back() > 1.0;
       result.matches.push_back(m);
     }
     const bool axes = truth.Has("altitude_deg") && truth.Has("azimuth_deg") &&
@@ -263,6 +264,21 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
                                 stroke.frames.back(),
                                 Extent(stroke.points),
                                 best ? Extent(best->points) : std::nan("")});
+    }
+  }
+  if (truth.Has("edges_visible_left") && truth.Has("edges_visible_right")) {
+    result.visibility = {{"4 in each view"}, {"2+ in each view"}, {"<2 in a view"}};
+    for (int t = 0; t < truth.NumRows(); ++t) {
+      if (!Found(truth, t)) continue;
+      const double seen =
+          std::min(truth.Number(t, "edges_visible_left"), truth.Number(t, "edges_visible_right"));
+      const auto match = estimate_rows.find(static_cast<int>(truth.Number(t, "frame")));
+      const bool found = match != estimate_rows.end() && Found(estimate, match->second);
+      for (Evaluation::VisibilityClass& c : result.visibility) {
+        const bool in = c.name[0] == '4' ? seen >= 4 : c.name[0] == '2' ? seen >= 2 : seen < 2;
+        c.frames += in;
+        c.detected += in && found;
+      }
     }
   }
   result.position_mm = Summarise(std::move(position_errors));

@@ -99,6 +99,20 @@ struct Evaluation {
   };
   std::vector<StrokeLength> strokes;
 
+  /// Detected frames whose 3D position is more than 1 mm off: a wrong measurement reported as
+  /// found, which a user cannot tell from a right one.
+  int position_over_1mm = 0;
+  /// Where the truth says how many of the pen's four band edges each camera saw past a hand
+  /// (edges_visible_left, edges_visible_right): the truth frames (found = 1) of each class and
+  /// how many of them the estimate found. Classes: "4 in each view", "2+ in each view",
+  /// "<2 in a view" (the first lies within the second).
+  struct VisibilityClass {
+    std::string name;
+    int frames = 0;
+    int detected = 0;
+  };
+  std::vector<VisibilityClass> visibility;
+
   double DetectionRate() const { return truth_frames ? double(detected) / truth_frames : 0.0; }
 };
 

@@ -42,6 +42,30 @@ TEST(Evaluate, MatchesByFrameAndCountsDetections) {
   // 179 vs -179 is 2 degrees apart, not 358.
   EXPECT_NEAR(e.angles_deg.at("tilt_deg").max, 2.0, 1e-9);
   EXPECT_EQ(e.matches.size(), 2u);
+  EXPECT_EQ(e.position_over_1mm, 2);  // 3 and 4 mm off
+  EXPECT_TRUE(e.visibility.empty());  // the truth has no edges_visible columns
+}
+
+TEST(Evaluate, DetectionByHowManyBandEdgesEachCameraSaw) {
+  TestFolder folder;
+  // Frames 0-1 all four edges in both views, 2 three and two, 3 three and one, 4 out of view.
+  std::ofstream(folder / "truth.csv")
+      << "frame,found,x_mm,y_mm,z_mm,edges_visible_left,edges_visible_right\n"
+         "0,1,0,0,100,4,4\n1,1,0,0,100,4,4\n2,1,0,0,100,3,2\n3,1,0,0,100,3,1\n"
+         "4,0,0,0,100,0,0\n";
+  std::ofstream(folder / "estimate.csv") << "frame,found,x_mm,y_mm,z_mm\n"
+                                            "0,1,0,0,100.5\n1,0,,,\n2,1,0,0,101.5\n3,0,,,\n";
+  const Evaluation e =
+      Evaluate(CsvTable::Read(folder / "truth.csv"), CsvTable::Read(folder / "estimate.csv"));
+  ASSERT_EQ(e.visibility.size(), 3u);
+  EXPECT_EQ(e.visibility[0].name, "4 in each view");
+  EXPECT_EQ(e.visibility[0].frames, 2);
+  EXPECT_EQ(e.visibility[0].detected, 1);
+  EXPECT_EQ(e.visibility[1].frames, 3);  // at least two in each: frames 0, 1, 2
+  EXPECT_EQ(e.visibility[1].detected, 2);
+  EXPECT_EQ(e.visibility[2].frames, 1);  // frame 3; frame 4 is out of view
+  EXPECT_EQ(e.visibility[2].detected, 0);
+  EXPECT_EQ(e.position_over_1mm, 1);  // frame 2, 1.5 mm off
 }
 
 TEST(Evaluate, PenDownPrecisionRecallAndEmptyAngleCells) {

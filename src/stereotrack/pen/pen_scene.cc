@@ -1,5 +1,6 @@
 #include "stereotrack/pen/pen_scene.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -111,6 +112,21 @@ PenDescription PenModel::Description() const {
   pen.green_end_mm = green_end_mm;
   pen.yellow_start_mm = yellow_start_mm;
   pen.yellow_end_mm = yellow_end_mm;
+  return pen;
+}
+
+PenModel RandomPen(uint64_t seed) {
+  Random random(Random::Mix(seed, 0x70656e));
+  PenModel pen;
+  pen.diameter_mm = random.Uniform(7, 12);
+  pen.cone_length_mm = random.Uniform(12, 20);
+  const double green = random.Uniform(10, 20), gap = random.Uniform(5, 15);
+  const double yellow = random.Uniform(10, 20);
+  pen.green_start_mm = random.Uniform(pen.cone_length_mm, 90 - green - gap - yellow);
+  pen.green_end_mm = pen.green_start_mm + green;
+  pen.yellow_start_mm = pen.green_end_mm + gap;
+  pen.yellow_end_mm = pen.yellow_start_mm + yellow;
+  pen.length_mm = random.Uniform(130, 160);
   return pen;
 }
 
@@ -244,6 +260,10 @@ PenScene::PenScene(const StereoRig& rig,
                                  random.Uniform(-100.0, 100.0 - size.y()));
     patches_.push_back({corner, size, colours[i % 4]});
   }
+  hand_ = RandomHand(options_.seed, 0.5 * options_.pen.diameter_mm);
+  Random grip_random(Random::Mix(options_.seed, 0x6772));
+  grip_mm_ = grip_random.Uniform(32, 48);
+  palm_side_deg_ = grip_random.Uniform(-35, 5);
   paper_ = NoiseTexture(Colour(0.80f, 0.82f, 0.84f), 2.0, 0.04f, options_.seed);
   desk_ = NoiseTexture(Colour(0.22f, 0.34f, 0.50f), 30.0, 0.3f, options_.seed + 7);
   const PenModel pen = options_.pen;
@@ -334,7 +354,85 @@ Scene PenScene::SceneAt(double time_s) const {
        rig_from_pen *
            Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, pen.cone_length_mm)),
        body_});
+  if (options_.hand) {
+    const Rigid3d desk_from_grip = DeskFromGrip(state, time_s);
+    HandOptions hand = hand_;
+    // The forearm lies level, beyond the palm and along the pen's back.
+    Eigen::Vector3d back = state.axis_in_desk;
+    back.z() = 0;
+    const Eigen::Vector3d side = desk_from_grip.rotation * Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d forearm =
+        (0.5 * back.normalized() + 0.85 * Eigen::Vector3d(side.x(), side.y(), 0).normalized() -
+         Eigen::Vector3d(0, 0, 0.1))
+            .normalized();
+    hand.forearm_direction = desk_from_grip.rotation.inverse() * forearm;
+    AddHand(hand, rig_from_desk_ * desk_from_grip, &scene);
+  }
   return scene;
+}
+
+Rigid3d PenScene::DeskFromGrip(const PenState& state, double time_s) const {
+  const Eigen::Vector3d& axis = state.axis_in_desk;
+  // Level and perpendicular to the axis, away from the rig (desk +y); then turned up about the
+  // axis by the palm's side.
+  Eigen::Vector3d level = Eigen::Vector3d::UnitZ().cross(axis);
+  if (level.norm() < 1e-6) level = Eigen::Vector3d::UnitY();
+  level.normalize();
+  if (level.y() < 0) level = -level;
+  const Eigen::Vector3d up = axis.cross(level).normalized();
+  const double side = (palm_side_deg_ + 12 * std::sin(2 * M_PI * time_s / 7 + 0.5)) * kDegToRad;
+  const Eigen::Vector3d x = std::cos(side) * level + std::sin(side) * (up.z() >= 0 ? up : -up);
+  const Eigen::Vector3d z = -axis;
+  Eigen::Matrix3d desk_from_grip;
+  desk_from_grip << x, z.cross(x), z;
+  const double grip = grip_mm_ + 4 * std::sin(2 * M_PI * time_s / 5 + 1.3);
+  return Rigid3d(Eigen::Quaterniond(desk_from_grip), state.tip_in_desk + grip * axis);
+}
+
+std::array<int, 2> PenScene::EdgesVisible(double time_s) const {
+  const PenState state = StateAt(time_s);
+  const Scene scene = SceneAt(time_s);
+  int body = -1;
+  for (size_t i = 0; i < scene.objects().size(); ++i) {
+    if (scene.objects()[i].name == "pen body") body = static_cast<int>(i);
+  }
+  const Rigid3d rig_from_pen =
+      rig_from_desk_ * Rigid3d(FrameAlong(state.axis_in_desk), state.tip_in_desk);
+  const PenModel& pen = options_.pen;
+  const double r = 0.5 * pen.diameter_mm;
+  std::array<int, 2> visible = {0, 0};
+  for (int side = 0; side < 2; ++side) {
+    const Camera& camera = side == 0 ? rig_.left() : rig_.right();
+    const Rigid3d left_from_camera = side == 0 ? Rigid3d() : rig_.left_from_right();
+    const Rigid3d camera_from_pen = left_from_camera.Inverse() * rig_from_pen;
+    const SceneView view(scene, left_from_camera);
+    // The camera's side of the pen, in the pen frame.
+    Eigen::Vector3d towards = camera_from_pen.Inverse().translation;
+    towards.z() = 0;
+    const double facing = std::atan2(towards.y(), towards.x());
+    auto seen = [&](const Eigen::Vector3d& in_pen) {
+      const Eigen::Vector3d p = camera_from_pen * in_pen;
+      if (p.z() <= 1) return false;
+      const Eigen::Vector2d px = camera.Project(p);
+      if (px.x() < 2 || px.y() < 2 || px.x() > camera.width() - 3 || px.y() > camera.height() - 3) {
+        return false;
+      }
+      double t = 0;
+      return view.FirstHit(p.normalized(), &t) == body && std::abs(t - p.norm()) < 0.3;
+    };
+    for (double z :
+         {pen.green_start_mm, pen.green_end_mm, pen.yellow_start_mm, pen.yellow_end_mm}) {
+      int points = 0;
+      for (int i = 0; i < 9; ++i) {
+        const double angle = facing + (i - 4) * 15 * kDegToRad;
+        const Eigen::Vector3d rim(r * std::cos(angle), r * std::sin(angle), 0);
+        points += seen(rim + Eigen::Vector3d(0, 0, z - 0.6)) &&
+                  seen(rim + Eigen::Vector3d(0, 0, z + 0.6));
+      }
+      visible[side] += points >= 7;
+    }
+  }
+  return visible;
 }
 
 bool PenScene::BandsInView(const PenState& state, double margin_px) const {

@@ -8,11 +8,13 @@
 // Frames: desk = the writing plane (x right, y away from the writer, z up, the recording's
 // centre at the origin); pen = origin at the tip, z along the axis towards the back end.
 
+#include <array>
 #include <vector>
 
 #include "stereotrack/core/stereo_rig.h"
 #include "stereotrack/pen/handwriting_sample.h"
 #include "stereotrack/pen/pen_description.h"
+#include "stereotrack/sim/hand.h"
 #include "stereotrack/sim/scene.h"
 
 namespace stereotrack::sim {
@@ -45,6 +47,11 @@ struct PenModel {
   PenDescription Description() const;
 };
 
+// A pen of its own per seed, as users tape them: diameter 7-12 mm, a cone of 12-20 mm, each
+// band 10-20 mm long with 5-15 mm of body between them, the pair anywhere between the cone's end
+// and 90 mm from the tip; the reference's tape colours.
+PenModel RandomPen(uint64_t seed);
+
 struct PenSceneOptions {
   PenModel pen;
   /// Distance from the left camera to the centre of the writing (mm).
@@ -61,6 +68,11 @@ struct PenSceneOptions {
   /// Random boxes, balls and rods (20..80 mm) on the desk behind the sheet, every second one in
   /// a band colour (sim/clutter.h).
   int clutter = 0;
+  /// A writer's hand holds the pen (sim/hand.h, one hand and grip per seed): thumb, index and
+  /// middle finger round it between about 10 and 45 mm from the tip, the palm beside and behind
+  /// it (away from the rig), the forearm level beyond; the grip slides along the pen by +-4 mm
+  /// and turns about it by +-12 degrees over a few seconds.
+  bool hand = false;
   /// Seed of the paper and desk textures and of the distractors' places.
   uint64_t seed = 1;
   /// The recording's altitude and azimuth are smoothed over this (s, a Gaussian's sigma):
@@ -110,8 +122,17 @@ class PenScene {
   const Rigid3d& RigFromDesk() const { return rig_from_desk_; }
   // True if both bands lie wholly inside both images (with a margin in px).
   bool BandsInView(const PenState& state, double margin_px = 2.0) const;
+  // Per camera (left, right): how many of the four band edges it sees at time t, an edge
+  // counted when at least 7 of 9 points spread over its arc facing the camera (within 60
+  // degrees of the camera's side) are in the image and seen, on the band and on the body
+  // beside it (0.6 mm either side), unhidden by the hand.
+  std::array<int, 2> EdgesVisible(double time_s) const;
 
  private:
+  // The hand's grip frame (sim/hand.h) at time t: on the axis where the finger pads begin, z
+  // towards the tip, x towards the palm.
+  Rigid3d DeskFromGrip(const PenState& state, double time_s) const;
+
   StereoRig rig_;
   std::vector<HandwritingSample> recording_;
   /// When the pen is down (sample times and landings/lifts), rising.
@@ -127,6 +148,11 @@ class PenScene {
     Colour colour;
   };
   std::vector<Patch> patches_;
+  HandOptions hand_;
+  /// The writer's grip: where the pads begin (mm from the tip) and the palm's side (degrees
+  /// about the axis from level, up positive).
+  double grip_mm_ = 42;
+  double palm_side_deg_ = 10;
 };
 
 }  // namespace stereotrack::sim

@@ -1,0 +1,63 @@
+// stereotrack simulate pen --hand end to end: a writer's hand holds the pen (fingers round it
+// 10-45 mm from the tip), the truth says how many band edges each camera sees past it, and eval
+// scores the tracker by those classes. The tracker's found rate through the hand is not asserted
+// here (issue 22's open gap: the fingers hide the green band, and acquisition needs both bands);
+// what is asserted is that nothing it reports as found is more than 1 mm off.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "run_binary.h"
+#include "stereotrack/io/csv.h"
+#include "stereotrack/io/test_folder.h"
+
+namespace stereotrack {
+namespace {
+
+TEST(PenHandCli, TheTruthCountsTheBandEdgesEachCameraSeesPastTheHand) {
+  TestFolder folder;
+  const std::string scene = folder / "hand";
+  const RunResult simulated =
+      RunStereotrack("simulate pen --hand --frames 24 --fps 4 --seed 4 --out " + scene);
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
+  const CsvTable truth = CsvTable::Read(scene + "/truth.csv");
+  ASSERT_TRUE(truth.Has("edges_visible_left") && truth.Has("edges_visible_right"));
+  int hidden = 0, two_each = 0;
+  for (int f = 0; f < truth.NumRows(); ++f) {
+    for (const char* column : {"edges_visible_left", "edges_visible_right"}) {
+      const double edges = truth.Number(f, column);
+      EXPECT_GE(edges, 0);
+      EXPECT_LE(edges, 4);
+      hidden += edges < 4;
+    }
+    two_each += std::min(truth.Number(f, "edges_visible_left"),
+                         truth.Number(f, "edges_visible_right")) >= 2;
+  }
+  EXPECT_GT(hidden, truth.NumRows());  // the hand hides edges in most views
+  EXPECT_GT(two_each, 0);              // and leaves two in each now and then
+
+  const std::string out = folder / "pen.csv";
+  const RunResult tracked = RunStereotrack("pen --input " + scene + " --out " + out);
+  ASSERT_EQ(tracked.exit_code, 0) << tracked.err;
+  const RunResult scored =
+      RunStereotrack("eval --json --truth " + scene + "/truth.csv --estimate " + out);
+  ASSERT_EQ(scored.exit_code, 0) << scored.err;
+  const nlohmann::json summary = nlohmann::json::parse(scored.out);
+  const nlohmann::json& classes = summary.at("edges_visible");
+  EXPECT_EQ(classes.at("2+ in each view").at("frames").get<int>(), two_each);
+  EXPECT_EQ(classes.at("2+ in each view").at("frames").get<int>() +
+                classes.at("<2 in a view").at("frames").get<int>(),
+            summary.at("truth_frames").get<int>());
+  std::cout << "pen in a hand: found " << summary.at("detected") << " of "
+            << summary.at("truth_frames") << " frames; " << two_each
+            << " show two band edges or more to each camera\n";
+  // Never a wrong tip: a frame reported found is within 1 mm (trivially so while none is).
+  EXPECT_EQ(summary.value("position_over_1mm", 0), 0);
+  EXPECT_EQ(summary.at("false_detections").get<int>(), 0);
+}
+
+}  // namespace
+}  // namespace stereotrack
