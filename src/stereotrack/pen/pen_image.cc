@@ -105,6 +105,42 @@ double Distance(const LineFit& line, const Eigen::Vector2d& p) {
   return std::abs(d.x() * line.direction.y() - d.y() * line.direction.x());
 }
 
+// Which chords keep their width: the widths of an unhidden pen lie on a straight line along
+// its axis (perspective narrows a slanted pen smoothly), and anything in front of the pen (a
+// finger) narrows the chords it covers. A line is fitted to the widths against their places
+// `t` along the axis, first over the chords within `first_tolerance` of the median width and
+// then, twice, over those within `tolerance` of the last line, so that a stretch of narrowed
+// chords, which pulls the first line down, is left out of the last.
+std::vector<bool> WidthsOnTheirLine(const std::vector<double>& t,
+                                    const std::vector<double>& widths,
+                                    double first_tolerance,
+                                    double tolerance) {
+  const double median = Median(widths);
+  std::vector<bool> kept(widths.size());
+  for (size_t i = 0; i < widths.size(); ++i) {
+    kept[i] = std::abs(widths[i] - median) <= first_tolerance;
+  }
+  for (int pass = 0; pass < 2; ++pass) {
+    Eigen::Matrix2d normal_matrix = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+    int count = 0;
+    for (size_t i = 0; i < widths.size(); ++i) {
+      if (!kept[i]) continue;
+      const Eigen::Vector2d basis(1, t[i]);
+      normal_matrix += basis * basis.transpose();
+      rhs += basis * widths[i];
+      ++count;
+    }
+    if (count < 3) break;
+    normal_matrix(1, 1) += 1e-9;
+    const Eigen::Vector2d line = normal_matrix.ldlt().solve(rhs);
+    for (size_t i = 0; i < widths.size(); ++i) {
+      kept[i] = std::abs(widths[i] - line(0) - line(1) * t[i]) <= tolerance;
+    }
+  }
+  return kept;
+}
+
 bool SampleAt(const cv::Mat& image, const Eigen::Vector2d& p, Eigen::Vector3f* bgr) {
   return SampleBgr(image, p.x(), p.y(), bgr->data());
 }
@@ -174,12 +210,16 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
     std::vector<double> residuals;
     for (const Eigen::Vector2d& p : midpoints_px) residuals.push_back(Distance(raw_fit, p));
     const double limit = std::max(0.5, 4 * Median(residuals));
-    const double median_width = Median(widths);
-    const double width_limit = std::max(1.0, 0.08 * median_width);
+    std::vector<double> along_t;
+    for (const Eigen::Vector2d& p : midpoints_px) {
+      along_t.push_back((p - raw_fit.centroid).dot(raw_fit.direction));
+    }
+    const std::vector<bool> width_kept = WidthsOnTheirLine(
+        along_t, widths, std::max(1.0, 0.08 * Median(widths)), options.max_width_deviation_px);
     std::vector<Eigen::Vector2d> kept, kept_lefts, kept_rights;
     std::vector<double> kept_widths;
     for (size_t i = 0; i < midpoints_px.size(); ++i) {
-      if (residuals[i] <= limit && std::abs(widths[i] - median_width) <= width_limit) {
+      if (residuals[i] <= limit && width_kept[i]) {
         kept.push_back(midpoints_px[i]), kept_widths.push_back(widths[i]);
         kept_lefts.push_back(lefts_px[i]), kept_rights.push_back(rights_px[i]);
       }

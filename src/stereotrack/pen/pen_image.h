@@ -51,6 +51,10 @@ struct PenMeasureOptions {
   double min_edge_gradient = 20;
   /// Smallest difference between a band's colour and its neighbour's (Euclidean BGR, DN).
   double min_colour_contrast = 30;
+  /// Largest distance of a chord's width from the line the widths follow along the axis (px):
+  /// a finger in front of the pen narrows the chords it covers, and their midpoints would tilt
+  /// the axis.
+  double max_width_deviation_px = 0.5;
   /// Fewest silhouette midpoints for an axis.
   int min_axis_points = 6;
   /// Points of the fitted silhouette midline that are undistorted to give the axis line (the
