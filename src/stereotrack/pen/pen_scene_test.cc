@@ -141,6 +141,38 @@ TEST(PenScene, TheTabletsWholeDegreeStepsAreSmoothed) {
   EXPECT_NEAR(smooth.StateAt(0.5).azimuth_deg, 45, 1e-9);
 }
 
+TEST(PenScene, AWritersHandHidesBandEdgesThatTheBarePenShows) {
+  const StereoRig rig = DefaultStereoRig();
+  PenSceneOptions options;
+  const PenScene bare(rig, BuiltInHandwriting(), options);
+  options.hand = true;
+  int bare_seen = 0, held_seen = 0, frames = 0;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    options.seed = seed;
+    const PenScene held(rig, BuiltInHandwriting(), options);
+    for (double t = 0.25; t < 6; t += 0.5, ++frames) {
+      const std::array<int, 2> without = bare.EdgesVisible(t);
+      const std::array<int, 2> with = held.EdgesVisible(t);
+      bare_seen += without[0] + without[1];
+      held_seen += with[0] + with[1];
+      // The hand only hides: never an edge that the bare pen does not show.
+      EXPECT_LE(with[0], without[0]) << "t = " << t;
+      EXPECT_LE(with[1], without[1]) << "t = " << t;
+      EXPECT_EQ((held.StateAt(t).tip_in_desk - bare.StateAt(t).tip_in_desk).norm(), 0.0);
+    }
+  }
+  // The bare pen shows all four edges to both cameras; fingers 10-45 mm from the tip hide at
+  // least the green band's (25-40 mm) in most frames.
+  EXPECT_EQ(bare_seen, 8 * frames);
+  EXPECT_LT(held_seen, 5 * frames);
+  EXPECT_GT(held_seen, 0);
+  // The hand is in the scene, in front of the pen somewhere in its picture.
+  const Scene scene = PenScene(rig, BuiltInHandwriting(), options).SceneAt(1.0);
+  int hand_parts = 0;
+  for (const Object& object : scene.objects()) hand_parts += object.name.rfind("hand", 0) == 0;
+  EXPECT_GT(hand_parts, 5);
+}
+
 TEST(PenModel, ChecksTheOrderOfTheBands) {
   PenModel pen;
   pen.green_end_mm = 50;  // past the yellow start
