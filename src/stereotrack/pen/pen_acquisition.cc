@@ -78,6 +78,10 @@ std::vector<Blob> Blobs(const cv::Mat& grid, uint8_t bit, int step, int min_cell
   return kept;
 }
 
+// The narrower band's blob may be this share of the wider one's width (a band partly under a
+// finger; two unhidden bands are within a few per cent of each other).
+constexpr double kMinWidthShare = 0.3;
+
 }  // namespace
 
 std::vector<PenImageSeed> FindPenSeeds(const cv::Mat& bgr,
@@ -105,9 +109,11 @@ std::vector<PenImageSeed> FindPenSeeds(const cv::Mat& bgr,
       // they give (px per mm), which the centre distance must agree with.
       const double green_width = std::sqrt(12 * across.dot(g.covariance * across));
       const double yellow_width = std::sqrt(12 * across.dot(y.covariance * across));
-      const double width = 0.5 * (green_width + yellow_width);
+      // A finger over a band narrows its blob, never widens it: the wider band gives the
+      // pen's width, and the narrower may be down to kMinWidthShare of it.
+      const double width = std::max(green_width, yellow_width);
       const double scale = width / pen.diameter_mm;
-      if (std::abs(green_width - yellow_width) > 0.5 * width) continue;
+      if (std::min(green_width, yellow_width) < kMinWidthShare * width) continue;
       // Foreshortening only shortens the axis; allow generous slack for blob shapes.
       if (distance > 1.6 * centre_gap_mm * scale || distance < 0.15 * centre_gap_mm * scale) {
         continue;
