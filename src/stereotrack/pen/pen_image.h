@@ -55,6 +55,9 @@ struct PenMeasureOptions {
   /// a finger in front of the pen narrows the chords it covers, and their midpoints would tilt
   /// the axis.
   double max_width_deviation_px = 0.5;
+  /// Largest distance of a silhouette edge point from its side's fitted curve (px; or four
+  /// times the median distance, if larger).
+  double max_side_deviation_px = 0.4;
   /// Fewest silhouette midpoints for an axis.
   int min_axis_points = 6;
   /// Points of the fitted silhouette midline that are undistorted to give the axis line (the
