@@ -2,7 +2,8 @@
 
 // Finds where a banded pen may be in a whole frame, to start (or restart) tracking: colour
 // classes on a coarse grid of pixels (one table read each), connected blobs of each band
-// colour, and every green blob paired with a nearby yellow blob of similar width. Each pair
+// colour, and every green blob paired with a nearby yellow blob as wide or narrower down to 30 %
+// (a band partly under a finger). Each pair
 // becomes a seed for MeasurePen; a distractor of a band colour gives extra seeds, which the
 // stereo and geometry checks of the tracker then reject.
 

@@ -2,9 +2,11 @@
 
 // Measures the banded pen in one raw (distorted) image around a hypothesis of where it lies:
 //  - the silhouette: the image rows that cross the pen (its columns when it lies nearer
-//    horizontal) give both edges, each at the peak of the summed B+G+R gradient (subpixel by a
-//    parabola); each edge is fitted with a parabola across the pen (the lens bends it) and the
-//    axis taken half way between them; a few of its points, undistorted, give the image of the
+//    horizontal) give both edges, each at the peak of the summed B+G+R gradient's magnitude
+//    (subpixel by a parabola); chords narrowed by something in front of the pen (a finger: off
+//    the line the widths follow) or with an edge off its side's curve are left out; each edge is
+//    fitted with a parabola across the pen (the lens bends it) and the axis taken half way
+//    between them; a few of its points, undistorted, give the image of the
 //    axis as a line in normalised coordinates (the plane through the camera centre that holds
 //    the axis);
 //  - the four band edges: profiles along the pen at several offsets from its middle, each edge
