@@ -32,8 +32,8 @@ struct Frame2 {
 // Both silhouette edges on one image row (or column) that crosses the pen: the centre line
 // crosses it at `centre` (px along the row), and the edges lie within `search` of
 // centre ± half_chord. Pixels are read where they are, one cache line after another; an edge is
-// the peak of the summed B+G+R gradient's magnitude, refined by a parabola. Returns the two edge
-// positions along the row.
+// the peak of the summed B+G+R gradient, refined by a parabola. Returns the two edge positions
+// along the row.
 std::optional<std::pair<double, double>> ChordEdges(const cv::Mat& image,
                                                     bool along_rows,
                                                     int line,
@@ -50,9 +50,8 @@ std::optional<std::pair<double, double>> ChordEdges(const cv::Mat& image,
     const uint8_t* p = base + u * stride;
     return static_cast<float>(p[0] + p[1] + p[2]);
   };
-  // The steepest change either way: the pen is darker than paper, but its bands are brighter
-  // than a dark hand behind them, and those chords hold the axis where the hand hides the rest.
-  auto find = [&](double expected, double* edge) {
+  // Dark pen on a brighter surface: falling into the pen on the left, rising out on the right.
+  auto find = [&](double expected, double sign, double* edge) {
     const int first = static_cast<int>(std::floor(expected - search));
     const int last = static_cast<int>(std::ceil(expected + search));
     if (first < 2 || last > length - 3) return false;
@@ -61,7 +60,7 @@ std::optional<std::pair<double, double>> ChordEdges(const cv::Mat& image,
     if (n > 64) return false;
     for (int i = 0; i < n; ++i) {
       const int u = first - 1 + i;
-      g[i] = std::abs(0.5f * (sum(u + 1) - sum(u - 1)));
+      g[i] = static_cast<float>(sign) * 0.5f * (sum(u + 1) - sum(u - 1));
     }
     int best = -1;
     float best_g = static_cast<float>(min_gradient);
@@ -74,7 +73,7 @@ std::optional<std::pair<double, double>> ChordEdges(const cv::Mat& image,
     return true;
   };
   double left, right;
-  if (!find(centre - half_chord, &left) || !find(centre + half_chord, &right)) {
+  if (!find(centre - half_chord, -1.0, &left) || !find(centre + half_chord, 1.0, &right)) {
     return std::nullopt;
   }
   return std::make_pair(left, right);
@@ -169,7 +168,7 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
   // a straight strip lies on its centre line; widths are made perpendicular to the axis.
   std::vector<Eigen::Vector2d> midpoints_px, lefts_px, rights_px;
   std::vector<double> widths;
-  const double t0 = e[0] - 0.4 * green_len, t1 = e[3] + 2.0 * yellow_len;
+  const double t0 = e[0] - 0.4 * green_len, t1 = e[3] + 0.8 * yellow_len;
   const bool along_rows = std::abs(seed.direction.y()) >= std::abs(seed.direction.x());
   const double du = along_rows ? seed.direction.x() : seed.direction.y();
   const double dv = along_rows ? seed.direction.y() : seed.direction.x();
@@ -260,38 +259,6 @@ PenImageMeasurement MeasurePen(const cv::Mat& bgr,
     if (!bend) normal_matrix(2, 2) = 1;
     return Eigen::Vector3d(normal_matrix.ldlt().solve(rhs));
   };
-  // Each side on its own: a chord whose edge lies off its side's curve took that edge from
-  // something beside the pen (a palm or finger of the pen's own darkness, whose outline the
-  // gradient found instead); such chords are left out, twice, and the curves fitted again.
-  auto residual = [&](const Eigen::Vector3d& curve, const Eigen::Vector2d& p) {
-    const double t = (p - raw_fit.centroid).dot(along);
-    return std::abs((p - raw_fit.centroid).dot(across) - curve(0) - curve(1) * t -
-                    curve(2) * t * t);
-  };
-  for (int pass = 0; pass < 2; ++pass) {
-    const Eigen::Vector3d left_curve = fit_parabola(lefts_px),
-                          right_curve = fit_parabola(rights_px);
-    std::vector<double> left_residuals, right_residuals;
-    for (size_t i = 0; i < lefts_px.size(); ++i) {
-      left_residuals.push_back(residual(left_curve, lefts_px[i]));
-      right_residuals.push_back(residual(right_curve, rights_px[i]));
-    }
-    const double left_limit = std::max(options.max_side_deviation_px, 4 * Median(left_residuals));
-    const double right_limit = std::max(options.max_side_deviation_px, 4 * Median(right_residuals));
-    std::vector<Eigen::Vector2d> kept_lefts, kept_rights, kept_midpoints;
-    std::vector<double> kept_widths;
-    for (size_t i = 0; i < lefts_px.size(); ++i) {
-      if (left_residuals[i] > left_limit || right_residuals[i] > right_limit) continue;
-      kept_lefts.push_back(lefts_px[i]), kept_rights.push_back(rights_px[i]);
-      kept_midpoints.push_back(midpoints_px[i]), kept_widths.push_back(widths[i]);
-    }
-    if (static_cast<int>(kept_lefts.size()) < options.min_axis_points) {
-      result.message = "silhouette is not straight";
-      return result;
-    }
-    lefts_px = std::move(kept_lefts), rights_px = std::move(kept_rights);
-    midpoints_px = std::move(kept_midpoints), widths = std::move(kept_widths);
-  }
   const Eigen::Vector3d parabola = 0.5 * (fit_parabola(lefts_px) + fit_parabola(rights_px));
   std::vector<Eigen::Vector2d> normalised;
   const int samples = std::max(2, options.axis_samples);

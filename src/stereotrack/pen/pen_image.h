@@ -2,13 +2,12 @@
 
 // Measures the banded pen in one raw (distorted) image around a hypothesis of where it lies:
 //  - the silhouette: the image rows that cross the pen (its columns when it lies nearer
-//    horizontal) give both edges, each at the peak of the summed B+G+R gradient's magnitude
-//    (subpixel by a parabola); chords narrowed by something in front of the pen (a finger: off
-//    the line the widths follow) or with an edge off its side's curve are left out; each edge is
-//    fitted with a parabola across the pen (the lens bends it) and the axis taken half way
-//    between them; a few of its points, undistorted, give the image of the
-//    axis as a line in normalised coordinates (the plane through the camera centre that holds
-//    the axis);
+//    horizontal) give both edges, each at the peak of the summed B+G+R gradient (subpixel by a
+//    parabola); chords narrowed by something in front of the pen (a finger: off the line the
+//    widths follow along the axis) are left out; each edge is fitted with a parabola across the pen
+//    (the lens bends it) and the axis taken half way between them; a few of its points,
+//    undistorted, give the image of the axis as a line in normalised coordinates (the plane through
+//    the camera centre that holds the axis);
 //  - the four band edges: profiles along the pen at several offsets from its middle, each edge
 //    where the colour, projected on the line from the neighbouring colour to the band's colour,
 //    crosses half way (an anti-aliased pixel mixes the two colours linearly, so this is the
@@ -57,9 +56,6 @@ struct PenMeasureOptions {
   /// a finger in front of the pen narrows the chords it covers, and their midpoints would tilt
   /// the axis.
   double max_width_deviation_px = 0.5;
-  /// Largest distance of a silhouette edge point from its side's fitted curve (px; or four
-  /// times the median distance, if larger).
-  double max_side_deviation_px = 0.4;
   /// Fewest silhouette midpoints for an axis.
   int min_axis_points = 6;
   /// Points of the fitted silhouette midline that are undistorted to give the axis line (the
