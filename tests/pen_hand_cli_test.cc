@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 
 #include "run_binary.h"
 #include "stereotrack/io/csv.h"
@@ -17,6 +19,18 @@
 
 namespace stereotrack {
 namespace {
+
+// `stereotrack pen` on a scene, then `eval --json` of its trace against the truth: the summary,
+// or none (with the failure recorded) when either command fails.
+std::optional<nlohmann::json> TrackAndScore(const std::string& scene, const std::string& out) {
+  const RunResult tracked = RunStereotrack("pen --input " + scene + " --out " + out);
+  EXPECT_EQ(tracked.exit_code, 0) << tracked.err;
+  const RunResult scored =
+      RunStereotrack("eval --json --truth " + scene + "/truth.csv --estimate " + out);
+  EXPECT_EQ(scored.exit_code, 0) << scored.err;
+  if (tracked.exit_code != 0 || scored.exit_code != 0) return std::nullopt;
+  return nlohmann::json::parse(scored.out);
+}
 
 TEST(PenHandCli, TheTruthCountsTheBandEdgesEachCameraSeesPastTheHand) {
   TestFolder folder;
@@ -40,13 +54,9 @@ TEST(PenHandCli, TheTruthCountsTheBandEdgesEachCameraSeesPastTheHand) {
   EXPECT_GT(hidden, truth.NumRows());  // the hand hides edges in most views
   EXPECT_GT(two_each, 0);              // and leaves two in each now and then
 
-  const std::string out = folder / "pen.csv";
-  const RunResult tracked = RunStereotrack("pen --input " + scene + " --out " + out);
-  ASSERT_EQ(tracked.exit_code, 0) << tracked.err;
-  const RunResult scored =
-      RunStereotrack("eval --json --truth " + scene + "/truth.csv --estimate " + out);
-  ASSERT_EQ(scored.exit_code, 0) << scored.err;
-  const nlohmann::json summary = nlohmann::json::parse(scored.out);
+  const std::optional<nlohmann::json> scored = TrackAndScore(scene, folder / "pen.csv");
+  ASSERT_TRUE(scored);
+  const nlohmann::json& summary = *scored;
   const nlohmann::json& classes = summary.at("edges_visible");
   EXPECT_EQ(classes.at("2+ in each view").at("frames").get<int>(), two_each);
   EXPECT_EQ(classes.at("2+ in each view").at("frames").get<int>() +
@@ -74,13 +84,9 @@ TEST(PenHandCli, FindsRandomPensWhoseBandsShowPastTheFingers) {
         RunStereotrack("simulate pen --hand --random-pen --frames 30 --seed " +
                        std::to_string(seed) + " --out " + scene);
     ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
-    const std::string out = folder / "pen.csv";
-    const RunResult tracked = RunStereotrack("pen --input " + scene + " --out " + out);
-    ASSERT_EQ(tracked.exit_code, 0) << tracked.err;
-    const RunResult scored =
-        RunStereotrack("eval --json --truth " + scene + "/truth.csv --estimate " + out);
-    ASSERT_EQ(scored.exit_code, 0) << scored.err;
-    const nlohmann::json summary = nlohmann::json::parse(scored.out);
+    const std::optional<nlohmann::json> scored = TrackAndScore(scene, folder / "pen.csv");
+    ASSERT_TRUE(scored);
+    const nlohmann::json& summary = *scored;
     const nlohmann::json& two = summary.at("edges_visible").at("2+ in each view");
     std::cout << "seed " << seed << ": found " << two.at("detected") << " of " << two.at("frames")
               << " frames with two band edges or more in each view; tip "
