@@ -267,7 +267,8 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
     }
   }
   if (truth.Has("edges_visible_left") && truth.Has("edges_visible_right")) {
-    result.visibility = {{"4 in each view"}, {"2+ in each view"}, {"<2 in a view"}};
+    result.visibility = {
+        {"4 in each view", 4, 4}, {"2+ in each view", 2, 4}, {"<2 in a view", 0, 1}};
     for (int t = 0; t < truth.NumRows(); ++t) {
       if (!Found(truth, t)) continue;
       const double seen =
@@ -275,7 +276,7 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
       const auto match = estimate_rows.find(static_cast<int>(truth.Number(t, "frame")));
       const bool found = match != estimate_rows.end() && Found(estimate, match->second);
       for (Evaluation::VisibilityClass& c : result.visibility) {
-        const bool in = c.name[0] == '4' ? seen >= 4 : c.name[0] == '2' ? seen >= 2 : seen < 2;
+        const bool in = seen >= c.fewest && seen <= c.most;
         c.frames += in;
         c.detected += in && found;
       }

@@ -108,6 +108,9 @@ struct Evaluation {
   /// "<2 in a view" (the first lies within the second).
   struct VisibilityClass {
     std::string name;
+    /// The fewer of the two cameras' visible edges lies in fewest..most.
+    int fewest = 0;
+    int most = 4;
     int frames = 0;
     int detected = 0;
   };
