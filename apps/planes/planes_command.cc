@@ -74,6 +74,12 @@ void AddPlanesCommand(CLI::App& app) {
                    "Seed of the plane search's random samples (the same seed, the same planes)")
       ->capture_default_str();
   command
+      ->add_option("--correct-rows",
+                   job->options.correct_rows,
+                   "A rectified pair (--rectified, --middlebury): estimate the vertical "
+                   "disparity left in it from the matches and correct it (true/false)")
+      ->capture_default_str();
+  command
       ->add_option("--photometric-links",
                    job->options.photometric_links,
                    "Link a plane's points only where the images agree between them under it "

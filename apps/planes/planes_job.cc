@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
@@ -22,6 +23,11 @@ namespace stereotrack::apps {
 namespace {
 
 namespace fs = std::filesystem;
+
+// A rectified pair whose rows disagree by more than this somewhere (px) gets a warning: the
+// rectification does not fit the images (Middlebury: Playtable 0.50, Motorcycle 0.31, Shelves
+// 0.24, Piano 0.21, the perfectly rectified PlaytableP 0.05).
+constexpr double kRowWarningPx = 0.3;
 
 void RequireUsage(bool ok, const std::string& message) {
   if (!ok) throw UsageError(message);
@@ -180,6 +186,17 @@ const std::vector<std::string>& PlanesColumns() {
   return columns;
 }
 
+nlohmann::json RowOffsetJson(const RowOffsetFit& fit) {
+  return {{"offset_px", fit.model.offset_px},
+          {"rotation_px", fit.model.rotation_px},
+          {"tilt_px", fit.model.tilt_px},
+          {"per_disparity", fit.model.per_disparity},
+          {"stddev", {fit.stddev(0), fit.stddev(1), fit.stddev(2), fit.stddev(3)}},
+          {"sigma_px", fit.sigma_px},
+          {"matches", fit.inliers},
+          {"max_px", fit.max_abs_px}};
+}
+
 std::string PlanesLine(const PlanesResult& r) {
   nlohmann::json planes = nlohmann::json::array();
   for (const FoundPlane& p : r.planes) {
@@ -190,9 +207,10 @@ std::string PlanesLine(const PlanesResult& r) {
                       {"area_mm2", p.area_mm2},
                       {"class", p.kind}});
   }
-  return nlohmann::json{
-      {"frame", r.frame}, {"time_s", r.time_s}, {"matches", r.matches.size()}, {"planes", planes}}
-      .dump();
+  nlohmann::json line = {
+      {"frame", r.frame}, {"time_s", r.time_s}, {"matches", r.matches.size()}, {"planes", planes}};
+  if (r.row_offset) line["rows"] = RowOffsetJson(*r.row_offset);
+  return line.dump();
 }
 
 std::string PerFramePath(const std::string& pattern, int frame, std::optional<int> frames) {
@@ -244,6 +262,10 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
   RateMeter meter;
   std::unique_ptr<PlanesPipeline> pipeline;
   int with_planes = 0, misfits = 0, plane_rows = 0;
+  // The rows' model over the run: each coefficient's mean, the largest shift of any frame.
+  int rows_fitted = 0;
+  Eigen::Vector4d rows_sum = Eigen::Vector4d::Zero();
+  double rows_max_px = 0;
   long total_matches = 0, total_points = 0;
   std::string first_message;
   RunnerOptions runner_options = job.runner;
@@ -279,6 +301,28 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
                            number(m.left_px.y())});
       }
       total_points += m.triangulated;
+    }
+    if (result.row_offset) {
+      const RowOffsetFit& fit = *result.row_offset;
+      rows_sum += Eigen::Vector4d(
+          fit.model.offset_px, fit.model.rotation_px, fit.model.tilt_px, fit.model.per_disparity);
+      if (fit.max_abs_px > kRowWarningPx && rows_max_px <= kRowWarningPx) {
+        spdlog::warn(
+            "frame {}: the pair's rows disagree by up to {:.2f} px (an offset of {:+.2f} px, as if "
+            "the right camera had turned {:+.3f} deg about its x axis; rotation {:+.2f}, tilt "
+            "{:+.2f} px at the edges, {:+.4f} px per px of disparity): the rectification does not "
+            "quite fit these images{}",
+            result.frame,
+            fit.max_abs_px,
+            fit.model.offset_px,
+            std::atan(fit.model.offset_px / rig->right().fy()) * 180 / M_PI,
+            fit.model.rotation_px,
+            fit.model.tilt_px,
+            fit.model.per_disparity,
+            options.correct_rows ? "; corrected" : " (--correct-rows true corrects it)");
+      }
+      rows_max_px = std::max(rows_max_px, fit.max_abs_px);
+      ++rows_fitted;
     }
     if (!job.ply.empty()) WriteFramePly(PerFramePath(job.ply, result.frame, num_frames), result);
     outputs.Send(PlanesLine(result));
@@ -343,6 +387,16 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
       {"runner", RunnerJson(stats, job.stats)},
       {"outputs", OutputsJson(outputs)},
       {"output", job.out}};
+  if (rows_fitted > 0) {
+    const Eigen::Vector4d mean = rows_sum / rows_fitted;
+    summary["rows"] = {{"frames", rows_fitted},
+                       {"corrected", options.correct_rows},
+                       {"offset_px", mean(0)},
+                       {"rotation_px", mean(1)},
+                       {"tilt_px", mean(2)},
+                       {"per_disparity", mean(3)},
+                       {"max_px", rows_max_px}};
+  }
   if (!first_message.empty()) summary["message"] = first_message;
   pictures.AddTo(&summary);
   return summary;

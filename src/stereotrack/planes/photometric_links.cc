@@ -25,14 +25,16 @@ PhotometricLinkTest::PhotometricLinkTest(const cv::Mat& left,
                                          const StereoRig& rig,
                                          const std::vector<Eigen::Vector2d>& pixels,
                                          const std::vector<Eigen::Vector2d>& undistorted,
-                                         const PhotometricLinkOptions& options)
+                                         const PhotometricLinkOptions& options,
+                                         std::optional<RowOffset> rows)
     : left_(left),
       right_(right),
       rig_(rig),
       pixels_(pixels),
       undistorted_(undistorted),
       right_from_left_(rig.right_from_left()),
-      options_(options) {
+      options_(options),
+      rows_(rows) {
   options_.Check();
   CHECK(left.type() == CV_8UC1 && right.type() == CV_8UC1,
         "photometric links need 8-bit grey images");
@@ -92,7 +94,11 @@ int PhotometricLinkTest::Sample(const Plane& plane,
   if (!(depth > 0 && std::isfinite(depth))) return -1;
   const Eigen::Vector3d in_right = right_from_left_ * (ray * depth);
   if (in_right.z() <= 0) return -1;
-  const Eigen::Vector2d q = rig_.right().Project(in_right);
+  Eigen::Vector2d q = rig_.right().Project(in_right);
+  // In whole rows: a patch interpolated between rows is a blurred one, which on fine texture
+  // costs more correlation than the fraction of a row gains (Motorcycle's wall, rows 0.23 px
+  // off: found with 4 of 12 seeds uncorrected or corrected by whole rows, 1 of 12 by fractions).
+  if (rows_) q.y() += std::round(rows_->At({x, y}, x - q.x()));
   // Checked before the conversion: a plane nearly along the ray puts q anywhere.
   if (!(q.x() >= h && q.y() >= h && q.x() < right_.cols - h - 1 && q.y() < right_.rows - h - 1)) {
     return 0;

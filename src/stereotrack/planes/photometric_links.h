@@ -9,10 +9,12 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "stereotrack/core/stereo_rig.h"
 #include "stereotrack/estimate/plane.h"
+#include "stereotrack/estimate/row_offset.h"
 
 namespace stereotrack {
 
@@ -34,13 +36,15 @@ struct PhotometricLinkOptions {
 class PhotometricLinkTest {
  public:
   // 8-bit grey images of the rig's cameras; the points' raw left pixels and their undistorted
-  // coordinates (all kept by reference: they must outlive the test).
+  // coordinates (all kept by reference: they must outlive the test); `rows`: a rectified
+  // pair's vertical disparity, added in whole rows to every right pixel the plane predicts.
   PhotometricLinkTest(const cv::Mat& left,
                       const cv::Mat& right,
                       const StereoRig& rig,
                       const std::vector<Eigen::Vector2d>& pixels,
                       const std::vector<Eigen::Vector2d>& undistorted,
-                      const PhotometricLinkOptions& options = {});
+                      const PhotometricLinkOptions& options = {},
+                      std::optional<RowOffset> rows = std::nullopt);
 
   // Points i and j (a PlaneLinkTest).
   bool operator()(const Plane& plane, int i, int j) const;
@@ -58,6 +62,7 @@ class PhotometricLinkTest {
   const std::vector<Eigen::Vector2d>& undistorted_;
   Rigid3d right_from_left_;
   PhotometricLinkOptions options_;
+  std::optional<RowOffset> rows_;
 };
 
 }  // namespace stereotrack

@@ -183,15 +183,25 @@ class PlanesTracker final : public PlanesPipeline {
         result.matches.push_back(m->match);
       }
     };
-    std::vector<std::optional<MeasuredMatch>> measured(matches.size());
+    std::vector<std::optional<StereoMatch>> refined(matches.size());
     cv::parallel_for_(cv::Range(0, static_cast<int>(matches.size())), [&](const cv::Range& range) {
       for (int k = range.start; k < range.end; ++k) {
         const HammingMatch& m = matches[k];
-        measured[k] =
-            Measure({{lp[m.query].x, lp[m.query].y}, {rp[m.train].x, rp[m.train].y}, m.distance},
-                    l.undistorted.empty() ? nullptr : &l.undistorted[m.query],
-                    left,
-                    right);
+        refined[k] =
+            Refine({{lp[m.query].x, lp[m.query].y}, {rp[m.train].x, rp[m.train].y}, m.distance},
+                   left,
+                   right);
+      }
+    });
+    if (options_.rectified) result.row_offset = FitRowOffset(refined, left.size());
+    const RowOffset* rows =
+        result.row_offset && options_.correct_rows ? &result.row_offset->model : nullptr;
+    std::vector<std::optional<MeasuredMatch>> measured(matches.size());
+    cv::parallel_for_(cv::Range(0, static_cast<int>(matches.size())), [&](const cv::Range& range) {
+      for (int k = range.start; k < range.end; ++k) {
+        if (!refined[k]) continue;
+        measured[k] = Triangulated(
+            *refined[k], l.undistorted.empty() ? nullptr : &l.undistorted[matches[k].query], rows);
       }
     });
     keep(measured);
@@ -221,11 +231,11 @@ class PlanesTracker final : public PlanesPipeline {
                                      std::max(depths->first, options_.min_depth_mm),
                                      std::min(depths->second, options_.max_depth_mm),
                                      options_.epipolar_search_options);
-              if (found) {
-                measured[k] = Measure({at, *found, -1},
-                                      l.undistorted.empty() ? nullptr : &l.undistorted[q],
-                                      left,
-                                      right);
+              if (!found) continue;
+              const std::optional<StereoMatch> match = Refine({at, *found, -1}, left, right);
+              if (match) {
+                measured[k] =
+                    Triangulated(*match, l.undistorted.empty() ? nullptr : &l.undistorted[q], rows);
               }
             }
           });
@@ -240,7 +250,8 @@ class PlanesTracker final : public PlanesPipeline {
     }
     PlaneLinkTest link_test;
     if (options_.photometric_links) {
-      link_test = PhotometricLinkTest(left, right, rig_, pixels, undistorted, options_.photometric);
+      link_test = PhotometricLinkTest(
+          left, right, rig_, pixels, undistorted, options_.photometric, OptionalOf(rows));
     }
     labeller_.Label(
         ExtractPlanes(points, options_.planes, &pixels, link_test), match_of_point, &result);
@@ -275,22 +286,31 @@ class PlanesTracker final : public PlanesPipeline {
            a.left.size() == b.left.size() && a.right.size() == b.right.size();
   }
 
-  // A pair (`left_undistorted`: its left pixel's undistorted coordinates where known) refined
-  // to a fraction of a pixel and triangulated; nothing where the refinement refuses it (off
-  // by whole pixels or on a flat patch: not a reliable match).
-  std::optional<MeasuredMatch> Measure(StereoMatch match,
-                                       const Eigen::Vector2d* left_undistorted,
-                                       const cv::Mat& left,
-                                       const cv::Mat& right) const {
-    if (options_.subpixel) {
-      const std::optional<Eigen::Vector2d> refined =
-          RefineMatch(left, right, match.left_px, match.right_px, options_.subpixel_options);
-      if (!refined) return std::nullopt;
-      match.right_px = *refined;
-    }
+  // A pair refined to a fraction of a pixel (unchanged without the subpixel step); nothing
+  // where the refinement refuses it (off by whole pixels or on a flat patch: not a reliable
+  // match).
+  std::optional<StereoMatch> Refine(StereoMatch match,
+                                    const cv::Mat& left,
+                                    const cv::Mat& right) const {
+    if (!options_.subpixel) return match;
+    const std::optional<Eigen::Vector2d> refined =
+        RefineMatch(left, right, match.left_px, match.right_px, options_.subpixel_options);
+    if (!refined) return std::nullopt;
+    match.right_px = *refined;
+    return match;
+  }
+
+  // A refined pair (`left_undistorted`: its left pixel's undistorted coordinates where known)
+  // triangulated, its right row first corrected by `rows` where given (the match keeps the
+  // pixel it was found at).
+  MeasuredMatch Triangulated(StereoMatch match,
+                             const Eigen::Vector2d* left_undistorted,
+                             const RowOffset* rows) const {
+    Eigen::Vector2d right_px = match.right_px;
+    if (rows) right_px.y() -= rows->At(match.left_px, match.left_px.x() - right_px.x());
     const Eigen::Vector2d l =
         left_undistorted ? *left_undistorted : rig_.left().UndistortPoint(match.left_px);
-    const Eigen::Vector2d r = rig_.right().UndistortPoint(match.right_px);
+    const Eigen::Vector2d r = rig_.right().UndistortPoint(right_px);
     const std::optional<Eigen::Vector3d> x =
         Triangulate(options_.triangulation, l, r, right_from_left_);
     if (x && x->z() >= options_.min_depth_mm && x->z() <= options_.max_depth_mm) {
@@ -303,6 +323,23 @@ class PlanesTracker final : public PlanesPipeline {
           options_.subpixel ? options_.subpixel_sigma_px : options_.whole_pixel_sigma_px);
     }
     return MeasuredMatch{match, l};
+  }
+
+  // The rows' model of the refined matches (RowOffset), where they determine it.
+  std::optional<RowOffsetFit> FitRowOffset(const std::vector<std::optional<StereoMatch>>& refined,
+                                           const cv::Size& size) const {
+    std::vector<Eigen::Vector2d> left_px, right_px;
+    for (const std::optional<StereoMatch>& m : refined) {
+      if (!m) continue;
+      left_px.push_back(m->left_px);
+      right_px.push_back(m->right_px);
+    }
+    return stereotrack::FitRowOffset(
+        left_px, right_px, size.width, size.height, options_.row_offset);
+  }
+
+  static std::optional<RowOffset> OptionalOf(const RowOffset* rows) {
+    return rows ? std::optional<RowOffset>(*rows) : std::nullopt;
   }
 
   // xl - xr of a point at `depth_mm` on the left camera's axis, for a rectified rig.
@@ -374,6 +411,7 @@ void PlanesOptions::Check() const {
               "planes: expected max features > 0, band > 0, 0 < min depth < max depth and "
               "positive matching sigmas");
   subpixel_options.Check();
+  row_offset.Check();
   planes.Check();
   photometric.Check();
   labels.Check();

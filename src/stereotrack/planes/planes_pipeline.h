@@ -18,6 +18,7 @@
 #include "stereotrack/detect/binary_features.h"
 #include "stereotrack/detect/hamming_matcher.h"
 #include "stereotrack/detect/subpixel_match.h"
+#include "stereotrack/estimate/row_offset.h"
 #include "stereotrack/estimate/two_view_triangulation.h"
 #include "stereotrack/planes/photometric_links.h"
 #include "stereotrack/planes/plane_labeller.h"
@@ -31,6 +32,14 @@ struct PlanesOptions {
   HammingMatchOptions matching;
   /// The pair is rectified (rows are epipolar lines): matches within band_px of the same row.
   bool rectified = false;
+  /// A rectified pair: the vertical disparity left in it (RowOffset: an offset, a rotation and
+  /// a tilt of the rows, a part growing with the disparity) is estimated from the refined
+  /// matches (PlanesResult::row_offset) and, with this, corrected where a right pixel is
+  /// triangulated and where the photometric links predict one (in whole rows there). PlaytableP
+  /// with its right image moved down one row: the floor 3.4 deg, 38 % off without, 1.0 deg,
+  /// 1.2 % with it. Middlebury's own imperfect pairs (0.08-0.23 px on average) barely move.
+  bool correct_rows = true;
+  RowOffsetOptions row_offset;
   /// Half-width of the epipolar band (px).
   double band_px = 2;
   /// Depth range searched and kept (mm, along the left camera's axis).

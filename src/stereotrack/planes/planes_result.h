@@ -4,10 +4,12 @@
 // planes it found among their points.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "stereotrack/estimate/plane.h"
+#include "stereotrack/estimate/row_offset.h"
 
 namespace stereotrack {
 
@@ -53,6 +55,10 @@ struct PlanesResult {
   /// Matches found by correlation along epipolar lines (beside the descriptor matches).
   int searched_matches = 0;
   std::vector<StereoMatch> matches;
+  /// A rectified pair's vertical disparity as its matches measured it (corrected with
+  /// PlanesOptions::correct_rows); nothing for an unrectified pair or where the matches did
+  /// not determine it.
+  std::optional<RowOffsetFit> row_offset;
   /// The matching error the points' sigmas were made with (px; measured per pair by default).
   double matching_sigma_px = 0;
   /// Largest first.
