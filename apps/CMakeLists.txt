@@ -25,6 +25,7 @@ add_library(stereotrack_cli STATIC
   calibrate/calibration_job.cc
   calibrate/board_command.cc
   calibrate/rig_command.cc
+  calibrate/rig_refine_command.cc
   simulate/simulate_command.cc
   simulate/simulation_job.cc
   simulate/scene_recipes.cc

@@ -64,6 +64,11 @@ stereotrack_add_test(planes_cli_test
   DEPS stereotrack::io nlohmann_json::nlohmann_json opencv_videoio opencv_imgcodecs)
 add_dependencies(planes_cli_test stereotrack)
 
+stereotrack_add_test(rig_refine_cli_test
+  SRCS rig_refine_cli_test.cc
+  DEPS stereotrack::calib stereotrack::io nlohmann_json::nlohmann_json)
+add_dependencies(rig_refine_cli_test stereotrack)
+
 stereotrack_add_test(planes_rows_cli_test
   SRCS planes_rows_cli_test.cc
   DEPS stereotrack::estimate stereotrack::io nlohmann_json::nlohmann_json opencv_imgcodecs)

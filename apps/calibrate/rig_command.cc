@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "calibrate/rig_refine_command.h"
 #include "commands.h"
 #include "common/summary_json.h"
 #include "stereotrack/io/rig_file.h"
@@ -214,7 +215,7 @@ void AddRigCommand(CLI::App& app) {
       "rig",
       "Summarise a rig or camera file (OpenCV, OpenCV intrinsics+extrinsics, ROS) and "
       "convert between formats");
-  command->add_option("file", args->file, "Rig or camera file")->required();
+  command->add_option("file", args->file, "Rig or camera file");
   command->add_option("--right", args->right, "ROS: the right camera_info of a stereo pair");
   command->add_option("--extrinsics",
                       args->extrinsics,
@@ -227,7 +228,14 @@ void AddRigCommand(CLI::App& app) {
   command->add_option(
       "--out", args->out, "Converted file (ROS rig: <stem>_left.yaml and <stem>_right.yaml)");
   command->add_flag("--json", args->json, "Print the summary as JSON");
-  command->callback([args] { RunRig(*args); });
+  AddRigRefineCommand(command);
+  command->require_subcommand(0, 1);
+  command->callback([args, command] {
+    if (command->get_subcommands().empty()) {
+      if (args->file.empty()) throw UsageError("rig: give a rig or camera file (or: rig refine)");
+      RunRig(*args);
+    }
+  });
 }
 
 }  // namespace stereotrack::apps
