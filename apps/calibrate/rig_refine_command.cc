@@ -132,10 +132,11 @@ void RunRigRefine(RigRefineArgs args) {
   const std::vector<RigMatch> matches = Matches(args, source.get(), rig, &frames);
   const RigRefinement refined = RefineRig(rig, matches, args.options);
   if (!refined.refused.empty()) {
-    throw Error(fmt::format("rig refine: {} ({} frames of {}): {}; {} not written",
+    throw Error(fmt::format("rig refine: {} ({} frames of {}, {} matches): {}; {} not written",
                             args.rig,
                             frames,
                             source->Describe(),
+                            refined.matches,
                             refined.refused,
                             args.out));
   }
