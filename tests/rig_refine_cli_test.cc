@@ -94,6 +94,37 @@ TEST(RigRefineCli, TurnsAKnockedRigBackFromTwentyFramesOfTheRoom) {
   }
 }
 
+// planes --self-calibrate on 60 frames of a room: a rig knocked 0.3 degrees about x is turned
+// back at frame 40 (the third sample, one every 20 pairs) and the planes found from there on;
+// the true rig is not moved at all.
+TEST(RigRefineCli, PlanesSelfCalibratesAKnockedRigWithinFortyFrames) {
+  TestFolder folder;
+  const std::string scene = folder / "room";
+  ASSERT_EQ(RunStereotrack("simulate planes --frames 60 --seed 4 --out " + scene).exit_code, 0);
+  const StereoRig truth = ReadRig(scene + "/rig.yaml");
+  WriteRig(folder / "knocked.yaml", TurnRightCamera(truth, Eigen::Vector3d(0.3, 0, 0)));
+  for (const std::string rig : {folder / "knocked.yaml", scene + "/rig.yaml"}) {
+    const std::string saved = folder / "refined.yaml", out = folder / "planes.csv";
+    const RunResult run = RunStereotrack("planes --input " + scene + " --rig " + rig + " --out " +
+                                         out + " --self-calibrate --save-rig " + saved + " --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json summary = nlohmann::json::parse(run.out);
+    const double error = RightRotationDifferenceDeg(ReadRig(saved), truth);
+    std::cout << rig << ": " << summary["self_calibration"] << ", " << error
+              << " deg from the truth, planes in " << summary["frames_with_planes"]
+              << " of 60 frames\n";
+    EXPECT_LT(error, 0.02);
+    // Every frame from the one where it turned back (40) on has its planes.
+    EXPECT_GE(summary["frames_with_planes"].get<int>(), 20);
+    if (rig == scene + "/rig.yaml") {
+      EXPECT_EQ(summary["self_calibration"]["updates"].get<int>(), 0);
+      EXPECT_EQ(summary["frames_with_planes"].get<int>(), 60);
+    } else {
+      EXPECT_NE(run.err.find("frame 40: the rig refined"), std::string::npos) << run.err;
+    }
+  }
+}
+
 TEST(RigRefineCli, BadInput) {
   TestFolder folder;
   const std::string scene = folder / "room";

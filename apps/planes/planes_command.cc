@@ -79,6 +79,12 @@ void AddPlanesCommand(CLI::App& app) {
                    "A rectified pair (--rectified, --middlebury): estimate the vertical "
                    "disparity left in it from the matches and correct it (true/false)")
       ->capture_default_str();
+  command->add_flag("--self-calibrate",
+                    job->options.self_calibrate,
+                    "Refine the rig (the right camera's rotation, the baseline's direction) as "
+                    "the pairs come, from their own corners");
+  command->add_option(
+      "--save-rig", job->save_rig, "With --self-calibrate: the rig as refined, written at the end");
   command
       ->add_option("--photometric-links",
                    job->options.photometric_links,

@@ -72,6 +72,11 @@ PlanesJob ResolveInput(const PlanesJob& given) {
                  "planes: --overlay-image and --overlay-video need --overlay FILE or --view");
   }
   if (job.out.empty()) throw UsageError("planes: give --out FILE");
+  RequireUsage(job.save_rig.empty() || job.options.self_calibrate,
+               "planes: --save-rig needs --self-calibrate");
+  RequireUsage(job.save_rig.empty() || job.rig.empty() || !fs::exists(job.save_rig) ||
+                   !fs::equivalent(job.save_rig, job.rig),
+               "planes: --save-rig may not be the input rig (it is never overwritten)");
   return job;
 }
 
@@ -264,6 +269,9 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
   int with_planes = 0, misfits = 0, plane_rows = 0;
   // The rows' model over the run: each coefficient's mean, the largest shift of any frame.
   int rows_fitted = 0;
+  // The rig's changes under --self-calibrate, and the rig in use at the end.
+  int rig_updates = 0;
+  std::optional<StereoRig> refined_rig;
   Eigen::Vector4d rows_sum = Eigen::Vector4d::Zero();
   double rows_max_px = 0;
   long total_matches = 0, total_points = 0;
@@ -301,6 +309,19 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
                            number(m.left_px.y())});
       }
       total_points += m.triangulated;
+    }
+    if (result.rig_update) {
+      const RigUpdate& u = *result.rig_update;
+      spdlog::info(
+          "frame {}: the rig refined: the right camera turned {:.4f} deg, the epipolar RMS of {} "
+          "recent matches {:.3f} -> {:.3f} px",
+          result.frame,
+          u.turn_deg,
+          u.matches,
+          u.epipolar_rms_before_px,
+          u.epipolar_rms_after_px);
+      refined_rig = u.rig;
+      ++rig_updates;
     }
     if (result.row_offset) {
       const RowOffsetFit& fit = *result.row_offset;
@@ -396,6 +417,15 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
                        {"tilt_px", mean(2)},
                        {"per_disparity", mean(3)},
                        {"max_px", rows_max_px}};
+  }
+  if (options.self_calibrate && rig) {
+    const StereoRig final_rig = refined_rig.value_or(*rig);
+    summary["self_calibration"] = {{"updates", rig_updates},
+                                   {"turned_deg", RightRotationDifferenceDeg(final_rig, *rig)}};
+    if (!job.save_rig.empty()) {
+      WriteRig(job.save_rig, final_rig);
+      summary["self_calibration"]["saved"] = job.save_rig;
+    }
   }
   if (!first_message.empty()) summary["message"] = first_message;
   pictures.AddTo(&summary);

@@ -33,6 +33,8 @@ struct PlanesJob {
   std::string out;
   std::string matches;
   std::string points;
+  /// With options.self_calibrate: the rig as refined at the end, written here.
+  std::string save_rig;
   std::string ply;
   /// The overlay: a window and/or a video; the AR picture from an image or a video.
   bool view = false;

@@ -1,7 +1,7 @@
 stereotrack_add_library(calib
   SRCS board.cc board_detector.cc board_render.cc calibration.cc coverage.cc
        readout_calibration.cc board_time_tracks.cc moving_board_calibration.cc
-       rig_matches.cc rig_refinement.cc stereo_calibration.cc temporal_calibration.cc track_interpolation.cc
+       online_rig_refinement.cc rig_matches.cc rig_refinement.cc stereo_calibration.cc temporal_calibration.cc track_interpolation.cc
   DEPS stereotrack::core stereotrack::detect Ceres::ceres opencv_calib3d)
 
 stereotrack_add_test(calib_test

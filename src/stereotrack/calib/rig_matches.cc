@@ -37,7 +37,19 @@ std::vector<RigMatch> MatchForRig(const cv::Mat& left,
               rig.image_size().width,
               rig.image_size().height);
   const cv::Mat l = Grey(left), r = Grey(right);
-  const BinaryFeatures lf = DetectOrb(l, options.features), rf = DetectOrb(r, options.features);
+  return MatchForRig(
+      l, r, DetectOrb(l, options.features), DetectOrb(r, options.features), rig, view, options);
+}
+
+std::vector<RigMatch> MatchForRig(const cv::Mat& l,
+                                  const cv::Mat& r,
+                                  const BinaryFeatures& lf,
+                                  const BinaryFeatures& rf,
+                                  const StereoRig& rig,
+                                  int view,
+                                  const RigMatchOptions& options) {
+  options.Check();
+  THROW_CHECK(l.type() == CV_8UC1 && r.type() == CV_8UC1, "rig refine: expected 8-bit grey images");
   const std::vector<cv::Point2f> lp = lf.Points(), rp = rf.Points();
   const std::vector<std::vector<int>> candidates =
       EpipolarBandCandidates(UndistortAll(rig.left(), lp),

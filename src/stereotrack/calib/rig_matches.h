@@ -33,4 +33,14 @@ std::vector<RigMatch> MatchForRig(const cv::Mat& left,
                                   int view,
                                   const RigMatchOptions& options = {});
 
+// The same from corners already found (options.features unused): 8-bit grey images and each
+// one's ORB corners, as a pipeline has them.
+std::vector<RigMatch> MatchForRig(const cv::Mat& left_grey,
+                                  const cv::Mat& right_grey,
+                                  const BinaryFeatures& left_corners,
+                                  const BinaryFeatures& right_corners,
+                                  const StereoRig& rig,
+                                  int view,
+                                  const RigMatchOptions& options = {});
+
 }  // namespace stereotrack

@@ -5,7 +5,7 @@ stereotrack_add_library(planes
   SRCS image_links.cc coherent_plane_search.cc plane_set.cc photometric_links.cc
        plane_labeller.cc planes_pipeline.cc planes_baseline.cc planes_scene.cc plane_overlay.cc
        plane_evaluation.cc
-  DEPS stereotrack::detect stereotrack::estimate stereotrack::io stereotrack::sim
+  DEPS stereotrack::calib stereotrack::detect stereotrack::estimate stereotrack::io stereotrack::sim
        stereotrack::viz stereotrack::eval opencv_features2d opencv_calib3d)
 
 stereotrack_add_test(planes_test

@@ -102,24 +102,26 @@ class DepthSupport {
 class PlanesTracker final : public PlanesPipeline {
  public:
   PlanesTracker(const StereoRig& rig, const PlanesOptions& options)
-      : rig_(rig), options_(options), labeller_(options.labels) {
+      : options_(options), labeller_(options.labels) {
     options_.Check();
-    focal_px_ = rig_.left().fx();
-    baseline_mm_ = rig_.BaselineMm();
-    right_from_left_ = rig_.right_from_left();
+    SetRig(rig);
+    if (options_.self_calibrate) {
+      self_calibration_ = std::make_unique<OnlineRigRefinement>(options_.self_calibration);
+    }
   }
 
   void Prepare(const StereoFrame& next) override {
     // At most two ahead: the one being processed and the one after it.
     while (prepared_.size() >= 2) prepared_.pop_front();
+    // The cameras copied: the rig may be refined (SetRig) while the corners are found.
     Prepared ahead{
         next,
         std::async(std::launch::async,
-                   [this, image = next.left] {
-                     return FindCorners(image, rig_.left(), !options_.rectified, options_.features);
+                   [this, image = next.left, camera = rig_.left()] {
+                     return FindCorners(image, camera, !options_.rectified, options_.features);
                    }),
-        std::async(std::launch::async, [this, image = next.right] {
-          return FindCorners(image, rig_.right(), !options_.rectified, options_.features);
+        std::async(std::launch::async, [this, image = next.right, camera = rig_.right()] {
+          return FindCorners(image, camera, !options_.rectified, options_.features);
         })};
     prepared_.push_back(std::move(ahead));
   }
@@ -150,6 +152,12 @@ class PlanesTracker final : public PlanesPipeline {
             : FindCorners(frame.left, rig_.left(), !options_.rectified, options_.features);
     const Corners r = right_corners.get();
     const cv::Mat &left = l.grey, &right = r.grey;
+    // The rig refined first, so that this pair's band search has it. (The cameras stay as they
+    // are: the corners' undistorted coordinates hold.)
+    if (self_calibration_) {
+      result.rig_update = self_calibration_->Observe(left, right, l.features, r.features, rig_);
+      if (result.rig_update) SetRig(result.rig_update->rig);
+    }
     const std::vector<cv::Point2f>&lp = l.pixels, &rp = r.pixels;
     result.keypoints_left = static_cast<int>(lp.size());
     result.keypoints_right = static_cast<int>(rp.size());
@@ -272,6 +280,7 @@ class PlanesTracker final : public PlanesPipeline {
   void Reset() override {
     labeller_.Reset();
     prepared_.clear();
+    if (self_calibration_) self_calibration_->Reset();
   }
 
  private:
@@ -280,6 +289,13 @@ class PlanesTracker final : public PlanesPipeline {
     StereoFrame frame;
     std::future<Corners> left, right;
   };
+
+  void SetRig(const StereoRig& rig) {
+    rig_ = rig;
+    focal_px_ = rig_.left().fx();
+    baseline_mm_ = rig_.BaselineMm();
+    right_from_left_ = rig_.right_from_left();
+  }
 
   static bool SameImages(const StereoFrame& a, const StereoFrame& b) {
     return a.left.data == b.left.data && a.right.data == b.right.data &&
@@ -401,6 +417,7 @@ class PlanesTracker final : public PlanesPipeline {
   double baseline_mm_ = 0;
   Rigid3d right_from_left_;
   std::deque<Prepared> prepared_;
+  std::unique_ptr<OnlineRigRefinement> self_calibration_;
 };
 
 }  // namespace
@@ -412,6 +429,7 @@ void PlanesOptions::Check() const {
               "positive matching sigmas");
   subpixel_options.Check();
   row_offset.Check();
+  if (self_calibrate) self_calibration.Check();
   planes.Check();
   photometric.Check();
   labels.Check();

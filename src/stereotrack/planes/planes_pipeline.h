@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "stereotrack/calib/online_rig_refinement.h"
 #include "stereotrack/core/frame.h"
 #include "stereotrack/core/stereo_rig.h"
 #include "stereotrack/detect/binary_features.h"
@@ -76,6 +77,10 @@ struct PlanesOptions {
   bool photometric_links = true;
   PhotometricLinkOptions photometric;
   PlaneLabellerOptions labels;
+  /// Refine the rig as the pairs come (OnlineRigRefinement on the pairs' own corners): a rig
+  /// knocked since its calibration is turned back, and the band search uses it from then on.
+  bool self_calibrate = false;
+  OnlineRigOptions self_calibration;
   /// With fewer band matches than this (and enough corners), the pipeline checks whether the
   /// images fit the rig's epipolar geometry at all and says so when not.
   int epipolar_check_below = 40;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "stereotrack/calib/online_rig_refinement.h"
 #include "stereotrack/estimate/plane.h"
 #include "stereotrack/estimate/row_offset.h"
 
@@ -59,6 +60,8 @@ struct PlanesResult {
   /// PlanesOptions::correct_rows); nothing for an unrectified pair or where the matches did
   /// not determine it.
   std::optional<RowOffsetFit> row_offset;
+  /// With PlanesOptions::self_calibrate: the rig changed at this pair (used for it and after).
+  std::optional<RigUpdate> rig_update;
   /// The matching error the points' sigmas were made with (px; measured per pair by default).
   double matching_sigma_px = 0;
   /// Largest first.
