@@ -3,7 +3,8 @@
 // by a shared machine's other load): plain sequential RANSAC (the reference's step, what the
 // baseline runs), the coherent search with links by distance alone, and the default, the
 // coherent search with photometric links. The points are the default pipeline's matches on
-// that pair. Then the whole baseline and default pipelines on that pair, on two cores.
+// that pair. The epipolar health of its matches. Then the whole baseline and default pipelines
+// on that pair, on two cores.
 // Run: build/bench/planes_bench --benchmark_repetitions=5; compare within one run.
 
 #include <benchmark/benchmark.h>
@@ -14,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "stereotrack/core/epipolar_health.h"
 #include "stereotrack/planes/image_links.h"
 #include "stereotrack/planes/photometric_links.h"
 #include "stereotrack/planes/plane_set.h"
@@ -29,7 +31,7 @@ struct RoomPair {
   StereoRig rig = sim::DefaultStereoRig();
   cv::Mat colour_left, colour_right, left, right;
   std::vector<UncertainPoint> points;
-  std::vector<Eigen::Vector2d> pixels, undistorted;
+  std::vector<Eigen::Vector2d> pixels, undistorted, right_undistorted;
 };
 
 const RoomPair& Room() {
@@ -47,6 +49,7 @@ const RoomPair& Room() {
       pair.points.push_back({m.point_mm, m.sigma_mm});
       pair.pixels.push_back(m.left_px);
       pair.undistorted.push_back(pair.rig.left().UndistortPoint(m.left_px));
+      pair.right_undistorted.push_back(pair.rig.right().UndistortPoint(m.right_px));
     }
     return pair;
   }();
@@ -86,6 +89,23 @@ void BM_NeighbourGraph(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(NeighbourGraph(room.pixels, radius, 16).size());
 }
 
+// The epipolar health of the pair's matches as the pipeline gathers it (each residual from
+// the undistorted points it has, then into the run's regions), to set against the pipeline's
+// own time below.
+void BM_EpipolarHealth(benchmark::State& state) {
+  const RoomPair& room = Room();
+  const Eigen::Matrix3d essential = room.rig.EssentialMatrix();
+  EpipolarHealth health(room.rig);
+  for (auto _ : state) {
+    for (size_t i = 0; i < room.pixels.size(); ++i) {
+      health.AddResidual(room.pixels[i],
+                         SignedEpipolarResidualPx(
+                             room.rig, essential, room.undistorted[i], room.right_undistorted[i]));
+    }
+  }
+  benchmark::DoNotOptimize(health.Report().median_px);
+}
+
 // The whole pipeline on the same pair on two cores (wall time: the default finds each image's
 // corners on a thread of its own and spreads parts of the plane search over OpenCV's threads).
 void BM_Pipeline(benchmark::State& state, const char* method) {
@@ -112,6 +132,7 @@ BENCHMARK(BM_CoherentDistanceLinks)
 BENCHMARK(BM_CoherentPhotometricLinks)
     ->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", Minimum);
+BENCHMARK(BM_EpipolarHealth)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", Minimum);
 BENCHMARK(BM_PipelineBaseline)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

@@ -11,6 +11,7 @@
 
 #include "common/overlay_sink.h"
 #include "common/stream_flags.h"
+#include "stereotrack/core/epipolar_health.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/middlebury_calib.h"
 #include "stereotrack/io/ply_file.h"
@@ -18,6 +19,7 @@
 #include "stereotrack/io/stereo_source.h"
 #include "stereotrack/planes/plane_overlay.h"
 #include "stereotrack/util/error.h"
+#include "stereotrack/util/median.h"
 
 namespace stereotrack::apps {
 namespace {
@@ -202,6 +204,15 @@ nlohmann::json RowOffsetJson(const RowOffsetFit& fit) {
           {"max_px", fit.max_abs_px}};
 }
 
+nlohmann::json HealthJson(const EpipolarHealthReport& report) {
+  return {{"matches", report.matches},
+          {"rms_px", report.rms_px},
+          {"median_px", report.median_px},
+          {"regions", {report.cols, report.rows}},
+          {"region_median_px", report.region_median_px},
+          {"region_matches", report.region_matches}};
+}
+
 std::string PlanesLine(const PlanesResult& r) {
   nlohmann::json planes = nlohmann::json::array();
   for (const FoundPlane& p : r.planes) {
@@ -215,6 +226,16 @@ std::string PlanesLine(const PlanesResult& r) {
   nlohmann::json line = {
       {"frame", r.frame}, {"time_s", r.time_s}, {"matches", r.matches.size()}, {"planes", planes}};
   if (r.row_offset) line["rows"] = RowOffsetJson(*r.row_offset);
+  if (!r.matches.empty()) {
+    std::vector<double> residuals;
+    double sum2 = 0;
+    for (const StereoMatch& m : r.matches) {
+      residuals.push_back(m.epipolar_px);
+      sum2 += m.epipolar_px * m.epipolar_px;
+    }
+    line["epipolar"] = {{"median_px", Median(residuals)},
+                        {"rms_px", std::sqrt(sum2 / residuals.size())}};
+  }
   return line.dump();
 }
 
@@ -266,6 +287,7 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
   OverlaySink pictures("stereotrack planes", job.view, job.overlay, job.fps);
   RateMeter meter;
   std::unique_ptr<PlanesPipeline> pipeline;
+  std::optional<EpipolarHealth> health;
   int with_planes = 0, misfits = 0, plane_rows = 0;
   // The rows' model over the run: each coefficient's mean, the largest shift of any frame.
   int rows_fitted = 0;
@@ -283,6 +305,7 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
     if (!pipeline) {
       if (!rig) rig = RectifiedRig(frame.left.size(), job.focal_px, job.baseline_mm);
       pipeline = CreatePlanesPipeline(job.method, *rig, options);
+      health.emplace(*rig);
     }
     const PlanesResult result = pipeline->Process(frame);
     clock->Lap("track");
@@ -290,6 +313,7 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
     plane_rows += static_cast<int>(result.planes.size());
     auto number = [](double v) { return CsvWriter::Format(v); };
     for (const StereoMatch& m : result.matches) {
+      health->AddResidual(m.left_px, m.epipolar_px);
       if (matches_table) {
         matches_table->Row({std::to_string(result.frame),
                             number(m.left_px.x()),
@@ -417,6 +441,14 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
                        {"tilt_px", mean(2)},
                        {"per_disparity", mean(3)},
                        {"max_px", rows_max_px}};
+  }
+  if (health) {
+    summary["epipolar"] = HealthJson(health->Report());
+    const std::string warning = health->Warning();
+    if (!warning.empty()) {
+      spdlog::warn("planes: {}", warning);
+      summary["epipolar"]["warning"] = warning;
+    }
   }
   if (options.self_calibrate && rig) {
     const StereoRig final_rig = refined_rig.value_or(*rig);

@@ -7,6 +7,8 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "stereotrack/core/epipolar_health.h"
+
 namespace stereotrack {
 
 PlanesBaseline::PlanesBaseline(const StereoRig& rig, const PlanesOptions& options)
@@ -58,6 +60,11 @@ PlanesResult PlanesBaseline::Process(const StereoFrame& frame) {
     cv::Mat homogeneous;
     cv::triangulatePoints(projection_left_, projection_right_, nl, nr, homogeneous);
     homogeneous.convertTo(homogeneous, CV_64F);
+    const Eigen::Matrix3d essential = rig_.EssentialMatrix();
+    for (size_t i = 0; i < nl.size(); ++i) {
+      result.matches[i].epipolar_px =
+          SignedEpipolarResidualPx(rig_, essential, {nl[i].x, nl[i].y}, {nr[i].x, nr[i].y});
+    }
     for (int i = 0; i < homogeneous.cols; ++i) {
       const double w = homogeneous.at<double>(3, i);
       if (w == 0) continue;

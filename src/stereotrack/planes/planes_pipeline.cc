@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "stereotrack/core/epipolar_health.h"
 #include "stereotrack/planes/planes_baseline.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/median.h"
@@ -295,6 +296,7 @@ class PlanesTracker final : public PlanesPipeline {
     focal_px_ = rig_.left().fx();
     baseline_mm_ = rig_.BaselineMm();
     right_from_left_ = rig_.right_from_left();
+    essential_ = rig_.EssentialMatrix();
   }
 
   static bool SameImages(const StereoFrame& a, const StereoFrame& b) {
@@ -327,6 +329,8 @@ class PlanesTracker final : public PlanesPipeline {
     const Eigen::Vector2d l =
         left_undistorted ? *left_undistorted : rig_.left().UndistortPoint(match.left_px);
     const Eigen::Vector2d r = rig_.right().UndistortPoint(right_px);
+    match.epipolar_px = SignedEpipolarResidualPx(
+        rig_, essential_, l, rows ? rig_.right().UndistortPoint(match.right_px) : r);
     const std::optional<Eigen::Vector3d> x =
         Triangulate(options_.triangulation, l, r, right_from_left_);
     if (x && x->z() >= options_.min_depth_mm && x->z() <= options_.max_depth_mm) {
@@ -416,6 +420,7 @@ class PlanesTracker final : public PlanesPipeline {
   double focal_px_ = 0;
   double baseline_mm_ = 0;
   Rigid3d right_from_left_;
+  Eigen::Matrix3d essential_;
   std::deque<Prepared> prepared_;
   std::unique_ptr<OnlineRigRefinement> self_calibration_;
 };

@@ -27,6 +27,9 @@ struct StereoMatch {
   double sigma_mm = 0;
   /// Index into PlanesResult::planes, -1 for none.
   int plane = -1;
+  /// Signed distance of the right pixel from the left one's epipolar line under the rig in
+  /// use (px, positive below it; SignedEpipolarResidualPx): what EpipolarHealth gathers.
+  double epipolar_px = 0;
 };
 
 struct FoundPlane {
