@@ -1,21 +1,9 @@
 #include "stereotrack/calib/rig_matches.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include "stereotrack/detect/subpixel_match.h"
 #include "stereotrack/util/error.h"
 
 namespace stereotrack {
-namespace {
-
-cv::Mat Grey(const cv::Mat& image) {
-  if (image.channels() == 1) return image;
-  cv::Mat grey;
-  cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  return grey;
-}
-
-}  // namespace
 
 void RigMatchOptions::Check() const {
   THROW_CHECK(band_px > 0 && min_depth_mm > 0 && max_depth_mm > min_depth_mm,
@@ -36,7 +24,7 @@ std::vector<RigMatch> MatchForRig(const cv::Mat& left,
               right.rows,
               rig.image_size().width,
               rig.image_size().height);
-  const cv::Mat l = Grey(left), r = Grey(right);
+  const cv::Mat l = GreyImage(left), r = GreyImage(right);
   return MatchForRig(
       l, r, DetectOrb(l, options.features), DetectOrb(r, options.features), rig, view, options);
 }

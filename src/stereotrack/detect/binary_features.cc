@@ -39,9 +39,15 @@ std::vector<cv::KeyPoint> SpreadOverGrid(
 
 }  // namespace
 
+cv::Mat GreyImage(const cv::Mat& image) {
+  if (image.channels() == 1) return image;
+  cv::Mat grey;
+  cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  return grey;
+}
+
 BinaryFeatures DetectOrb(const cv::Mat& image, const BinaryFeatureOptions& options) {
-  cv::Mat grey = image;
-  if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  const cv::Mat grey = GreyImage(image);
   const bool grid = options.grid_cols > 0 && options.grid_rows > 0;
   const cv::Ptr<cv::ORB> orb =
       cv::ORB::create(grid ? 4 * options.max_features : options.max_features,

@@ -37,4 +37,8 @@ struct BinaryFeatures {
 // `image`: 8-bit grey or BGR.
 BinaryFeatures DetectOrb(const cv::Mat& image, const BinaryFeatureOptions& options = {});
 
+// The 8-bit grey image the detectors work on: `image` itself where it has one channel, else
+// converted from BGR.
+cv::Mat GreyImage(const cv::Mat& image);
+
 }  // namespace stereotrack

@@ -17,13 +17,6 @@
 namespace stereotrack {
 namespace {
 
-cv::Mat Grey(const cv::Mat& image) {
-  if (image.channels() == 1) return image;
-  cv::Mat grey;
-  cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  return grey;
-}
-
 // One image's corners: the grey image, its ORB corners and descriptors, their pixels and
 // (unless the pair is rectified) their undistorted normalised coordinates.
 struct Corners {
@@ -38,7 +31,7 @@ Corners FindCorners(const cv::Mat& image,
                     bool undistort,
                     const BinaryFeatureOptions& options) {
   Corners corners;
-  corners.grey = Grey(image);
+  corners.grey = GreyImage(image);
   corners.features = DetectOrb(corners.grey, options);
   corners.pixels = corners.features.Points();
   if (undistort) corners.undistorted = UndistortAll(camera, corners.pixels);
