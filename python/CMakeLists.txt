@@ -20,6 +20,7 @@ pybind11_add_module(_stereotrack MODULE NO_EXTRAS
   src/bind_core.cc
   src/bind_io.cc
   src/bind_calib.cc
+  src/bind_rig_refine.cc
   src/bind_pen.cc
   src/bind_ball.cc
   src/bind_markerpen.cc

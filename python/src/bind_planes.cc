@@ -96,6 +96,12 @@ void BindResults(py::module_& m) {
             return Column<int>(r, [](const StereoMatch& s) { return s.plane; });
           },
           "Index into planes per match, -1 for none.")
+      .def_property_readonly(
+          "epipolar_px",
+          [](const PlanesResult& r) {
+            return Column<double>(r, [](const StereoMatch& s) { return s.epipolar_px; });
+          },
+          "Each match's signed distance from its epipolar line (right image px, + below).")
       .def("__repr__", [](const PlanesResult& r) {
         return fmt::format("PlanesResult(frame={}, {} matches, {} planes)",
                            r.frame,

@@ -17,6 +17,7 @@ namespace py = pybind11;
 void BindCore(py::module_& m);       // cameras, rigs, timing, rectification
 void BindIo(py::module_& m);         // rig/camera files, frame sources
 void BindCalib(py::module_& m);      // boards, detection, mono/stereo calibration
+void BindRigRefine(py::module_& m);  // a knocked rig corrected from natural features
 void BindPen(py::module_& m);        // PenTracker, WritingSurface, pen.yaml
 void BindBall(py::module_& m);       // BallTracker, goal.yaml
 void BindMarkerPen(py::module_& m);  // MarkerPenTracker, markerpen.yaml

@@ -44,6 +44,7 @@ PYBIND11_MODULE(_stereotrack, m) {
   BindCore(m);
   BindIo(m);
   BindCalib(m);
+  BindRigRefine(m);
   BindPen(m);
   BindBall(m);
   BindMarkerPen(m);

@@ -79,3 +79,35 @@ def test_bad_input(scene):
                                   board, (640, 480))
     with pytest.raises(stereotrack.UsageError):
         stereotrack.calibrate(images=str(scene / "left"), left=str(scene / "left"))
+
+
+def test_a_knocked_rig_refined_from_natural_features_as_rig_refine_does(scenes, tmp_path):
+    room = scenes("planes", frames=6, seed=2)
+    truth = stereotrack.read_rig(str(room / "rig.yaml"))
+    knocked = stereotrack.turn_right_camera(truth, [0.3, 0, 0])
+    assert abs(stereotrack.right_rotation_difference_deg(knocked, truth) - 0.3) < 1e-9
+    left, right, views = [], [], []
+    for view, frame in enumerate(stereotrack.open_stereo(str(room / "left"), str(room / "right"))):
+        l, r = stereotrack.match_for_rig(frame.left, frame.right, knocked)
+        left.append(l)
+        right.append(r)
+        views += [view] * len(l)
+    refined = stereotrack.refine_rig(knocked, np.vstack(left), np.vstack(right), views)
+    assert isinstance(refined, stereotrack.RigRefinement) and refined.refused == "", refined.refused
+    assert (refined.rotation_stddev_deg > 0).all() and (refined.direction_stddev_deg > 0).all()
+    assert (abs(refined.direction_deg) < 0.2).all()
+    assert refined.focal_scale == 1 and refined.focal_scale_stddev == 0  # not asked for
+    assert stereotrack.right_rotation_difference_deg(refined.rig, truth) < 0.02
+    assert refined.epipolar_rms_before_px > 3 and refined.epipolar_rms_after_px < 0.2
+    assert abs(refined.rotation_deg[0] + 0.3) < 0.02
+    # The command on the same frames and rig.
+    stereotrack.write_rig(str(tmp_path / "knocked.yaml"), knocked)
+    cli = json.loads(run_binary("rig", "refine", "--input", room, "--rig", tmp_path / "knocked.yaml",
+                                "--out", tmp_path / "refined.yaml", "--json"))
+    assert cli["matches"] == refined.matches
+    assert abs(cli["rotation_deg"][0] - refined.rotation_deg[0]) < 1e-9
+    # One view only: refused, with the reason.
+    one = stereotrack.refine_rig(knocked, left[0], right[0], [0] * len(left[0]))
+    assert "distinct view" in one.refused
+    with pytest.raises(stereotrack.UsageError, match="as many of each"):
+        stereotrack.refine_rig(knocked, left[0], right[0], [0])

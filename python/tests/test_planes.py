@@ -32,6 +32,8 @@ def test_finds_the_planes_the_command_line_finds(scenes, tmp_path):
     assert first.triangulated.dtype == bool and first.sigma_mm.shape == (n,)
     assert first.keypoints_right > 0 and 0 < first.matching_sigma_px < 1
     assert (first.sigma_mm[first.triangulated] > 0).all()
+    # The true rig: the matches centred on their epipolar lines (README: median -0.007 px).
+    assert first.epipolar_px.shape == (n,) and abs(np.median(first.epipolar_px)) < 0.05
     on_plane = first.plane_index == 0
     assert on_plane.sum() == first.planes[0].inliers
     distances = first.planes[0].plane.signed_distance(first.points_mm[on_plane])
