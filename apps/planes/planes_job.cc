@@ -76,6 +76,9 @@ PlanesJob ResolveInput(const PlanesJob& given) {
   if (job.out.empty()) throw UsageError("planes: give --out FILE");
   RequireUsage(job.save_rig.empty() || job.options.self_calibrate,
                "planes: --save-rig needs --self-calibrate");
+  RequireUsage(!job.options.self_calibrate || (!job.rectified && job.middlebury.empty()),
+               "planes: --self-calibrate refines the rig of an unrectified pair; a rectified "
+               "pair's rows are measured and corrected by --correct-rows");
   RequireUsage(job.save_rig.empty() || job.rig.empty() || !fs::exists(job.save_rig) ||
                    !fs::equivalent(job.save_rig, job.rig),
                "planes: --save-rig may not be the input rig (it is never overwritten)");
