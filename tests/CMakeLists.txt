@@ -29,7 +29,7 @@ add_dependencies(pen_long_test stereotrack)
 
 stereotrack_add_test(ball_cli_test
   SRCS ball_cli_test.cc
-  DEPS stereotrack::ball stereotrack::io nlohmann_json::nlohmann_json opencv_videoio)
+  DEPS stereotrack::ball stereotrack::calib stereotrack::io nlohmann_json::nlohmann_json opencv_videoio)
 add_dependencies(ball_cli_test stereotrack)
 
 stereotrack_add_test(ball_long_test

@@ -17,7 +17,9 @@
 
 #include "run_binary.h"
 #include "stereotrack/ball/goal_file.h"
+#include "stereotrack/calib/rig_refinement.h"
 #include "stereotrack/io/csv.h"
+#include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/test_folder.h"
 
 namespace stereotrack {
@@ -58,6 +60,19 @@ TEST(BallCli, TracksShotsPastDistractorsAndCommandsTheArm) {
   const nlohmann::json summary = nlohmann::json::parse(tracked.out);
   EXPECT_GT(summary["commands"].get<int>(), 10);
   EXPECT_GT(summary["command_latency_ms"]["count"].get<int>(), 10);
+  // The measured centres fit the true rig's epipolar geometry (a synchronised rig).
+  const nlohmann::json& epipolar = summary["epipolar"];
+  EXPECT_GE(epipolar["matches"].get<int>(), 20);
+  EXPECT_LT(std::abs(epipolar["median_px"].get<double>()), 0.1);
+  EXPECT_FALSE(epipolar.contains("warning")) << epipolar;
+  // The right camera turned 0.3 degrees about x: said, with how far.
+  WriteRig(folder / "knocked.yaml",
+           TurnRightCamera(ReadRig(scene + "/rig.yaml"), Eigen::Vector3d(0.3, 0, 0)));
+  const RunResult knocked =
+      RunStereotrack("ball --input " + scene + " --rig " + folder / "knocked.yaml" + " --out " +
+                     folder / "knocked.csv" + " --json");
+  ASSERT_EQ(knocked.exit_code, 0) << knocked.err;
+  EXPECT_NE(knocked.err.find("off their epipolar lines"), std::string::npos) << knocked.err;
 
   const RunResult scored =
       RunStereotrack("eval --truth " + scene + "/truth.csv --estimate " + csv + " --json");

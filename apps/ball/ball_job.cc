@@ -6,9 +6,11 @@
 #include <deque>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "common/overlay_sink.h"
 #include "common/stream_flags.h"
+#include "common/summary_json.h"
 #include "stereotrack/ball/ball_overlay.h"
 #include "stereotrack/ball/ball_pipeline.h"
 #include "stereotrack/ball/goal_file.h"
@@ -160,6 +162,10 @@ nlohmann::json RunBall(const BallJob& given) {
   std::deque<Eigen::Vector3d> trail;
   int trail_track = -1;
   RateMeter meter;
+  // The measured centres against the rig's epipolar geometry: only for synchronised cameras,
+  // where the ball does not move between the two exposures.
+  std::optional<EpipolarHealth> health;
+  if (rig.timing().Synchronised()) health.emplace(rig);
   // The overlay of one frame, shown and/or written; the viewer's keys act on the pipeline.
   auto show = [&](const StereoFrame& frame, const BallResult& result, double latency_ms) {
     if (result.track != trail_track) trail.clear();
@@ -225,6 +231,9 @@ nlohmann::json RunBall(const BallJob& given) {
       clock->Lap("view");
     }
     found += result.found;
+    if (health && result.found && result.seen[0] && result.seen[1]) {
+      health->Add(result.centre_px[0], result.centre_px[1]);
+    }
     if (result.track != last_track && result.track >= 0) ++tracks;
     if (result.track >= 0) last_track = result.track;
   };
@@ -252,6 +261,21 @@ nlohmann::json RunBall(const BallJob& given) {
                             {"outputs", OutputsJson(outputs)},
                             {"output", job.out}};
   pictures.AddTo(&summary);
+  if (health) {
+    summary["epipolar"] = HealthJson(health->Report());
+    const std::string warning = health->Warning();
+    if (!warning.empty()) {
+      spdlog::warn(
+          "ball: the ball's centres: {} (or the cameras do not expose together, which a moving "
+          "ball shows the same way: stereotrack calibrate-time)",
+          warning);
+      summary["epipolar"]["warning"] = warning;
+    }
+  } else {
+    summary["epipolar"] = {{"skipped",
+                            "the rig's cameras do not expose together (its timing keys): the "
+                            "ball's motion between them would count as misfit"}};
+  }
   if (job.stats) {
     // From a frame's arrival to its command sent.
     summary["command_latency_ms"] = {{"count", command_latency_ms.count()},

@@ -11,6 +11,7 @@
 
 #include "common/overlay_sink.h"
 #include "common/stream_flags.h"
+#include "common/summary_json.h"
 #include "stereotrack/core/epipolar_health.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/middlebury_calib.h"
@@ -205,15 +206,6 @@ nlohmann::json RowOffsetJson(const RowOffsetFit& fit) {
           {"sigma_px", fit.sigma_px},
           {"matches", fit.inliers},
           {"max_px", fit.max_abs_px}};
-}
-
-nlohmann::json HealthJson(const EpipolarHealthReport& report) {
-  return {{"matches", report.matches},
-          {"rms_px", report.rms_px},
-          {"median_px", report.median_px},
-          {"regions", {report.cols, report.rows}},
-          {"region_median_px", report.region_median_px},
-          {"region_matches", report.region_matches}};
 }
 
 std::string PlanesLine(const PlanesResult& r) {

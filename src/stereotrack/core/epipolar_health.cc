@@ -81,17 +81,21 @@ std::string EpipolarHealth::Warning(double limit_px) const {
       worst = report.region_median_px[k];
     }
   }
-  if (report.matches < 20 || std::abs(worst) <= limit_px) return {};
-  const auto [low, high] =
-      std::minmax_element(report.region_median_px.begin(), report.region_median_px.end());
+  if (report.matches < 5 || std::abs(worst) <= limit_px) return {};
+  double low = INFINITY, high = -INFINITY;
+  for (size_t k = 0; k < report.region_median_px.size(); ++k) {
+    if (report.region_matches[k] == 0) continue;
+    low = std::min(low, report.region_median_px[k]);
+    high = std::max(high, report.region_median_px[k]);
+  }
   return fmt::format(
       "the matches lie off their epipolar lines: median {:+.2f} px, {:+.2f} to {:+.2f} px by "
       "region of the image (RMS {:.2f} px over {}); as if the right camera had turned about "
       "{:.2f} deg since the calibration: `stereotrack rig refine` (or planes --self-calibrate) "
       "re-estimates it",
       report.median_px,
-      *low,
-      *high,
+      low,
+      high,
       report.rms_px,
       report.matches,
       std::atan(std::abs(worst) / rig_.right().fy()) * 180 / M_PI);

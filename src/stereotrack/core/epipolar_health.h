@@ -46,7 +46,8 @@ class EpipolarHealth {
   void AddResidual(const Eigen::Vector2d& left_px, double residual_px);
   EpipolarHealthReport Report() const;
   // Empty while the residuals say the rig fits; else what they say: where the median residual,
-  // overall or of a region with 20 matches or more, lies more than `limit_px` off the line.
+  // overall (of 5 matches or more) or of a region with 20 or more, lies more than `limit_px`
+  // off the line.
   std::string Warning(double limit_px = 0.5) const;
 
  private:
