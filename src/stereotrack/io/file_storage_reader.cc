@@ -19,10 +19,13 @@ FileStorageReader::FileStorageReader(const std::string& path) : path_(path) {
   buffer << file.rdbuf();
   std::string text = buffer.str();
   THROW_CHECK(
-      !text.empty(), "{}: the file is empty; expected OpenCV FileStorage YAML or XML", path);
+      !text.empty(), "{}: the file is empty; expected OpenCV FileStorage YAML, XML or JSON", path);
   const size_t first = text.find_first_not_of(" \t\r\n");
-  const bool is_opencv = first != std::string::npos && (text.compare(first, 5, "%YAML") == 0 ||
-                                                        text.compare(first, 5, "<?xml") == 0);
+  // What cv::FileStorage tells apart by its first characters: its YAML, XML and JSON (what it
+  // writes to a .json file).
+  const bool is_opencv =
+      first != std::string::npos && (text.compare(first, 5, "%YAML") == 0 ||
+                                     text.compare(first, 5, "<?xml") == 0 || text[first] == '{');
   if (!is_opencv) text = "%YAML:1.0\n---\n" + text;
   try {
     storage_.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
@@ -35,14 +38,14 @@ FileStorageReader::FileStorageReader(const std::string& path) : path_(path) {
     }();
     if (!where.empty()) {
       const int line = std::stoi(where[1]) - (is_opencv ? 0 : 2);
-      ThrowError("{}: line {}: {} (not valid YAML/XML; it may be truncated)",
+      ThrowError("{}: line {}: {} (not valid YAML/XML/JSON; it may be truncated)",
                  path,
                  std::max(1, line),
                  where[2].str());
     }
-    ThrowError("{}: not valid YAML/XML (it may be truncated): {}", path, e.err);
+    ThrowError("{}: not valid YAML/XML/JSON (it may be truncated): {}", path, e.err);
   }
-  THROW_CHECK(storage_.isOpened(), "{}: not valid OpenCV FileStorage YAML or XML", path);
+  THROW_CHECK(storage_.isOpened(), "{}: not valid OpenCV FileStorage YAML, XML or JSON", path);
 }
 
 bool FileStorageReader::Has(const std::string& key) const {

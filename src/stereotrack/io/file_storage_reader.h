@@ -1,6 +1,6 @@
 #pragma once
 
-// Reads OpenCV FileStorage files (YAML or XML) with errors that name the file, the key and
+// Reads OpenCV FileStorage files (YAML, XML or JSON) with errors that name the file, the key and
 // what was expected. Also reads plain YAML that lacks OpenCV's "%YAML:1.0" header (ROS
 // camera_info), which cv::FileStorage on its own rejects.
 
@@ -13,7 +13,7 @@ namespace stereotrack {
 
 class FileStorageReader {
  public:
-  // Opens `path`; throws Error if it is missing, unreadable or not valid YAML/XML.
+  // Opens `path`; throws Error if it is missing, unreadable or not valid YAML, XML or JSON.
   explicit FileStorageReader(const std::string& path);
 
   const std::string& path() const { return path_; }

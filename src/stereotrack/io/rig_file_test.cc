@@ -57,6 +57,30 @@ TEST(RigFile, RoundTripsWithOpenCvsKeyNames) {
   EXPECT_EQ(static_cast<int>(fs["image_width"]), 640);
 }
 
+// What cv::FileStorage writes to a .json or .xml file reads as the same rig as its YAML.
+TEST(RigFile, ReadsTheRigInEachOfOpenCvsFormats) {
+  TestFolder folder;
+  const StereoRig rig = SomeRig();
+  WriteRig(folder / "rig.yaml", rig, 0.42);
+  cv::FileStorage yaml(folder / "rig.yaml", cv::FileStorage::READ);
+  for (const std::string name : {"rig.json", "rig.xml"}) {
+    cv::FileStorage out(folder / name, cv::FileStorage::WRITE);
+    out << "image_width" << static_cast<int>(yaml["image_width"]);
+    out << "image_height" << static_cast<int>(yaml["image_height"]);
+    out << "rms" << static_cast<double>(yaml["rms"]);
+    for (const char* key : {"M1", "D1", "M2", "D2", "R", "T"}) {
+      cv::Mat m;
+      yaml[key] >> m;
+      out << key << m;
+    }
+    out.release();
+    const CalibrationFile file = LoadCalibration(folder / name);
+    ASSERT_TRUE(file.rig.has_value()) << name;
+    ExpectSameRig(rig, *file.rig, 1e-12);
+    EXPECT_DOUBLE_EQ(*file.rms_px, 0.42) << name;
+  }
+}
+
 TEST(RigFile, CameraFileRoundTrip) {
   TestFolder folder;
   const Camera camera = SomeRig().left();
