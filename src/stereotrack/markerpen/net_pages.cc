@@ -352,9 +352,10 @@ NetPages LayOutNetOnPages(const Polyhedron& body, const NetPagesOptions& options
   int label = 0;
   for (const auto& [key, sides] : faces_by_edge) {
     CHECK(sides.size() == 2, "an edge of a closed body joins two faces");
-    auto ends = [&](int f) {
-      return std::make_pair(placed[f].Map(body.vertices[key.first]),
-                            placed[f].Map(body.vertices[key.second]));
+    // The edge by name: clang 14 cannot capture a structured binding.
+    auto ends = [&, edge = key](int f) {
+      return std::make_pair(placed[f].Map(body.vertices[edge.first]),
+                            placed[f].Map(body.vertices[edge.second]));
     };
     if (folds.count(key) > 0) {
       const auto [a, b] = ends(sides[0]);

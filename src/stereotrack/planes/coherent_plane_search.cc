@@ -89,7 +89,7 @@ CoherentPlaneSearch::CoherentPlaneSearch(const std::vector<UncertainPoint>& poin
                                          const std::vector<Eigen::Vector2d>& pixels,
                                          const PlaneSetOptions& options,
                                          const PlaneLinkTest& link_test)
-    : points_(points), pixels_(pixels), options_(options), link_test_(link_test) {
+    : points_(points), options_(options), link_test_(link_test) {
   const double spacing = MeanSpacing(pixels);
   const double radius =
       (link_test ? options.tested_link_spacings : options.link_spacings) * spacing;
@@ -151,8 +151,8 @@ std::optional<std::vector<int>> CoherentPlaneSearch::Next(const std::vector<int>
   for (const auto& [size, plane] : refined) {
     if (best && size <= static_cast<int>(best->front().size())) break;
     // Candidates that refined into the same plane are tested once.
-    if (std::any_of(tested.begin(), tested.end(), [&](const Plane& other) {
-          return SamePlane(plane, other);
+    if (std::any_of(tested.begin(), tested.end(), [&candidate = plane](const Plane& other) {
+          return SamePlane(candidate, other);
         })) {
       continue;
     }

@@ -40,7 +40,6 @@ class CoherentPlaneSearch {
   void Keep(float score, const Plane& plane, std::vector<std::pair<float, Plane>>* best) const;
 
   const std::vector<UncertainPoint>& points_;
-  const std::vector<Eigen::Vector2d>& pixels_;
   const PlaneSetOptions& options_;
   const PlaneLinkTest& link_test_;
   int links_ = 0;
