@@ -27,9 +27,13 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# expat checks XML and libyaml parses YAML before cv::FileStorage reads them
+# (io/well_formed_xml.h, io/yaml_to_file_storage.h).
+find_package(EXPAT REQUIRED)
 # cairo draws the printable PDFs (viz/vector_sheet); Debian ships no CMake config for it.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 
 include(cmake/stereotrack_helpers.cmake)
 

@@ -5,6 +5,8 @@
 #include <regex>
 #include <sstream>
 
+#include "stereotrack/io/well_formed_xml.h"
+#include "stereotrack/io/yaml_to_file_storage.h"
 #include "stereotrack/util/error.h"
 
 namespace stereotrack {
@@ -20,13 +22,21 @@ FileStorageReader::FileStorageReader(const std::string& path) : path_(path) {
   std::string text = buffer.str();
   THROW_CHECK(
       !text.empty(), "{}: the file is empty; expected OpenCV FileStorage YAML, XML or JSON", path);
+  // cv::FileStorage reads text only up to a NUL byte, and its parsers are not safe on all
+  // malformed input (fuzz/): XML is checked by expat first, YAML and JSON are parsed by libyaml
+  // and written again by cv::FileStorage itself (yaml_to_file_storage.h).
+  const size_t nul = text.find('\0');
+  THROW_CHECK(nul == std::string::npos,
+              "{}: byte {} is NUL; expected a text file (YAML, XML or JSON)",
+              path,
+              nul);
   const size_t first = text.find_first_not_of(" \t\r\n");
-  // What cv::FileStorage tells apart by its first characters: its YAML, XML and JSON (what it
-  // writes to a .json file).
-  const bool is_opencv =
-      first != std::string::npos && (text.compare(first, 5, "%YAML") == 0 ||
-                                     text.compare(first, 5, "<?xml") == 0 || text[first] == '{');
-  if (!is_opencv) text = "%YAML:1.0\n---\n" + text;
+  const bool is_xml = first != std::string::npos && text.compare(first, 5, "<?xml") == 0;
+  if (is_xml) {
+    CheckWellFormedXml(text, path);
+  } else {
+    text = ToFileStorageYaml(text, path);
+  }
   try {
     storage_.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
   } catch (const cv::Exception& e) {
@@ -36,16 +46,21 @@ FileStorageReader::FileStorageReader(const std::string& path) : path_(path) {
       std::regex_search(e.func, m, std::regex(R"(^\((\d+)\): (.+)$)"));
       return m;
     }();
-    if (!where.empty()) {
-      const int line = std::stoi(where[1]) - (is_opencv ? 0 : 2);
-      ThrowError("{}: line {}: {} (not valid YAML/XML/JSON; it may be truncated)",
+    if (!where.empty() && is_xml) {
+      ThrowError("{}: line {}: {} (not valid XML; it may be truncated)",
                  path,
-                 std::max(1, line),
+                 std::max(1, std::stoi(where[1])),
                  where[2].str());
     }
-    ThrowError("{}: not valid YAML/XML/JSON (it may be truncated): {}", path, e.err);
+    ThrowError("{}: not valid OpenCV FileStorage {}: {}", path, is_xml ? "XML" : "YAML", e.err);
   }
   THROW_CHECK(storage_.isOpened(), "{}: not valid OpenCV FileStorage YAML, XML or JSON", path);
+  // cv::FileStorage looks keys up in the top level with an assertion that it is a mapping.
+  const cv::FileNode root = storage_.root();
+  THROW_CHECK(root.isMap() || root.isNone(),
+              "{}: the top level is a {}, not keys with values (key: value)",
+              path,
+              root.isSeq() ? "list" : "single value");
 }
 
 bool FileStorageReader::Has(const std::string& key) const {
@@ -62,13 +77,21 @@ cv::Mat FileStorageReader::AnyMatrix(const std::string& key, const std::string& 
   cv::Mat matrix;
   try {
     if (node.isMap() && !node["dt"].empty()) {
+      // cv::FileStorage allocates rows x cols before it reads the data (fuzz/: 2^32 x 4).
+      const int rows = static_cast<int>(node["rows"]);
+      const int cols = static_cast<int>(node["cols"]);
+      if (rows <= 0 || cols <= 0 || !node["data"].isSeq() ||
+          static_cast<size_t>(rows) * static_cast<size_t>(cols) > node["data"].size()) {
+        Fail(key, "has rows/cols that do not match its data; expected " + expected);
+      }
       node >> matrix;                                   // !!opencv-matrix
     } else if (node.isMap() && node["data"].isSeq()) {  // ROS: {rows, cols, data}
       const int rows = static_cast<int>(node["rows"]);
       const int cols = static_cast<int>(node["cols"]);
       std::vector<double> data;
       node["data"] >> data;
-      if (rows <= 0 || cols <= 0 || static_cast<int>(data.size()) != rows * cols) {
+      if (rows <= 0 || cols <= 0 ||
+          data.size() != static_cast<size_t>(rows) * static_cast<size_t>(cols)) {
         Fail(key, "has rows/cols that do not match its data; expected " + expected);
       }
       matrix = cv::Mat(data, true).reshape(1, rows);

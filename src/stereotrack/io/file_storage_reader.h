@@ -2,7 +2,9 @@
 
 // Reads OpenCV FileStorage files (YAML, XML or JSON) with errors that name the file, the key and
 // what was expected. Also reads plain YAML that lacks OpenCV's "%YAML:1.0" header (ROS
-// camera_info), which cv::FileStorage on its own rejects.
+// camera_info), which cv::FileStorage on its own rejects. YAML and JSON go through libyaml
+// first, XML through expat (yaml_to_file_storage.h, well_formed_xml.h): cv::FileStorage's own
+// parsers are not safe on malformed files.
 
 #include <opencv2/core.hpp>
 #include <string>

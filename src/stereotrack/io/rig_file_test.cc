@@ -163,9 +163,27 @@ TEST(RigFile, MalformedFilesNameTheFileAndTheKey) {
                       {"truncated"});
   // A bracket left open: the line where the parser gave up, and why, not OpenCV's internals.
   ExpectErrorMentions(Write(folder, "bracket.yaml", "foo: 1\nbar: [1, 2\nbaz: 3\n"),
-                      {"bracket.yaml: line 3: Incorrect indentation"});
+                      {"bracket.yaml: line 3: did not find expected ',' or ']'"});
   ExpectErrorMentions(folder / "missing.yaml", {"no such file"});
   ExpectErrorMentions(Write(folder, "empty.yaml", ""), {"empty"});
+  // Found by fuzz/: a top level that is a list made cv::FileStorage assert (an exception the
+  // program did not expect), not an Error naming the file.
+  ExpectErrorMentions(Write(folder, "list.yaml", "%YAML:1.0\n- M1\n- D1\n"),
+                      {"list.yaml", "top level is a list"});
+  // OpenCV 4.6's XML parser reads through a null pointer on this (an attribute cut at '=');
+  // expat refuses it first.
+  ExpectErrorMentions(Write(folder, "cut.xml", "<?xml version="),
+                      {"cut.xml: line 1", "not well-formed XML"});
+  ExpectErrorMentions(Write(folder, "nul.yaml", std::string("%YAML:1.0\nM1: 1\0\n", 17)),
+                      {"nul.yaml: byte 15 is NUL"});
+  // cv::FileStorage would allocate 8 TB for it before finding one number of data.
+  ExpectErrorMentions(Write(folder,
+                            "huge.yaml",
+                            "%YAML:1.0\nimage_width: 640\nimage_height: 480\n"
+                            "camera_matrix: !!opencv-matrix\n  rows: 1000000\n  cols: 1000000\n"
+                            "  dt: d\n  data: [ 1 ]\n"
+                            "distortion_coefficients: [0, 0, 0, 0, 0]\n"),
+                      {"'camera_matrix'", "rows/cols that do not match its data"});
   ExpectErrorMentions(Write(folder, "other.yaml", "%YAML:1.0\nfoo: 1\n"), {"M1", "camera_matrix"});
   ExpectErrorMentions(Write(folder,
                             "no_t.yaml",
