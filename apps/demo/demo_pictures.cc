@@ -19,7 +19,7 @@ Eigen::Vector3d Position(const CsvTable& table, int row) {
 // Row of each frame.
 std::map<int, int> RowsByFrame(const CsvTable& table) {
   std::map<int, int> rows;
-  for (int r = 0; r < table.NumRows(); ++r) rows[static_cast<int>(table.Number(r, "frame"))] = r;
+  for (int r = 0; r < table.NumRows(); ++r) rows[table.Integer(r, "frame")] = r;
   return rows;
 }
 
@@ -34,7 +34,7 @@ cv::Mat HandwritingPicture(const CsvTable& truth, const CsvTable& trace) {
     t.pen_down = truth.Number(r, "pen_down") != 0;
     true_points.push_back(t);
     HandwritingPoint c;
-    const auto it = traced.find(static_cast<int>(truth.Number(r, "frame")));
+    const auto it = traced.find(truth.Integer(r, "frame"));
     c.known = it != traced.end() && trace.Number(it->second, "found") != 0;
     if (c.known) {
       c.tip = Position(trace, it->second);
@@ -53,12 +53,12 @@ cv::Mat BallShotsPicture(const CsvTable& truth,
   std::map<int, double> cross_time;
   for (int r = 0; r < truth.NumRows(); ++r) {
     if (truth.Number(r, "in_flight") == 0) continue;
-    const int s = static_cast<int>(truth.Number(r, "shot"));
+    const int s = truth.Integer(r, "shot");
     BallPlotShot& shot = shots[s];
     shot.truth.push_back(Position(truth, r));
     shot.crossing = {truth.Number(r, "cross_y_mm"), truth.Number(r, "cross_z_mm")};
     cross_time[s] = truth.Number(r, "cross_time_s");
-    const auto it = tracked_rows.find(static_cast<int>(truth.Number(r, "frame")));
+    const auto it = tracked_rows.find(truth.Integer(r, "frame"));
     if (it == tracked_rows.end()) continue;
     const int e = it->second;
     if (balls.Number(e, "tracking") != 0) shot.tracked.push_back(Position(balls, e));

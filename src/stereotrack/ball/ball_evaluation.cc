@@ -64,13 +64,13 @@ BallEvaluation EvaluateBall(const CsvTable& truth,
     }
     row.command = estimate.Number(r, "arm_valid") != 0;
     if (row.command) row.target_deg = estimate.Number(r, "arm_target_deg");
-    by_frame[static_cast<int>(estimate.Number(r, "frame"))] = row;
+    by_frame[estimate.Integer(r, "frame")] = row;
   }
   // The truth's shots: their frames, kick (first frame with a velocity) and crossing.
   std::map<int, std::vector<int>> frames_of_shot;
   std::map<int, double> kick_of_shot;
   for (int r = 0; r < truth.NumRows(); ++r) {
-    const int shot = static_cast<int>(truth.Number(r, "shot"));
+    const int shot = truth.Integer(r, "shot");
     if (shot < 0) continue;
     frames_of_shot[shot].push_back(r);
     if (!kick_of_shot.count(shot) && truth.Number(r, "vx_mm_s") != 0) {
@@ -93,7 +93,7 @@ BallEvaluation EvaluateBall(const CsvTable& truth,
     // The shot's estimate rows from the kick on, in time order.
     std::vector<EstimateRow> flight;
     for (int r : rows) {
-      const auto it = by_frame.find(static_cast<int>(truth.Number(r, "frame")));
+      const auto it = by_frame.find(truth.Integer(r, "frame"));
       if (it != by_frame.end() && it->second.time_s >= score.kick_time_s - 1e-9) {
         flight.push_back(it->second);
       }

@@ -91,7 +91,7 @@ struct Stroke {
 };
 std::vector<Stroke> Strokes(const CsvTable& table) {
   std::map<int, int> rows;
-  for (int r = 0; r < table.NumRows(); ++r) rows[static_cast<int>(table.Number(r, "frame"))] = r;
+  for (int r = 0; r < table.NumRows(); ++r) rows[table.Integer(r, "frame")] = r;
   std::vector<Stroke> strokes;
   bool down = false;
   for (const auto& [frame, r] : rows) {
@@ -154,7 +154,7 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
   CheckScorable(truth, estimate);
   std::map<int, int> truth_rows;
   for (int r = 0; r < truth.NumRows(); ++r) {
-    truth_rows[static_cast<int>(truth.Number(r, "frame"))] = r;
+    truth_rows[truth.Integer(r, "frame")] = r;
   }
   const bool positions = HasPosition(truth) && HasPosition(estimate);
   const bool quaternions = HasQuaternion(truth) && HasQuaternion(estimate);
@@ -172,13 +172,13 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
   for (int r = 0; r < truth.NumRows(); ++r) result.truth_frames += Found(truth, r) ? 1 : 0;
   std::map<int, int> estimate_rows;
   for (int e = 0; e < estimate.NumRows(); ++e) {
-    estimate_rows[static_cast<int>(estimate.Number(e, "frame"))] = e;
+    estimate_rows[estimate.Integer(e, "frame")] = e;
   }
   for (const std::string& column : event_columns) {
     BinaryStats& stats = result.events[column];
     for (int t = 0; t < truth.NumRows(); ++t) {
       if (!Found(truth, t)) continue;
-      const auto match = estimate_rows.find(static_cast<int>(truth.Number(t, "frame")));
+      const auto match = estimate_rows.find(truth.Integer(t, "frame"));
       const bool said = match != estimate_rows.end() && Found(estimate, match->second) &&
                         estimate.Number(match->second, column) != 0.0;
       const bool is = truth.Number(t, column) != 0.0;
@@ -194,7 +194,7 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
   std::map<std::string, std::vector<double>> angle_errors;
   for (int e = 0; e < estimate.NumRows(); ++e) {
     if (!Found(estimate, e)) continue;
-    const int frame = static_cast<int>(estimate.Number(e, "frame"));
+    const int frame = estimate.Integer(e, "frame");
     const auto match = truth_rows.find(frame);
     if (match == truth_rows.end() || !Found(truth, match->second)) {
       ++result.false_detections;
@@ -273,7 +273,7 @@ Evaluation Evaluate(const CsvTable& truth, const CsvTable& estimate) {
       if (!Found(truth, t)) continue;
       const double seen =
           std::min(truth.Number(t, "edges_visible_left"), truth.Number(t, "edges_visible_right"));
-      const auto match = estimate_rows.find(static_cast<int>(truth.Number(t, "frame")));
+      const auto match = estimate_rows.find(truth.Integer(t, "frame"));
       const bool found = match != estimate_rows.end() && Found(estimate, match->second);
       for (Evaluation::VisibilityClass& c : result.visibility) {
         const bool in = seen >= c.fewest && seen <= c.most;

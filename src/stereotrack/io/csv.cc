@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/parse.h"
@@ -100,6 +102,17 @@ void CsvTable::Require(const std::vector<std::string>& columns) const {
 double CsvTable::Number(int row, const std::string& column) const {
   const std::string& cell = rows_.at(row)[RequireIndex(column)];
   return ParseDouble(cell, fmt::format("{}: row {} column '{}'", path_, row + 2, column));
+}
+
+int CsvTable::Integer(int row, const std::string& column) const {
+  const double value = Number(row, column);
+  THROW_CHECK(value == std::floor(value) && std::abs(value) <= std::numeric_limits<int>::max(),
+              "{}: row {} column '{}': expected a whole number, got '{}'",
+              path_,
+              row + 2,
+              column,
+              Text(row, column));
+  return static_cast<int>(value);
 }
 
 const std::string& CsvTable::Text(int row, const std::string& column) const {

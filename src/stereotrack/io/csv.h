@@ -49,6 +49,9 @@ class CsvTable {
   void Require(const std::vector<std::string>& columns) const;
   // The cell as a number; throws Error naming the file, line and column if it is not one.
   double Number(int row, const std::string& column) const;
+  // The cell as a whole number that fits an int (frame numbers, ids); throws Error naming the
+  // file, line and column otherwise.
+  int Integer(int row, const std::string& column) const;
   const std::string& Text(int row, const std::string& column) const;
 
  private:

@@ -36,5 +36,27 @@ TEST(Csv, BadFilesNameTheLine) {
   EXPECT_THROW(CsvTable::Read(folder / "none.csv"), Error);
 }
 
+// Frame numbers and ids: whole numbers that fit an int, or an Error naming the cell (a cast of
+// 4e58 to int, what eval did before, is undefined behaviour).
+TEST(Csv, IntegersAreWholeNumbersThatFitAnInt) {
+  TestFolder folder;
+  std::ofstream(folder / "t.csv") << "frame,id\n12,-3\n7.0,4e58\n1.5,nan\n";
+  const CsvTable table = CsvTable::Read(folder / "t.csv");
+  EXPECT_EQ(table.Integer(0, "frame"), 12);
+  EXPECT_EQ(table.Integer(0, "id"), -3);
+  EXPECT_EQ(table.Integer(1, "frame"), 7);
+  for (const auto& [row, column] :
+       std::vector<std::pair<int, std::string>>{{1, "id"}, {2, "frame"}, {2, "id"}}) {
+    try {
+      table.Integer(row, column);
+      FAIL() << row << " " << column;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("column '" + column + "': expected a"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace stereotrack

@@ -28,8 +28,10 @@ FrameTimestamps ReadFrameTimestamps(const std::string& path) {
     const double frame = table.Number(r, "frame");
     const double time_s = table.Number(r, "time_s");
     // Line r + 2: the header is line 1.
-    THROW_CHECK(frame >= 0 && frame == std::floor(frame) && std::isfinite(time_s),
-                "{} line {}: expected a frame number (a whole number >= 0) and a finite time, "
+    // The bound keeps the frame number a long long (found by fuzz/: 4e58 was cast).
+    THROW_CHECK(frame >= 0 && frame < 1e15 && frame == std::floor(frame) && std::isfinite(time_s),
+                "{} line {}: expected a frame number (a whole number from 0 to 10^15) and a "
+                "finite time, "
                 "got {} and {}",
                 path,
                 r + 2,

@@ -26,8 +26,8 @@ struct FrameTimestamps {
 };
 
 // Reads a `frame,time_s` table. Throws Error (naming the file and line) for a missing column,
-// a cell that is not a number, a frame number that is not a whole number >= 0, or a frame
-// given twice. A row whose time is not later than the last kept row's (by frame number) is
+// a cell that is not a number, a frame number that is not a whole number from 0 to 10^15, or a
+// frame given twice. A row whose time is not later than the last kept row's (by frame number) is
 // dropped and listed in `dropped`.
 FrameTimestamps ReadFrameTimestamps(const std::string& path);
 

@@ -42,7 +42,10 @@ TEST(FrameTimestamps, DropsTimesThatGoBackOrRepeatAndRefusesBadRows) {
   for (const std::string& bad : {std::string("frame,t\n0,0\n"),
                                  std::string("frame,time_s\n0,0\n0,1\n"),
                                  std::string("frame,time_s\n1.5,0\n"),
-                                 std::string("frame,time_s\nx,0\n")}) {
+                                 std::string("frame,time_s\nx,0\n"),
+                                 // Found by fuzz/: cast to long long, undefined behaviour.
+                                 std::string("frame,time_s\n4e58,0\n"),
+                                 std::string("frame,time_s\ninf,0\n")}) {
     WriteText(folder / "bad.csv", bad);
     try {
       ReadFrameTimestamps(folder / "bad.csv");

@@ -21,11 +21,11 @@ std::map<int, std::vector<PlaneRow>> PlanesByFrame(const CsvTable& table) {
   for (int r = 0; r < table.NumRows(); ++r) {
     if (has_found && table.Number(r, "found") != 1) continue;
     PlaneRow row;
-    row.id = static_cast<int>(table.Number(r, "plane_id"));
+    row.id = table.Integer(r, "plane_id");
     row.n = Eigen::Vector3d(table.Number(r, "nx"), table.Number(r, "ny"), table.Number(r, "nz"));
     row.n.normalize();
     row.d = table.Number(r, "d_mm");
-    frames[static_cast<int>(table.Number(r, "frame"))].push_back(row);
+    frames[table.Integer(r, "frame")].push_back(row);
   }
   return frames;
 }
@@ -53,12 +53,12 @@ PlaneEvaluation EvaluatePlanes(const CsvTable& truth,
   std::map<int, std::vector<std::pair<Eigen::Vector4d, int>>> frame_points;
   if (points) {
     for (int r = 0; r < points->NumRows(); ++r) {
-      frame_points[static_cast<int>(points->Number(r, "frame"))].push_back(
+      frame_points[points->Integer(r, "frame")].push_back(
           {Eigen::Vector4d(points->Number(r, "x_mm"),
                            points->Number(r, "y_mm"),
                            points->Number(r, "z_mm"),
                            points->Number(r, "sigma_mm")),
-           static_cast<int>(points->Number(r, "plane_id"))});
+           points->Integer(r, "plane_id")});
     }
   }
   PlaneEvaluation e;
