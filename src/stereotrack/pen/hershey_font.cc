@@ -43,7 +43,7 @@ StrokeFont ReadHersheyFont(const std::string& path) {
   StrokeFont font;
   std::string line;
   int line_number = 0;
-  char character = ' ';
+  int character = ' ';  // an int: a file of over 95 glyphs must not wrap a char round
   while (std::getline(in, line)) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -75,7 +75,15 @@ StrokeFont ReadHersheyFont(const std::string& path) {
                 count,
                 pairs.size());
     pairs.resize(2 * count);
-    if (character <= '~') font.glyphs[character] = ParseGlyph(pairs);
+    StrokeGlyph glyph = ParseGlyph(pairs);
+    THROW_CHECK(glyph.right >= glyph.left,
+                "hershey font {} line {}: the glyph's right edge ('{}') is left of its left edge "
+                "('{}')",
+                path,
+                line_number,
+                pairs[1],
+                pairs[0]);
+    if (character <= '~') font.glyphs[static_cast<char>(character)] = std::move(glyph);
     ++character;
   }
   THROW_CHECK(!font.glyphs.empty(), "hershey font {}: no glyphs", path);

@@ -49,6 +49,19 @@ TEST(HersheyFont, ReadsDebiansScriptFont) {
             font.glyphs.at('i').right - font.glyphs.at('i').left);
 }
 
+// Lines past '~' are ignored: the code counting the glyphs must not wrap round to read them as
+// other characters.
+TEST(HersheyFont, LinesPastTheLastCharacterAreIgnored) {
+  const TestFolder folder;
+  std::string text;
+  for (int i = 0; i < 300; ++i) text += "12345  1JZ\n";
+  Write(folder / "long.jhf", text);
+  const StrokeFont font = ReadHersheyFont(folder / "long.jhf");
+  EXPECT_EQ(font.glyphs.size(), 95u);
+  EXPECT_EQ(font.glyphs.begin()->first, ' ');
+  EXPECT_EQ(font.glyphs.rbegin()->first, '~');
+}
+
 TEST(HersheyFont, BadFilesAreNamedWithTheLine) {
   const TestFolder folder;
   Write(folder / "short.jhf", "  714  9MWRFRT\n");
@@ -57,6 +70,16 @@ TEST(HersheyFont, BadFilesAreNamedWithTheLine) {
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("short.jhf line 1: 9 vertex pairs announced"),
+              std::string::npos)
+        << e.what();
+  }
+  // Found by fuzz/: edges swapped (a glyph that would advance backwards) were read.
+  Write(folder / "swapped.jhf", "12345  1ZJ\n");
+  try {
+    ReadHersheyFont(folder / "swapped.jhf");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("swapped.jhf line 1: the glyph's right edge"),
               std::string::npos)
         << e.what();
   }
