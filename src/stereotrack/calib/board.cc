@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "stereotrack/detect/aruco.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/parse.h"
@@ -67,8 +69,18 @@ BoardSpec ParseBoardSpec(const std::string& text) {
   const std::pair<int, int> grid = ParseSize(fields[1], what + " grid");
   spec.cols = grid.first;
   spec.rows = grid.second;
+  // Far beyond any printed board; without a bound, fuzz/ had a board of 10^12 corners allocated.
+  constexpr int kMaxSide = 200;
+  THROW_CHECK(spec.cols <= kMaxSide && spec.rows <= kMaxSide,
+              "{}: at most {}x{} (a board is printed on paper)",
+              what,
+              kMaxSide,
+              kMaxSide);
   spec.square_mm = ParseDouble(fields[2], what + " square size (mm)");
-  THROW_CHECK(spec.square_mm > 0, "{}: the square size must be positive, got {}", what, fields[2]);
+  THROW_CHECK(std::isfinite(spec.square_mm) && spec.square_mm > 0,
+              "{}: the square size must be positive, got {}",
+              what,
+              fields[2]);
   if (spec.type == BoardSpec::Type::kChessboard) {
     THROW_CHECK(spec.cols >= 2 && spec.rows >= 2,
                 "{}: a chessboard needs at least 2x2 inner corners",

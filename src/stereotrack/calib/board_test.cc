@@ -41,6 +41,9 @@ TEST(BoardSpec, RejectsMalformedStringsWithAMessage) {
                           "charuco:5x7:40:20:DICT_6X6_25",
                           "charuco:5x7:40:20",
                           "charuco:30x30:40:20:DICT_4X4_50",
+                          // Found by fuzz/: 10^12 corners were allocated.
+                          "chessboard:7428453x126530:25",
+                          "chessboard:9x6:inf",
                           ""}) {
     try {
       ParseBoardSpec(bad);

@@ -1,5 +1,6 @@
 #include "stereotrack/io/capture_source.h"
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "stereotrack/io/live_clock.h"
@@ -20,12 +21,16 @@ CaptureSpec ParseV4l2Spec(const std::string& spec) {
     const std::vector<std::string> kv = Split(option, '=');
     THROW_CHECK(kv.size() == 2, "{}: option '{}' should be NAME=VALUE", spec, option);
     const std::string what = spec + " option " + kv[0];
-    if (kv[0] == "width") {
-      capture.width = ParseInt(kv[1], what);
-    } else if (kv[0] == "height") {
-      capture.height = ParseInt(kv[1], what);
+    if (kv[0] == "width" || kv[0] == "height") {
+      const int pixels = ParseInt(kv[1], what);
+      THROW_CHECK(pixels > 0, "{}: expected a positive number of pixels, got {}", what, pixels);
+      (kv[0] == "width" ? capture.width : capture.height) = pixels;
     } else if (kv[0] == "fps") {
       capture.fps = ParseDouble(kv[1], what);
+      THROW_CHECK(std::isfinite(capture.fps) && capture.fps > 0,
+                  "{}: expected a positive frame rate, got {}",
+                  what,
+                  kv[1]);
     } else {
       ThrowError("{}: unknown option '{}'; expected width, height or fps", spec, kv[0]);
     }

@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "stereotrack/io/capture_source.h"
 #include "stereotrack/io/test_folder.h"
 #include "stereotrack/util/error.h"
 
@@ -123,6 +124,25 @@ TEST(FrameSource, BadInputNamesTheSource) {
   }
   std::filesystem::create_directories(folder / "empty");
   EXPECT_THROW(OpenFrameSource(folder / "empty"), Error);
+}
+
+// Found by fuzz/: a negative size or a frame rate of zero passed as a camera's request.
+TEST(FrameSource, CameraOptionsArePositive) {
+  const CaptureSpec spec = ParseV4l2Spec("v4l2:/dev/video0?width=1280&height=720&fps=29.97");
+  EXPECT_EQ(spec.width, 1280);
+  EXPECT_EQ(spec.height, 720);
+  EXPECT_DOUBLE_EQ(spec.fps, 29.97);
+  for (const std::string bad : {"v4l2:/dev/video0?height=-6",
+                                "v4l2:/dev/video0?width=0",
+                                "v4l2:/dev/video0?fps=0",
+                                "v4l2:/dev/video0?fps=-30"}) {
+    try {
+      ParseV4l2Spec(bad);
+      ADD_FAILURE() << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("expected a positive"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
