@@ -1,10 +1,14 @@
 # What a new user types: `make demo` and `make test`. Each does the whole set-up on a fresh
 # Debian 12 machine (dependencies, a Release configure in build/, the build) first.
 BUILD_DIR ?= build
+# The sanitized tree (CMakePresets.json "asan": clang, ASan + UBSan, libFuzzer's binaries).
+ASAN_DIR ?= build-asan
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?=
 JOBS ?= $(shell nproc)
 CTEST_FLAGS ?= --output-on-failure -j $(JOBS)
 
-.PHONY: all deps configure build test test-long demo bench python-install clean
+.PHONY: all deps configure build fuzz-build test test-long test-asan fuzz demo bench python-install clean
 
 all: build
 
@@ -19,9 +23,27 @@ configure: $(BUILD_DIR)/CMakeCache.txt
 build: deps configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The default suite: everything but the long evaluations.
-test: build
+$(ASAN_DIR)/CMakeCache.txt: | deps
+	cmake --preset asan
+
+# The libFuzzer binaries (fuzz/), in the sanitized tree.
+fuzz-build: deps $(ASAN_DIR)/CMakeCache.txt
+	cmake --build $(ASAN_DIR) -j $(JOBS) --target fuzz_targets
+
+# The default suite: everything but the long evaluations, then a bounded run of each fuzz
+# target (ctest label fuzz: STEREOTRACK_FUZZ_RUNS inputs each).
+test: build fuzz-build
 	cd $(BUILD_DIR) && ctest $(CTEST_FLAGS) -LE long
+	cd $(ASAN_DIR) && ctest $(CTEST_FLAGS) -L fuzz
+
+# The default suite again, built with AddressSanitizer and UBSan (the fuzz runs are make test's).
+test-asan: deps $(ASAN_DIR)/CMakeCache.txt
+	cmake --build $(ASAN_DIR) -j $(JOBS)
+	cd $(ASAN_DIR) && ctest $(CTEST_FLAGS) -LE 'long|fuzz'
+
+# Longer fuzzing: FUZZ_SECONDS per target (all of them, or FUZZ_TARGETS="csv pen ...").
+fuzz: fuzz-build
+	./scripts/fuzz --build $(ASAN_DIR) --seconds $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # The long evaluations only (ctest label `long`).
 test-long: build
@@ -43,4 +65,4 @@ python-install: build
 	./scripts/install-python $(BUILD_DIR)/python $(PYTHON)
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(ASAN_DIR)

@@ -148,7 +148,8 @@ TEST_F(LiveRun, SigintMidRunLeavesEveryOutputComplete) {
   EXPECT_EQ(csv_text.back(), '\n');
   const std::vector<std::string> rows = Lines(jsonl);
   EXPECT_EQ(static_cast<int>(rows.size()), processed);
-  for (const std::string& line : rows) EXPECT_NO_THROW(nlohmann::json::parse(line)) << line;
+  for (const std::string& line : rows)
+    EXPECT_NO_THROW(static_cast<void>(nlohmann::json::parse(line))) << line;
   // The strokes so far are closed files.
   const std::string svg_text = ReadAll(svg);
   EXPECT_NE(svg_text.find("</svg>"), std::string::npos);

@@ -1,0 +1,5 @@
+%YAML:1.0
+---
+imagelist:
+  - "left01.jpg"
+  - "/abs/right01.jpg"
