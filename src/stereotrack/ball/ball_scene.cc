@@ -86,16 +86,19 @@ BallScene::BallScene(const BallSceneOptions& options, const StereoRig& rig)
   for (int s = 0; s < options_.shots; ++s) {
     Shot shot;
     shot.kick_time_s = start + options_.rest_s;
-    shot.spot = Eigen::Vector3d(random.Uniform(options_.min_distance_mm, options_.max_distance_mm),
-                                random.Uniform(-3000, 3000),
-                                radius);
-    const Eigen::Vector3d target(0,
-                                 random.Uniform(-0.6, 0.6) * options_.goal_width_mm,
-                                 random.Uniform(200, 1.15 * options_.goal_height_mm));
+    // One draw per statement, last coordinate first: the order gcc evaluated the arguments in,
+    // so that a seed gives the scenes it gave before, whichever compiler builds this.
+    const double spot_y = random.Uniform(-3000, 3000);
+    const double spot_x = random.Uniform(options_.min_distance_mm, options_.max_distance_mm);
+    shot.spot = Eigen::Vector3d(spot_x, spot_y, radius);
+    const double target_z = random.Uniform(200, 1.15 * options_.goal_height_mm);
+    const double target_y = random.Uniform(-0.6, 0.6) * options_.goal_width_mm;
+    const Eigen::Vector3d target(0, target_y, target_z);
     const double speed = 1000 * random.Uniform(options_.min_speed_m_s, options_.max_speed_m_s);
-    shot.spin_axis =
-        Eigen::Vector3d(random.Uniform(-1, 1), random.Uniform(-1, 1), random.Uniform(-1, 1))
-            .normalized();
+    const double spin_z = random.Uniform(-1, 1);
+    const double spin_y = random.Uniform(-1, 1);
+    const double spin_x = random.Uniform(-1, 1);
+    shot.spin_axis = Eigen::Vector3d(spin_x, spin_y, spin_z).normalized();
     shot.spin_rad_s = random.Uniform(0, 1) * options_.max_spin_rad_s;
     const Eigen::Vector3d magnus =
         options_.magnus

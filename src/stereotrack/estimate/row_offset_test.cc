@@ -17,7 +17,9 @@ void MakeMatches(const RowOffset& truth,
                  std::vector<Eigen::Vector2d>* right) {
   Random random(seed);
   for (int i = 0; i < count; ++i) {
-    const Eigen::Vector2d l(random.Uniform(0, 680), random.Uniform(0, 463));
+    // y before x: the order gcc drew them in, the same matches whichever compiler builds this.
+    const double y = random.Uniform(0, 463);
+    const Eigen::Vector2d l(random.Uniform(0, 680), y);
     const double d = random.Uniform(15, 60);
     const double dy =
         i % 10 < outliers ? random.Uniform(-2, 2) : truth.At(l, d) + 0.1 * random.Gaussian();

@@ -98,9 +98,12 @@ MarkerLayout GluedLayout(const MarkerLayout& nominal,
     const int face = glued.faces[m];
     const double angle = random.Uniform(-1, 1) * options.glue_angle_deg * kDegToRad;
     const auto [u0, v0] = MarkerAxes(body, face, 0.0);
-    const Eigen::Vector3d centre = body.faces[face].centre +
-                                   random.Uniform(-1, 1) * options.glue_offset_mm * u0 +
-                                   random.Uniform(-1, 1) * options.glue_offset_mm * v0;
+    // One draw per statement, last coordinate first: the order gcc evaluated the arguments in,
+    // so that a seed gives the scenes it gave before, whichever compiler builds this.
+    const double along_v = random.Uniform(-1, 1);
+    const double along_u = random.Uniform(-1, 1);
+    const Eigen::Vector3d centre = body.faces[face].centre + along_u * options.glue_offset_mm * u0 +
+                                   along_v * options.glue_offset_mm * v0;
     const auto [u, v] = MarkerAxes(body, face, angle);
     glued.corners[m] = Square(centre, u, v, options.marker_length_mm);
   }

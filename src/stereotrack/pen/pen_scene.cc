@@ -253,11 +253,15 @@ PenScene::PenScene(const StereoRig& rig,
                              Colour(0.7f, 0.35f, 0.1f)};
   const double half_x = 0.5 * (x1 - x0) + 25;
   for (int i = 0; i < options_.distractors; ++i) {
-    const Eigen::Vector2d size(random.Uniform(30, 70), random.Uniform(20, 60));
+    // One draw per statement, last coordinate first: the order gcc evaluated the arguments in,
+    // so that a seed gives the scenes it gave before, whichever compiler builds this.
+    const double height = random.Uniform(20, 60);
+    const Eigen::Vector2d size(random.Uniform(30, 70), height);
     const double side = i % 2 == 0 ? -1.0 : 1.0;
+    const double corner_y = random.Uniform(-100.0, 100.0 - size.y());
     const Eigen::Vector2d corner(side > 0 ? random.Uniform(half_x, 140.0 - size.x())
                                           : random.Uniform(-140.0, -half_x - size.x()),
-                                 random.Uniform(-100.0, 100.0 - size.y()));
+                                 corner_y);
     patches_.push_back({corner, size, colours[i % 4]});
   }
   hand_ = RandomHand(options_.seed, 0.5 * options_.pen.diameter_mm);

@@ -66,11 +66,15 @@ CalibrationScene::CalibrationScene(const StereoRig& rig, const CalibrationSceneO
                                    (0.1 + 0.8 * gy) * (left.height() - 1));
       const double distance = random.Uniform(options_.min_distance_mm, options_.max_distance_mm);
       const double tilt = options_.max_tilt_deg * kDegToRad;
-      const Eigen::Matrix3d rotation =
-          (Eigen::AngleAxisd(random.Uniform(-0.35, 0.35), Eigen::Vector3d::UnitZ()) *
-           Eigen::AngleAxisd(random.Uniform(-tilt, tilt), Eigen::Vector3d::UnitX()) *
-           Eigen::AngleAxisd(random.Uniform(-tilt, tilt), Eigen::Vector3d::UnitY()))
-              .toRotationMatrix();
+      // One draw per statement, last coordinate first: the order gcc evaluated the arguments in,
+      // so that a seed gives the scenes it gave before, whichever compiler builds this.
+      const double about_y = random.Uniform(-tilt, tilt);
+      const double about_x = random.Uniform(-tilt, tilt);
+      const double about_z = random.Uniform(-0.35, 0.35);
+      const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(about_z, Eigen::Vector3d::UnitZ()) *
+                                        Eigen::AngleAxisd(about_x, Eigen::Vector3d::UnitX()) *
+                                        Eigen::AngleAxisd(about_y, Eigen::Vector3d::UnitY()))
+                                           .toRotationMatrix();
       const Eigen::Vector3d translation = left.Unproject(target) * distance - rotation * centre;
       const Rigid3d rig_from_board(rotation, translation);
       placed = true;

@@ -26,17 +26,18 @@ void AddClutter(const ClutterOptions& options,
                 Scene* scene) {
   Random random(Random::Mix(options.seed, 31337));
   for (int i = 0; i < options.count; ++i) {
-    const Eigen::Vector3d position(random.Uniform(0, extent_mm.x()),
-                                   random.Uniform(0, extent_mm.y()),
-                                   random.Uniform(0, extent_mm.z()));
+    // One draw per statement, last coordinate first: the order gcc evaluated the arguments in,
+    // so that a seed gives the scenes it gave before, whichever compiler builds this.
+    Eigen::Vector3d position;
+    for (int k = 2; k >= 0; --k) position(k) = random.Uniform(0, extent_mm(k));
     const double size = random.Uniform(options.min_size_mm, options.max_size_mm);
+    Eigen::Vector4d wxyz;
+    for (int k = 3; k >= 0; --k) wxyz(k) = random.Gaussian();
     const Eigen::Quaterniond orientation =
-        Eigen::Quaterniond(
-            random.Gaussian(), random.Gaussian(), random.Gaussian(), random.Gaussian())
-            .normalized();
-    Colour colour(static_cast<float>(random.Uniform(0.05, 0.95)),
-                  static_cast<float>(random.Uniform(0.05, 0.95)),
-                  static_cast<float>(random.Uniform(0.05, 0.95)));
+        Eigen::Quaterniond(wxyz(0), wxyz(1), wxyz(2), wxyz(3)).normalized();
+    float rgb[3];
+    for (int k = 2; k >= 0; --k) rgb[k] = static_cast<float>(random.Uniform(0.05, 0.95));
+    Colour colour(rgb[0], rgb[1], rgb[2]);
     if (!options.distractor_colours.empty() && i % 2 == 0) {
       colour = options.distractor_colours[(i / 2) % options.distractor_colours.size()];
     }
