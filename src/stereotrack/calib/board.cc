@@ -77,8 +77,8 @@ BoardSpec ParseBoardSpec(const std::string& text) {
               kMaxSide,
               kMaxSide);
   spec.square_mm = ParseDouble(fields[2], what + " square size (mm)");
-  THROW_CHECK(std::isfinite(spec.square_mm) && spec.square_mm > 0,
-              "{}: the square size must be positive, got {}",
+  THROW_CHECK(std::isfinite(spec.square_mm) && spec.square_mm > 0 && spec.square_mm <= 10000,
+              "{}: the square size must be positive and at most 10 m, got {}",
               what,
               fields[2]);
   if (spec.type == BoardSpec::Type::kChessboard) {

@@ -44,6 +44,7 @@ TEST(BoardSpec, RejectsMalformedStringsWithAMessage) {
                           // Found by fuzz/: 10^12 corners were allocated.
                           "chessboard:7428453x126530:25",
                           "chessboard:9x6:inf",
+                          "charuco:3x3:1000000000089603:1000000000000066:DICT_4X4_50",
                           ""}) {
     try {
       ParseBoardSpec(bad);

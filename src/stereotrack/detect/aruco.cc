@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <map>
 #include <opencv2/aruco.hpp>
 #include <opencv2/aruco/charuco.hpp>
@@ -111,14 +112,16 @@ CharucoBoard::CharucoBoard(int squares_x,
                            double marker_length,
                            const std::string& dictionary_name)
     : impl_(new Impl(dictionary_name)) {
-  THROW_CHECK(
-      squares_x >= 2 && squares_y >= 2 && marker_length > 0 && marker_length < square_length,
-      "ChArUco board {}x{} squares of {} with markers of {}: expected at least 2x2 "
-      "squares and 0 < marker < square",
-      squares_x,
-      squares_y,
-      square_length,
-      marker_length);
+  // In float, as OpenCV checks them (fuzz/: 1e15 and 1e15 + 23 are one float).
+  THROW_CHECK(squares_x >= 2 && squares_y >= 2 && marker_length > 0 &&
+                  static_cast<float>(marker_length) < static_cast<float>(square_length) &&
+                  std::isfinite(static_cast<float>(square_length)),
+              "ChArUco board {}x{} squares of {} with markers of {}: expected at least 2x2 "
+              "squares and 0 < marker < square",
+              squares_x,
+              squares_y,
+              square_length,
+              marker_length);
   impl_->board = cv::aruco::CharucoBoard::create(
       squares_x,
       squares_y,
