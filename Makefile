@@ -36,10 +36,13 @@ test: build fuzz-build
 	cd $(BUILD_DIR) && ctest $(CTEST_FLAGS) -LE long
 	cd $(ASAN_DIR) && ctest $(CTEST_FLAGS) -L fuzz
 
-# The default suite again, built with AddressSanitizer and UBSan (the fuzz runs are make test's).
+# The sanitized suite (ctest label asan), built with AddressSanitizer and UBSan: the shared
+# layers' unit tests, the fuzz regression replay and the binary's I/O tests (bad input, live
+# streams, sockets, serial). The applications' accuracy tests run 10-100x slower under the
+# sanitizers and are left out (README "Reliability").
 test-asan: deps $(ASAN_DIR)/CMakeCache.txt
 	cmake --build $(ASAN_DIR) -j $(JOBS)
-	cd $(ASAN_DIR) && ctest $(CTEST_FLAGS) -LE 'long|fuzz'
+	cd $(ASAN_DIR) && ctest $(CTEST_FLAGS) -L asan
 
 # Longer fuzzing: FUZZ_SECONDS per target (all of them, or FUZZ_TARGETS="csv pen ...").
 fuzz: fuzz-build

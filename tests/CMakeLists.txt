@@ -1,7 +1,8 @@
 # End-to-end tests: the binary on real data, on simulated data and on bad input.
 stereotrack_add_test(cli_test
   SRCS cli_test.cc
-  DEPS stereotrack::io stereotrack::util nlohmann_json::nlohmann_json)
+  DEPS stereotrack::io stereotrack::util nlohmann_json::nlohmann_json
+  LABELS asan)
 add_dependencies(cli_test stereotrack)
 
 stereotrack_add_test(simulate_test
@@ -46,7 +47,8 @@ add_dependencies(planes_long_test stereotrack)
 
 stereotrack_add_test(stream_cli_test
   SRCS stream_cli_test.cc
-  DEPS stereotrack::io nlohmann_json::nlohmann_json)
+  DEPS stereotrack::io nlohmann_json::nlohmann_json
+  LABELS asan)
 add_dependencies(stream_cli_test stereotrack)
 if(TARGET stream_cli_test)
   add_dependencies(stream_cli_test stream_client)

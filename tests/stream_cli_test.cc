@@ -149,7 +149,7 @@ TEST_F(LiveRun, SigintMidRunLeavesEveryOutputComplete) {
   const std::vector<std::string> rows = Lines(jsonl);
   EXPECT_EQ(static_cast<int>(rows.size()), processed);
   for (const std::string& line : rows)
-    EXPECT_NO_THROW(static_cast<void>(nlohmann::json::parse(line))) << line;
+    EXPECT_NO_THROW({ [[maybe_unused]] const auto json = nlohmann::json::parse(line); }) << line;
   // The strokes so far are closed files.
   const std::string svg_text = ReadAll(svg);
   EXPECT_NE(svg_text.find("</svg>"), std::string::npos);

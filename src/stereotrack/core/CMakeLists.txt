@@ -5,4 +5,5 @@ stereotrack_add_library(core
 stereotrack_add_test(core_test
   SRCS camera_test.cc camera_model_jet_test.cc epipolar_health_test.cc rig_timing_test.cc
        rigid3_test.cc stereo_rig_test.cc
-  DEPS stereotrack::core Ceres::ceres)
+  DEPS stereotrack::core Ceres::ceres
+  LABELS asan)

@@ -4,4 +4,5 @@ stereotrack_add_library(detect
 
 stereotrack_add_test(detect_test
   SRCS aruco_test.cc hamming_matcher_test.cc subpixel_match_test.cc
-  DEPS stereotrack::detect opencv_imgcodecs)
+  DEPS stereotrack::detect opencv_imgcodecs
+  LABELS asan)

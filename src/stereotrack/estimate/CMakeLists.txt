@@ -7,4 +7,5 @@ stereotrack_add_test(estimate_test
   SRCS line_geometry_test.cc multi_view_pose_test.cc pivot_test.cc plane_test.cc
        rigid_alignment_test.cc row_offset_test.cc triangulation_test.cc
        two_view_triangulation_test.cc
-  DEPS stereotrack::estimate stereotrack::sim opencv_calib3d)
+  DEPS stereotrack::estimate stereotrack::sim opencv_calib3d
+  LABELS asan)

@@ -4,4 +4,5 @@ stereotrack_add_library(eval
 
 stereotrack_add_test(eval_test
   SRCS evaluation_test.cc
-  DEPS stereotrack::eval)
+  DEPS stereotrack::eval
+  LABELS asan)

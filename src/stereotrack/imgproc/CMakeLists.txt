@@ -4,4 +4,5 @@ stereotrack_add_library(imgproc
 
 stereotrack_add_test(imgproc_test
   SRCS background_model_test.cc colour_lut_test.cc
-  DEPS stereotrack::imgproc)
+  DEPS stereotrack::imgproc
+  LABELS asan)

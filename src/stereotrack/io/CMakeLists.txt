@@ -13,4 +13,5 @@ stereotrack_add_test(io_test
        rig_file_test.cc stereo_source_test.cc
        serial_line_port_test.cc tcp_line_client_test.cc tcp_line_server_test.cc
        line_outputs_test.cc middlebury_calib_test.cc
-  DEPS stereotrack::io)
+  DEPS stereotrack::io
+  LABELS asan)

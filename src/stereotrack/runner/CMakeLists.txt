@@ -4,4 +4,5 @@ stereotrack_add_library(runner
 
 stereotrack_add_test(runner_test
   SRCS runner_test.cc
-  DEPS stereotrack::runner)
+  DEPS stereotrack::runner
+  LABELS asan)

@@ -5,4 +5,5 @@ stereotrack_add_library(sim
 
 stereotrack_add_test(sim_test
   SRCS clutter_test.cc hand_test.cc polyhedra_test.cc renderer_test.cc shapes_test.cc
-  DEPS stereotrack::sim)
+  DEPS stereotrack::sim
+  LABELS asan)
