@@ -41,7 +41,7 @@ void AddBallCommand(CLI::App& app) {
   AddOutputFlags(command, &job->outputs, "arm commands");
   command->add_flag("--view", job->view, "Show the overlay in a window (keys: space n r b q)");
   command->add_option("--overlay", job->overlay, "Write the overlay to a video (.mp4 or .avi)");
-  AddRunnerFlags(command, &job->runner, &job->preload);
+  AddRunnerFlags(command, &job->runner, &job->replay);
   command->add_flag(
       "--stats", job->stats, "Report frame counts, latency and per-stage time percentiles");
   command->add_flag("--json", *json_output, "Print the summary as JSON on stdout");
@@ -61,7 +61,7 @@ void AddBallCommand(CLI::App& app) {
         summary["tracks"].get<int>(),
         summary["commands"].get<int>(),
         job->out);
-    std::cout << RunWarnings(summary, job->preload);
+    std::cout << RunWarnings(summary, job->replay.preloaded());
     if (job->stats) {
       const nlohmann::json& c = summary["command_latency_ms"];
       std::cout << RunnerText(summary["runner"])

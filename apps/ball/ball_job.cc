@@ -149,12 +149,14 @@ nlohmann::json RunBall(const BallJob& given) {
   source_options.deliver_unpaired = true;
   source_options.steady_times = true;
   std::unique_ptr<StereoSource> source =
-      MaybePreload(OpenStereoSource(job.left, job.right, source_options), job.preload);
+      PrepareReplay(OpenStereoSource(job.left, job.right, source_options), job.replay);
   LineOutputs outputs(job.outputs);
   CsvWriter table(job.out, BallColumns());
   RunnerOptions runner_options = job.runner;
   runner_options.live = !source->NumFrames().has_value();
   runner_options.progress_label = "ball";
+  runner_options.image_size = rig.image_size();
+  runner_options.pass_missing_side = true;  // a row with found = 0
   int found = 0, commands = 0, bad_frames = 0, tracks = 0, last_track = -1;
   double previous_time = -1;
   LatencyHistogram command_latency_ms;

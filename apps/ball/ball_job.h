@@ -12,6 +12,7 @@
 #include "stereotrack/ball/ball_result.h"
 #include "stereotrack/ball/ball_tracker_options.h"
 #include "stereotrack/io/line_outputs.h"
+#include "common/stream_flags.h"
 #include "stereotrack/runner/runner.h"
 
 namespace stereotrack::apps {
@@ -34,8 +35,7 @@ struct BallJob {
   /// Where the arm commands go (JSON lines).
   LineOutputOptions outputs;
   RunnerOptions runner;
-  /// Decode every pair before the run starts.
-  bool preload = false;
+  ReplayOptions replay;
   /// Report the latency and per-stage percentiles.
   bool stats = false;
 };

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/number_checks.h"
+#include "stereotrack/io/fault_injection.h"
 #include "stereotrack/io/memory_stereo_source.h"
 #include "stereotrack/util/error.h"
 
@@ -20,7 +21,7 @@ nlohmann::json Percentiles(const LatencyHistogram& h) {
 
 }  // namespace
 
-void AddRunnerFlags(CLI::App* command, RunnerOptions* options, bool* preload) {
+void AddRunnerFlags(CLI::App* command, RunnerOptions* options, ReplayOptions* replay) {
   command->add_flag("--realtime",
                     options->realtime,
                     "Replay at the frames' own rate, dropping what processing cannot keep up with");
@@ -30,20 +31,45 @@ void AddRunnerFlags(CLI::App* command, RunnerOptions* options, bool* preload) {
   command->add_option("--queue", options->queue_capacity, "Frames that may wait for processing")
       ->check(kPositive)
       ->capture_default_str();
-  command->add_flag(
-      "--preload", *preload, "Decode every frame before starting (replays that outrun decoding)");
+  command->add_flag("--preload",
+                    replay->preload,
+                    "Decode every frame before starting (replays that outrun decoding)");
+  command
+      ->add_option("--loop",
+                   replay->loops,
+                   "Replay the recording this many times over from memory (implies --preload), "
+                   "frame numbers and times running on")
+      ->check(kPositive)
+      ->capture_default_str();
+  command
+      ->add_option("--faults",
+                   replay->faults,
+                   "Put the faults a plan lists into the stream (CSV: position,fault,side,seconds; "
+                   "README: Reliability)")
+      ->check(CLI::ExistingFile);
 }
 
-std::unique_ptr<StereoSource> MaybePreload(std::unique_ptr<StereoSource> source, bool preload) {
-  if (!preload) return source;
-  THROW_CHECK(source->NumFrames().has_value(),
-              "--preload: {} is a live source; only recordings can be read ahead",
-              source->Describe());
-  std::vector<StereoFrame> frames;
-  StereoFrame frame;
-  while (source->Read(&frame)) frames.push_back(frame);
-  spdlog::info("preloaded {} pairs from {}", frames.size(), source->Describe());
-  return std::make_unique<MemoryStereoSource>(std::move(frames));
+std::unique_ptr<StereoSource> PrepareReplay(std::unique_ptr<StereoSource> source,
+                                            const ReplayOptions& replay) {
+  // Read first, so that a bad plan is reported before the frames are decoded.
+  std::vector<PlannedFault> plan;
+  if (!replay.faults.empty()) plan = ReadFaultPlan(replay.faults);
+  if (replay.preload || replay.loops > 1) {
+    THROW_CHECK(source->NumFrames().has_value(),
+                "{}: {} is a live source; only recordings can be read ahead",
+                replay.loops > 1 ? "--loop" : "--preload",
+                source->Describe());
+    std::vector<StereoFrame> frames;
+    StereoFrame frame;
+    while (source->Read(&frame)) frames.push_back(frame);
+    spdlog::info("preloaded {} pairs from {}", frames.size(), source->Describe());
+    source = std::make_unique<MemoryStereoSource>(std::move(frames), replay.loops);
+  }
+  if (!replay.faults.empty()) {
+    spdlog::info("putting {} faults from {} into the stream", plan.size(), replay.faults);
+    source = InjectFaults(std::move(source), std::move(plan));
+  }
+  return source;
 }
 
 void AddOutputFlags(CLI::App* command, LineOutputOptions* options, const std::string& what) {
@@ -72,6 +98,13 @@ nlohmann::json RunnerJson(const RunnerStats& stats, bool timing) {
                       {"dropped", stats.dropped()},
                       {"dropped_queue_full", stats.dropped_queue},
                       {"dropped_behind_schedule", stats.dropped_late},
+                      {"faults",
+                       {{"unreadable", stats.faults.unreadable},
+                        {"missing_side", stats.faults.missing_side},
+                        {"wrong_size", stats.faults.wrong_size},
+                        {"dropped", stats.faults.dropped()},
+                        {"stalls", stats.faults.stalls},
+                        {"longest_stall_s", stats.faults.longest_stall_s}}},
                       {"stopped_by_signal", stats.stopped},
                       {"seconds", stats.seconds},
                       {"fps", stats.seconds > 0 ? stats.processed / stats.seconds : 0.0}};
@@ -118,11 +151,29 @@ std::string RunWarnings(const nlohmann::json& summary, bool preloaded) {
             ? "; where decoding the frames is what falls behind, --preload decodes them first"
             : "");
   }
+  if (summary.contains("runner") && summary["runner"].contains("faults")) {
+    const nlohmann::json& f = summary["runner"]["faults"];
+    if (f["dropped"].get<int>() + f["stalls"].get<int>() > 0) {
+      text += "warning: " + FaultText(f) + "\n";
+    }
+  }
   if (summary.contains("outputs") && summary["outputs"].contains("tcp_client") &&
       summary["outputs"]["tcp_client"]["connections"].get<int>() == 0) {
     text += "warning: --tcp-connect never reached its server: nothing was sent to it\n";
   }
   return text;
+}
+
+std::string FaultText(const nlohmann::json& faults) {
+  return fmt::format(
+      "{} bad pairs dropped ({} unreadable, {} with a side missing, {} of the wrong size); {} "
+      "stalls of the source (the longest {:.1f} s)",
+      faults["dropped"].get<int>(),
+      faults["unreadable"].get<int>(),
+      faults["missing_side"].get<int>(),
+      faults["wrong_size"].get<int>(),
+      faults["stalls"].get<int>(),
+      faults["longest_stall_s"].get<double>());
 }
 
 std::string RunnerText(const nlohmann::json& runner) {
@@ -135,6 +186,7 @@ std::string RunnerText(const nlohmann::json& runner) {
       runner["dropped_queue_full"].get<int>(),
       runner["dropped_behind_schedule"].get<int>(),
       runner["stopped_by_signal"].get<bool>() ? "; stopped by a signal" : "");
+  if (runner.contains("faults")) text += "faults: " + FaultText(runner["faults"]) + "\n";
   auto line = [&](const std::string& name, const nlohmann::json& h) {
     text += fmt::format("  {:<28} median {:8.3f} ms   99% {:8.3f} ms   max {:8.3f} ms\n",
                         name,

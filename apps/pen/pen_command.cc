@@ -43,7 +43,7 @@ void AddPenCommand(CLI::App& app) {
   command->add_option("--svg", job->svg, "Strokes as SVG (mm on the writing surface)");
   command->add_option("--inkml", job->inkml, "Strokes as InkML (X, Y, T, azimuth, elevation)");
   AddOutputFlags(command, &job->outputs, "each row");
-  AddRunnerFlags(command, &job->runner, &job->preload);
+  AddRunnerFlags(command, &job->runner, &job->replay);
   command->add_flag(
       "--stats", job->stats, "Report frame counts, latency and per-stage time percentiles");
   command->add_option(
@@ -128,7 +128,7 @@ void AddPenCommand(CLI::App& app) {
                                                  summary["no_surface"].get<std::string>())
                                    : std::string(),
                                job->out);
-      std::cout << RunWarnings(summary, job->preload);
+      std::cout << RunWarnings(summary, job->replay.preloaded());
     }
   });
 }

@@ -82,7 +82,7 @@ std::unique_ptr<StereoSource> OpenFrames(const PenJob& job, const StereoRig& rig
   source_options.deliver_unpaired = true;
   source_options.steady_times = true;
   std::unique_ptr<StereoSource> source =
-      MaybePreload(OpenStereoSource(job.left, job.right, source_options), job.preload);
+      PrepareReplay(OpenStereoSource(job.left, job.right, source_options), job.replay);
   // A right camera that exposes before the left is taken with the left's next frame, after it:
   // on handwriting 16 ms early (10 s) the tip RMS went from 0.40 to 0.2 mm.
   if (rig.timing().time_offset_s < 0) {
@@ -271,6 +271,8 @@ nlohmann::json RunPen(const PenJob& given) {
   RunnerOptions runner_options = job.runner;
   runner_options.live = !source->NumFrames().has_value();
   runner_options.progress_label = "pen";
+  runner_options.image_size = rig.image_size();
+  runner_options.pass_missing_side = true;  // a row with found = 0
   bool first = true;
   auto process = [&](const StereoFrame& frame, StageClock* clock) {
     if (first && !frame.left.empty()) {

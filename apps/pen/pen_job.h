@@ -9,6 +9,7 @@
 
 #include "stereotrack/io/line_outputs.h"
 #include "stereotrack/pen/writing_surface.h"
+#include "common/stream_flags.h"
 #include "stereotrack/runner/runner.h"
 
 namespace stereotrack::apps {
@@ -34,8 +35,7 @@ struct PenJob {
   /// Where each row goes as a JSON line.
   LineOutputOptions outputs;
   RunnerOptions runner;
-  /// Decode every pair before the run starts.
-  bool preload = false;
+  ReplayOptions replay;
   /// Report frame counts, latency and per-stage percentiles.
   bool stats = false;
 };

@@ -108,7 +108,7 @@ void AddPlanesCommand(CLI::App& app) {
   command->add_option(
       "--overlay-video", job->overlay_video, "AR: a video played on the main plane");
   AddOutputFlags(command, &job->outputs, "each frame's planes");
-  AddRunnerFlags(command, &job->runner, &job->preload);
+  AddRunnerFlags(command, &job->runner, &job->replay);
   command->add_flag(
       "--stats", job->stats, "Report frame counts, latency and per-stage time percentiles");
   command->add_flag("--json", *json_output, "Print the summary as JSON on stdout");
@@ -127,7 +127,7 @@ void AddPlanesCommand(CLI::App& app) {
                              summary["frames_with_planes"].get<int>(),
                              summary["matches_per_frame"].get<double>(),
                              job->out);
-    std::cout << RunWarnings(summary, job->preload);
+    std::cout << RunWarnings(summary, job->replay.preloaded());
     if (job->stats) std::cout << RunnerText(summary["runner"]);
   });
 }

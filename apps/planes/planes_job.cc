@@ -263,7 +263,7 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
   FrameSourceOptions source_options;
   source_options.fps = job.fps;
   std::unique_ptr<StereoSource> source =
-      MaybePreload(OpenStereoSource(job.left, job.right, source_options), job.preload);
+      PrepareReplay(OpenStereoSource(job.left, job.right, source_options), job.replay);
   const std::optional<int> num_frames = source->NumFrames();
   LineOutputs outputs(job.outputs);
   CsvWriter table(job.out, PlanesColumns());
@@ -296,6 +296,7 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
   RunnerOptions runner_options = job.runner;
   runner_options.live = !num_frames.has_value();
   runner_options.progress_label = "planes";
+  if (rig) runner_options.image_size = rig->image_size();
   auto process = [&](const StereoFrame& frame, StageClock* clock) {
     if (!pipeline) {
       if (!rig) rig = RectifiedRig(frame.left.size(), job.focal_px, job.baseline_mm);

@@ -10,6 +10,7 @@
 
 #include "stereotrack/io/line_outputs.h"
 #include "stereotrack/planes/planes_pipeline.h"
+#include "common/stream_flags.h"
 #include "stereotrack/runner/runner.h"
 
 namespace stereotrack::apps {
@@ -43,7 +44,7 @@ struct PlanesJob {
   std::string overlay_video;
   LineOutputOptions outputs;
   RunnerOptions runner;
-  bool preload = false;
+  ReplayOptions replay;
   bool stats = false;
 };
 

@@ -297,7 +297,7 @@ class SideBySideSource : public StereoSource {
 class NextRightSource : public StereoSource {
  public:
   explicit NextRightSource(std::unique_ptr<StereoSource> source) : source_(std::move(source)) {
-    TakeLists();
+    CopyListsFrom(*source_);
   }
 
   bool ReadPair(StereoFrame* frame, const BothSides& both) override {
@@ -314,7 +314,7 @@ class NextRightSource : public StereoSource {
       frame->right.release();
       frame->right_name = "(no right image: the right camera's next frame)";
       have_ = false;
-      TakeLists();
+      CopyListsFrom(*source_);
     }
     return true;
   }
@@ -324,12 +324,6 @@ class NextRightSource : public StereoSource {
   std::optional<int> NumFrames() const override { return source_->NumFrames(); }
 
  private:
-  // The wrapped source's unpaired and dropped frames as this one's.
-  void TakeLists() {
-    unpaired_ = source_->unpaired();
-    dropped_ = source_->dropped();
-  }
-
   std::unique_ptr<StereoSource> source_;
   StereoFrame held_;
   bool have_ = false;

@@ -46,6 +46,12 @@ class StereoSource {
   const std::vector<std::string>& dropped() const { return dropped_; }
 
  protected:
+  // The unpaired and dropped frames of a source this one wraps, as this one's.
+  void CopyListsFrom(const StereoSource& wrapped) {
+    unpaired_ = wrapped.unpaired_;
+    dropped_ = wrapped.dropped_;
+  }
+
   std::vector<std::string> unpaired_;
   std::vector<std::string> dropped_;
 };

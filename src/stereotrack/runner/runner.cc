@@ -1,5 +1,7 @@
 #include "stereotrack/runner/runner.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -190,9 +192,53 @@ class CameraThread {
 struct CaptureResult {
   int received = 0;
   int dropped_late = 0;
+  FaultCounts faults;
   bool ended = false;
   std::exception_ptr error;
 };
+
+// A warning for each fault, the first ten of a kind and then every hundredth, so that a camera
+// gone bad does not flood the log; the counts hold them all.
+void WarnFault(int count, const std::string& what) {
+  if (count <= 10 || count % 100 == 0) {
+    spdlog::warn("{}: the pair is dropped ({} so far{})",
+                 what,
+                 count,
+                 count == 10 ? "; the next warnings every 100th" : "");
+  }
+}
+
+// Counts the fault of `frame`, if it has one, and returns true if it is to be dropped: a side
+// missing (unless passed on), or an image whose size is not `*size` (which the first pair sets
+// where it is empty).
+bool CountFault(const StereoFrame& frame,
+                const RunnerOptions& options,
+                cv::Size* size,
+                FaultCounts* faults) {
+  const bool missing = frame.left.empty() || frame.right.empty();
+  if (missing && (!options.pass_missing_side || (frame.left.empty() && frame.right.empty()))) {
+    WarnFault(++faults->missing_side,
+              fmt::format("frame {}: the {} image is missing",
+                          frame.index,
+                          frame.left.empty() ? "left" : "right"));
+    return true;
+  }
+  for (const cv::Mat* image : {&frame.left, &frame.right}) {
+    if (image->empty()) continue;
+    if (size->empty()) *size = image->size();
+    if (image->size() == *size) continue;
+    WarnFault(++faults->wrong_size,
+              fmt::format("frame {}: the {} image is {}x{}, the stream's are {}x{}",
+                          frame.index,
+                          image == &frame.left ? "left" : "right",
+                          image->cols,
+                          image->rows,
+                          size->width,
+                          size->height));
+    return true;
+  }
+  return false;
+}
 
 // Reads the source into the queue, pacing a replay by the frames' times.
 void Capture(StereoSource* source,
@@ -201,6 +247,8 @@ void Capture(StereoSource* source,
              CaptureResult* result) {
   double first_time_s = NAN, start_s = 0, previous_time_s = NAN, period_s = 0;
   bool consecutive = false;
+  cv::Size size = options.image_size;
+  int unreadable_in_a_row = 0;
   CameraThread left_camera;
   const BothSides both = [&](const std::function<void()>& left,
                              const std::function<void()>& right) { left_camera.Both(left, right); };
@@ -208,13 +256,33 @@ void Capture(StereoSource* source,
     while (!Stopped(options.stop)) {
       QueuedFrame item;
       const double before_s = SteadySeconds();
-      if (!source->ReadPair(&item.frame, both)) {
-        result->ended = true;
-        break;
+      try {
+        if (!source->ReadPair(&item.frame, both)) {
+          result->ended = true;
+          break;
+        }
+        unreadable_in_a_row = 0;
+      } catch (const Error& e) {
+        if (!options.drops() || ++unreadable_in_a_row >= options.max_unreadable_in_a_row) throw;
+        ++result->received;
+        WarnFault(++result->faults.unreadable, e.what());
+        continue;
       }
       ++result->received;
       item.arrival_s = SteadySeconds();
       item.read_ms = 1000 * (item.arrival_s - before_s);
+      if (options.drops()) {
+        const double read_s = item.arrival_s - before_s;
+        if (read_s >= options.stall_s) {
+          ++result->faults.stalls;
+          result->faults.longest_stall_s = std::max(result->faults.longest_stall_s, read_s);
+          spdlog::warn("the source delivered nothing for {:.1f} s (before frame {}; {} stalls)",
+                       read_s,
+                       item.frame.index,
+                       result->faults.stalls);
+        }
+        if (CountFault(item.frame, options, &size, &result->faults)) continue;
+      }
       if (options.realtime) {
         if (std::isnan(first_time_s)) {
           first_time_s = item.frame.time_s;
@@ -302,6 +370,7 @@ RunnerStats StreamRunner::Run(const Process& process, const LookAhead& look_ahea
   if (progress) progress->Finish();
   stats.received = capture.received;
   stats.dropped_late = capture.dropped_late;
+  stats.faults = capture.faults;
   stats.dropped_queue = queue.dropped();
   stats.stopped = !capture.ended && Stopped(options_.stop);
   stats.seconds = SecondsSince(start);

@@ -1,6 +1,7 @@
 // The runner: every frame offline; a replay behind its schedule skips frames (a slow source;
 // the real ball pipeline under a replay faster than it is in ball/ball_runner_test.cc); the stop
-// flag; errors from either side; GStreamer's test source as a live camera.
+// flag; errors from either side; bad pairs in a live run dropped and counted; GStreamer's test
+// source as a live camera.
 
 #include "stereotrack/runner/runner.h"
 
@@ -11,6 +12,7 @@
 #include <set>
 #include <thread>
 
+#include "stereotrack/io/fault_injection.h"
 #include "stereotrack/io/memory_stereo_source.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/timing.h"
@@ -192,6 +194,60 @@ TEST(StreamRunner, SourceErrorComesAfterTheFramesAlreadyRead) {
   EXPECT_THROW(runner.Run([&](const StereoFrame& f, StageClock*) { seen.push_back(f.index); }),
                Error);
   EXPECT_EQ(seen, (std::vector<int>{0, 1, 2}));
+}
+
+// A run that drops frames drops a bad pair too, counts it by its fault and goes on; a stall is
+// counted with its length; offline, the first unreadable pair ends the run.
+TEST(StreamRunner, ADroppingRunCountsBadPairsAndGoesOn) {
+  const std::vector<PlannedFault> plan = {{2, FrameFault::kCorrupt, RigSide::kLeft, 0},
+                                          {4, FrameFault::kMissing, RigSide::kRight, 0},
+                                          {6, FrameFault::kWrongSize, RigSide::kLeft, 0},
+                                          {8, FrameFault::kStall, RigSide::kLeft, 0.3},
+                                          {9, FrameFault::kTruncate, RigSide::kRight, 0}};
+  for (const bool pass_missing : {false, true}) {
+    auto source = InjectFaults(std::make_unique<MemoryStereoSource>(NumberedPairs(20, 30)), plan);
+    RunnerOptions options;
+    options.live = true;
+    options.queue_capacity = 100;  // nothing dropped for a full queue
+    options.stall_s = 0.2;
+    options.pass_missing_side = pass_missing;
+    std::vector<int> seen;
+    const RunnerStats stats =
+        StreamRunner(source.get(), options).Run([&](const StereoFrame& f, StageClock*) {
+          seen.push_back(f.index);
+        });
+    EXPECT_EQ(stats.received, 20);
+    EXPECT_EQ(stats.faults.unreadable, 2);
+    EXPECT_EQ(stats.faults.missing_side, pass_missing ? 0 : 1);
+    EXPECT_EQ(stats.faults.wrong_size, 1);
+    EXPECT_EQ(stats.faults.stalls, 1);
+    EXPECT_GE(stats.faults.longest_stall_s, 0.3);
+    EXPECT_EQ(stats.processed + stats.dropped() + stats.faults.dropped(), 20);
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 2), 0);
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 4), pass_missing ? 1 : 0);
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 8), 1);  // a stall keeps its pair
+  }
+  auto offline = InjectFaults(std::make_unique<MemoryStereoSource>(NumberedPairs(20, 30)), plan);
+  std::vector<int> seen;
+  EXPECT_THROW(StreamRunner(offline.get(), {}).Run([&](const StereoFrame& f, StageClock*) {
+    seen.push_back(f.index);
+  }),
+               Error);
+  EXPECT_EQ(seen, (std::vector<int>{0, 1}));
+}
+
+// A source that only fails (a camera gone for good) ends even a live run, with its Error.
+TEST(StreamRunner, ASourceThatOnlyFailsEndsALiveRun) {
+  class Gone : public MemoryStereoSource {
+   public:
+    using MemoryStereoSource::MemoryStereoSource;
+    bool ReadPair(StereoFrame*, const BothSides&) override { throw Error("/dev/video0: gone"); }
+  };
+  Gone source(NumberedPairs(1, 30));
+  RunnerOptions options;
+  options.live = true;
+  options.max_unreadable_in_a_row = 5;
+  EXPECT_THROW(StreamRunner(&source, options).Run([](const StereoFrame&, StageClock*) {}), Error);
 }
 
 TEST(StreamRunner, ProcessingErrorStopsTheCapture) {
