@@ -1,6 +1,7 @@
 // stereotrack: real-time 3D tracking with calibrated cameras. One binary, one subcommand per
 // job (DESIGN.md); exit codes 0 ok, 1 runtime failure, 2 usage error.
 
+#include <signal.h>
 #include <spdlog/spdlog.h>
 
 #include <opencv2/core.hpp>
@@ -9,6 +10,9 @@
 #include "stereotrack/util/error.h"
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails the write, which the outputs report naming their
+  // file, instead of killing the process with its files half written.
+  signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"stereotrack: real-time 3D tracking with calibrated cameras", "stereotrack"};
   int verbosity = 1;
   stereotrack::apps::SetVerbosity(verbosity);

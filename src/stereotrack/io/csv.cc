@@ -13,11 +13,10 @@
 namespace stereotrack {
 
 CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns)
-    : path_(path), columns_(std::move(columns)), file_(path) {
-  THROW_CHECK(file_.good(), "{}: cannot be written (does the folder exist?)", path);
+    : columns_(std::move(columns)), file_(path, path) {
   std::string header;
   for (size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
-  file_ << header << '\n';
+  file_.Write(header);
 }
 
 std::string CsvWriter::Format(double value) {
@@ -38,16 +37,10 @@ void CsvWriter::Row(const std::vector<std::string>& cells) {
     CHECK(cells[i].find_first_of(",\n") == std::string::npos, "cell '{}' has a comma", cells[i]);
     line += (i ? "," : "") + cells[i];
   }
-  line += '\n';
-  file_ << line;
-  file_.flush();
-  THROW_CHECK(file_.good(), "{}: writing failed (disk full?)", path_);
+  file_.Write(line);
 }
 
-void CsvWriter::Close() {
-  file_.close();
-  THROW_CHECK(!file_.fail(), "{}: closing failed", path_);
-}
+void CsvWriter::Close() { file_.Close(); }
 
 CsvTable CsvTable::Read(const std::string& path) {
   THROW_CHECK(std::filesystem::is_regular_file(path), "{}: no such file", path);

@@ -4,15 +4,17 @@
 // then the pipeline's columns. A simulated scene's truth.csv and a pipeline's output use the
 // same column names, so `eval` can compare them directly.
 
-#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "stereotrack/io/line_file.h"
+
 namespace stereotrack {
 
 // Writes rows as they come; each row is flushed whole, so a file cut short by a crash or a
-// signal still parses up to its last row.
+// signal still parses up to its last row, and one the disk refuses is cut back to its last
+// whole row (LineFile).
 class CsvWriter {
  public:
   // Creates (or replaces) `path` and writes the header; throws Error if it cannot.
@@ -28,9 +30,8 @@ class CsvWriter {
   void Close();
 
  private:
-  std::string path_;
   std::vector<std::string> columns_;
-  std::ofstream file_;
+  LineFile file_;
 };
 
 // A whole CSV file read into memory: named columns of text cells.

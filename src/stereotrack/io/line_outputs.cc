@@ -7,10 +7,9 @@
 
 namespace stereotrack {
 
-LineOutputs::LineOutputs(const LineOutputOptions& options) : jsonl_path_(options.jsonl) {
+LineOutputs::LineOutputs(const LineOutputOptions& options) {
   if (!options.jsonl.empty()) {
-    jsonl_.open(options.jsonl);
-    THROW_CHECK(jsonl_.is_open(), "--jsonl {}: cannot be written", options.jsonl);
+    jsonl_ = std::make_unique<LineFile>(options.jsonl, "--jsonl " + options.jsonl);
   }
   if (options.tcp_port >= 0) {
     server_ = std::make_unique<TcpLineServer>(options.tcp_port, options.tcp_host);
@@ -31,11 +30,7 @@ LineOutputs::LineOutputs(const LineOutputOptions& options) : jsonl_path_(options
 
 void LineOutputs::Send(const std::string& line) {
   ++lines_;
-  if (jsonl_.is_open()) {
-    jsonl_ << line << '\n';
-    jsonl_.flush();
-    THROW_CHECK(jsonl_.good(), "--jsonl {}: writing failed (disk full?)", jsonl_path_);
-  }
+  if (jsonl_) jsonl_->Write(line);
   if (server_) server_->Broadcast(line);
   if (client_) client_->Send(line);
   if (udp_) udp_->Send(line);
@@ -49,7 +44,7 @@ void LineOutputs::Send(const std::string& line) {
 }
 
 void LineOutputs::Close() {
-  if (jsonl_.is_open()) jsonl_.close();
+  if (jsonl_) jsonl_->Close();
 }
 
 }  // namespace stereotrack

@@ -2,14 +2,14 @@
 
 // The one output layer of every pipeline's stream: each result line (JSON) goes to every output
 // the user asked for — a JSON-lines file (flushed per line, so an interrupted run leaves whole
-// lines), TCP clients of a server, a TCP server we connect to, UDP datagrams, a serial port
-// (8N1). None of them may stall tracking: network and serial outputs drop what they cannot send
-// now and count it.
+// lines; LineFile), TCP clients of a server, a TCP server we connect to, UDP datagrams, a serial
+// port (8N1). None of them may stall tracking: network and serial outputs drop what they cannot
+// send now and count it.
 
-#include <fstream>
 #include <memory>
 #include <string>
 
+#include "stereotrack/io/line_file.h"
 #include "stereotrack/io/serial_line_port.h"
 #include "stereotrack/io/tcp_line_client.h"
 #include "stereotrack/io/tcp_line_server.h"
@@ -49,8 +49,7 @@ class LineOutputs {
   const SerialLinePort* serial() const { return serial_.get(); }
 
  private:
-  std::string jsonl_path_;
-  std::ofstream jsonl_;
+  std::unique_ptr<LineFile> jsonl_;
   std::unique_ptr<TcpLineServer> server_;
   std::unique_ptr<TcpLineClient> client_;
   std::unique_ptr<UdpLineSender> udp_;
