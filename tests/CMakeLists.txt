@@ -45,6 +45,12 @@ stereotrack_add_test(planes_long_test
   LABELS long)
 add_dependencies(planes_long_test stereotrack)
 
+stereotrack_add_test(fault_run_long_test
+  SRCS fault_run_long_test.cc
+  DEPS stereotrack::io nlohmann_json::nlohmann_json
+  LABELS long)
+add_dependencies(fault_run_long_test stereotrack)
+
 stereotrack_add_test(stream_cli_test
   SRCS stream_cli_test.cc
   DEPS stereotrack::io nlohmann_json::nlohmann_json

@@ -2,98 +2,22 @@
 // leaves every output complete and parseable; TCP clients that stop reading or leave do not
 // stop tracking and the others get every line; UDP gets every line; the runner's counts add up.
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
 #include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
-#include <sstream>
-#include <thread>
 
 #include "desk_pose.h"
+#include "line_clients.h"
 #include "run_binary.h"
 #include "stereotrack/io/csv.h"
-#include "stereotrack/io/ipv4_address.h"
 #include "stereotrack/io/test_folder.h"
 
 namespace stereotrack {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> Lines(const std::string& path) {
-  std::ifstream file(path);
-  std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(file, line)) lines.push_back(line);
-  return lines;
-}
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-// A UDP socket bound to a free loopback port, to receive on.
-int BoundUdpSocket(int* port) {
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in address = Ipv4Address("127.0.0.1", 1, "test");
-  address.sin_port = 0;
-  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address));
-  socklen_t length = sizeof(address);
-  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-  *port = ntohs(address.sin_port);
-  return fd;
-}
-
-// The port a run given `--tcp 0` serves on, from its log (waiting up to 20 s for it to start):
-// the system picks a free one, so parallel tests never share a port.
-int ServedPort(const StartedRun& run) {
-  const std::regex pattern("serving JSON lines on [0-9.]+:([0-9]+)");
-  for (int attempt = 0; attempt < 2000; ++attempt) {
-    std::smatch match;
-    const std::string log = ReadAll(run.err_path);
-    if (std::regex_search(log, match, pattern)) return std::stoi(match[1]);
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return -1;
-}
-
-// A client of the server on `port`; `receive_buffer` > 0 shrinks its receive buffer.
-int Connect(int port, int receive_buffer = 0) {
-  const sockaddr_in address = Ipv4Address("127.0.0.1", port, "test");
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  if (receive_buffer > 0) {
-    setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof(receive_buffer));
-  }
-  if (connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0) return fd;
-  close(fd);
-  return -1;
-}
-
-// Reads lines until the peer closes (or `max_lines` have come).
-std::vector<std::string> ReceiveLines(int fd, int max_lines = 1 << 30) {
-  std::string text;
-  char buffer[4096];
-  while (std::count(text.begin(), text.end(), '\n') < max_lines) {
-    const ssize_t n = recv(fd, buffer, sizeof(buffer), 0);
-    if (n <= 0) break;
-    text.append(buffer, n);
-  }
-  std::vector<std::string> lines;
-  std::istringstream stream(text);
-  for (std::string line; std::getline(stream, line);) lines.push_back(line);
-  return lines;
-}
 
 class LiveRun : public testing::Test {
  protected:

@@ -1,6 +1,7 @@
 #include "stereotrack/io/fault_injection.h"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <array>
@@ -96,6 +97,7 @@ class FaultInjectingSource : public StereoSource {
     cv::Mat& image = left ? frame->left : frame->right;
     const std::string what = fmt::format(
         "frame {} {} ({})", frame->index, left ? "left" : "right", FaultName(planned.fault));
+    spdlog::info("fault put in: {}", what);
     switch (planned.fault) {
       case FrameFault::kCorrupt:
       case FrameFault::kTruncate:
