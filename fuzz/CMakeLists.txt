@@ -28,7 +28,7 @@ endif()
 # libFuzzer's coverage counters in the readers only: everywhere, they made the sanitized suite's
 # image processing a hundred times slower than Release (PenTracker's figures test, 5 s -> 600 s).
 set(readers
-  io/csv.cc io/file_storage_reader.cc io/frame_timestamps.cc io/image_list.cc io/ipv4_address.cc
+  io/csv.cc io/fault_injection.cc io/file_storage_reader.cc io/frame_timestamps.cc io/image_list.cc io/ipv4_address.cc
   io/middlebury_calib.cc io/pose_csv.cc io/rig_file.cc io/ros_camera_info.cc
   io/capture_source.cc io/well_formed_xml.cc io/yaml_to_file_storage.cc
   util/parse.cc calib/board.cc eval/evaluation.cc core/camera.cc core/stereo_rig.cc

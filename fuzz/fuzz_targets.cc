@@ -12,6 +12,7 @@
 #include "stereotrack/eval/evaluation.h"
 #include "stereotrack/io/capture_source.h"
 #include "stereotrack/io/csv.h"
+#include "stereotrack/io/fault_injection.h"
 #include "stereotrack/io/frame_timestamps.h"
 #include "stereotrack/io/image_list.h"
 #include "stereotrack/io/ipv4_address.h"
@@ -168,6 +169,15 @@ const std::vector<FuzzTarget>& FuzzTargets() {
        }},
       {"csv", "truth.csv", "truth, estimate and pose CSVs (and eval of one)", ReadCsv},
       {"timestamps", "timestamps.csv", "timestamps.csv", ReadTimestamps},
+      {"fault_plan",
+       "plan.csv",
+       "--faults plans",
+       [](const std::string& path) {
+         for (const PlannedFault& fault : ReadFaultPlan(path)) {
+           FUZZ_EXPECT(fault.position >= 0 && fault.seconds >= 0 && fault.seconds <= 60);
+           FUZZ_EXPECT(FaultName(fault.fault) != "?");
+         }
+       }},
       {"board", "", "board strings (chessboard:9x6:25, charuco:...)", ReadBoard},
       {"camera_spec", "", "v4l2:/dev/video0?width=...&height=...&fps=...", ReadCameraSpec},
       {"host_port", "", "HOST:PORT of --tcp-connect, --udp", ReadHostPort},

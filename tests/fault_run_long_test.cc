@@ -19,6 +19,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 
 #include "desk_pose.h"
 #include "fault_harness.h"
@@ -44,8 +45,6 @@ struct FaultRunSetup {
   /// Faults of each kind but stalls, and 2 s stalls.
   int each_fault = 5;
   int stalls = 2;
-  /// Whether the CSV has a row per frame processed.
-  bool row_per_frame = true;
   unsigned seed = 1;
 };
 
@@ -167,6 +166,7 @@ class FaultRun : public testing::Test {
     int next_round = 1;
     bool away = false, returned = false, unplugged = false, plugged = false, signalled = false;
     bool hung = false;
+    double signal_wall_s = 0;
     double stream_s = -1;
     int status = 0;
     while (waitpid(run.pid, &status, WNOHANG) == 0) {
@@ -182,7 +182,10 @@ class FaultRun : public testing::Test {
       if (!returned && done >= 0.4) returned = (server.Return(), true);
       if (!unplugged && done >= 0.5) unplugged = (serial.Unplug(), true);
       if (!plugged && done >= 0.55) plugged = (serial.Plug(), true);
-      if (!signalled && stream_s >= signal_s) signalled = kill(run.pid, SIGTERM) == 0;
+      if (!signalled && stream_s >= signal_s) {
+        signalled = kill(run.pid, SIGTERM) == 0;
+        signal_wall_s = wall_s();
+      }
       if (!hung && wall_s() > 2 * expected_wall_s + 300) hung = kill(run.pid, SIGKILL) == 0;
     }
     for (std::thread& round : rounds) round.join();
@@ -227,9 +230,10 @@ class FaultRun : public testing::Test {
     ASSERT_FALSE(csv_text.empty());
     EXPECT_EQ(csv_text.back(), '\n');
     const CsvTable table = CsvTable::Read(rows);
-    if (setup.row_per_frame) {
-      EXPECT_EQ(table.NumRows(), runner["processed"].get<int>());
-    }
+    std::set<int> frames_written;  // planes: a row per plane
+    for (int row = 0; row < table.NumRows(); ++row)
+      frames_written.insert(table.Integer(row, "frame"));
+    EXPECT_EQ(static_cast<int>(frames_written.size()), runner["processed"].get<int>());
     EXPECT_GE(table.Number(table.NumRows() - 1, "time_s"), setup.stream_s);
     const std::vector<std::string> lines = Lines(jsonl);
     EXPECT_EQ(static_cast<int>(lines.size()), summary["outputs"]["lines"].get<int>());
@@ -250,44 +254,56 @@ class FaultRun : public testing::Test {
     EXPECT_GT(serial.lines(), 0);
     EXPECT_GT(lines_read.load(), 0);
 
-    // Resident memory after the first minute.
-    long base_kb = 0, max_kb = 0;
-    for (const auto& [t, kb] : memory) {
-      if (t < 60 || kb == 0) continue;
-      if (base_kb == 0) base_kb = kb;
-      max_kb = std::max(max_kb, kb);
-    }
-    ASSERT_GT(base_kb, 0) << "the run lasted less than a minute";
-    EXPECT_LT(max_kb, base_kb * 1.01) << base_kb << " kB at 60 s, " << max_kb << " kB at most";
+    // Resident memory after the first minute: the median of the 20 s after it against that of
+    // the last 20 s before the signal (single samples swing by the frames in flight).
+    auto median_kb = [&](double from_s, double to_s) {
+      std::vector<long> window;
+      for (const auto& [t, kb] : memory) {
+        if (t >= from_s && t < to_s && kb > 0) window.push_back(kb);
+      }
+      if (window.empty()) return 0L;
+      std::nth_element(window.begin(), window.begin() + window.size() / 2, window.end());
+      return window[window.size() / 2];
+    };
+    const long base_kb = median_kb(60, 80);
+    const long end_kb = median_kb(signal_wall_s - 25, signal_wall_s - 5);
+    ASSERT_GT(signal_wall_s, 100) << "the run lasted too short a time to measure its memory";
+    const double growth = static_cast<double>(end_kb - base_kb) / static_cast<double>(base_kb);
+    EXPECT_LT(growth, 0.01) << base_kb << " kB after the first minute, " << end_kb
+                            << " kB at the end";
 
     // For the README's table.
-    std::cout << fmt::format(
-                     "fault run: {:.0f} s of stream in {:.0f} s; put in: corrupt {}, truncate {}, "
-                     "garble {}, wrong_size {}, missing {}, stall {}; runner faults {}; received "
-                     "{} processed {} dropped {}; outputs {}; server accepted {} got {} lines; "
-                     "serial got {} lines; clients read {} lines; memory {} kB at 60 s, {} kB at "
-                     "most ({:+.2f} %)",
-                     stream_s,
-                     wall_s(),
-                     count("corrupt"),
-                     count("truncate"),
-                     count("garble"),
-                     count("wrong_size"),
-                     count("missing"),
-                     count("stall"),
-                     faults.dump(),
-                     runner["received"].get<int>(),
-                     runner["processed"].get<int>(),
-                     runner["dropped"].get<int>(),
-                     outputs.dump(),
-                     server.accepted(),
-                     server.lines(),
-                     serial.lines(),
-                     lines_read.load(),
-                     base_kb,
-                     max_kb,
-                     100.0 * (max_kb - base_kb) / base_kb)
-              << std::endl;
+    std::cout
+        << fmt::format(
+               "fault run: {:.0f} s of stream in {:.0f} s; put in: corrupt {}, truncate {}, "
+               "garble {}, wrong_size {}, missing {}, stall {}; runner faults {}; received "
+               "{} processed {} dropped {} ({} from a full queue, {} behind the schedule); "
+               "outputs {}; server accepted {} got {} lines; "
+               "serial got {} lines; clients read {} lines; memory (median) {} kB at 60-80 s, {} "
+               "kB at the end ({:+.2f} %)",
+               stream_s,
+               wall_s(),
+               count("corrupt"),
+               count("truncate"),
+               count("garble"),
+               count("wrong_size"),
+               count("missing"),
+               count("stall"),
+               faults.dump(),
+               runner["received"].get<int>(),
+               runner["processed"].get<int>(),
+               runner["dropped"].get<int>(),
+               runner["dropped_queue_full"].get<int>(),
+               runner["dropped_behind_schedule"].get<int>(),
+               outputs.dump(),
+               server.accepted(),
+               server.lines(),
+               serial.lines(),
+               lines_read.load(),
+               base_kb,
+               end_kb,
+               100.0 * growth)
+        << std::endl;
     summary_ = summary;
     log_ = log;
   }

@@ -13,6 +13,7 @@
 #include "stereotrack/planes/planes_baseline.h"
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/median.h"
+#include "stereotrack/util/task_thread.h"
 
 namespace stereotrack {
 namespace {
@@ -108,15 +109,13 @@ class PlanesTracker final : public PlanesPipeline {
     // At most two ahead: the one being processed and the one after it.
     while (prepared_.size() >= 2) prepared_.pop_front();
     // The cameras copied: the rig may be refined (SetRig) while the corners are found.
-    Prepared ahead{
-        next,
-        std::async(std::launch::async,
-                   [this, image = next.left, camera = rig_.left()] {
+    Prepared ahead{next,
+                   left_worker_.Run([this, image = next.left, camera = rig_.left()] {
                      return FindCorners(image, camera, !options_.rectified, options_.features);
                    }),
-        std::async(std::launch::async, [this, image = next.right, camera = rig_.right()] {
-          return FindCorners(image, camera, !options_.rectified, options_.features);
-        })};
+                   right_worker_.Run([this, image = next.right, camera = rig_.right()] {
+                     return FindCorners(image, camera, !options_.rectified, options_.features);
+                   })};
     prepared_.push_back(std::move(ahead));
   }
 
@@ -136,7 +135,7 @@ class PlanesTracker final : public PlanesPipeline {
       right_corners = std::move(ahead->right);
       prepared_.erase(prepared_.begin(), ahead + 1);
     } else {
-      right_corners = std::async(std::launch::async, [&] {
+      right_corners = right_worker_.Run([&] {
         return FindCorners(frame.right, rig_.right(), !options_.rectified, options_.features);
       });
     }
@@ -416,6 +415,11 @@ class PlanesTracker final : public PlanesPipeline {
   Eigen::Matrix3d essential_;
   std::deque<Prepared> prepared_;
   std::unique_ptr<OnlineRigRefinement> self_calibration_;
+  // Each camera's corners beside the caller (a thread per frame let memory creep up over a long
+  // run: util/task_thread.h). Last, so that they finish their tasks, which use the members
+  // above, before those go.
+  TaskThread left_worker_;
+  TaskThread right_worker_;
 };
 
 }  // namespace

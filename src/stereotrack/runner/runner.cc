@@ -14,6 +14,7 @@
 
 #include "stereotrack/util/error.h"
 #include "stereotrack/util/progress_bar.h"
+#include "stereotrack/util/task_thread.h"
 #include "stereotrack/util/timing.h"
 
 namespace stereotrack {
@@ -119,75 +120,6 @@ void SleepUntil(double until_s, const std::atomic<bool>* stop) {
   }
 }
 
-// The left camera's thread: it does the left part of each read (decoding the left image,
-// waiting for the left camera) while the capture thread does the right part.
-class CameraThread {
- public:
-  CameraThread() : thread_([this] { Loop(); }) {}
-  ~CameraThread() {
-    {
-      std::lock_guard lock(mutex_);
-      quit_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-  }
-  CameraThread(const CameraThread&) = delete;
-  CameraThread& operator=(const CameraThread&) = delete;
-
-  // Runs `there` on this thread and `here` on the caller's; returns when both are done,
-  // rethrowing what either threw (the left's first).
-  void Both(const std::function<void()>& there, const std::function<void()>& here) {
-    {
-      std::lock_guard lock(mutex_);
-      task_ = &there;
-      done_ = false;
-      error_ = nullptr;
-    }
-    wake_.notify_all();
-    std::exception_ptr here_error;
-    try {
-      here();
-    } catch (...) {
-      here_error = std::current_exception();
-    }
-    std::unique_lock lock(mutex_);
-    wake_.wait(lock, [&] { return done_; });
-    if (error_) std::rethrow_exception(error_);
-    if (here_error) std::rethrow_exception(here_error);
-  }
-
- private:
-  void Loop() {
-    std::unique_lock lock(mutex_);
-    while (true) {
-      wake_.wait(lock, [&] { return quit_ || task_ != nullptr; });
-      if (quit_) return;
-      const std::function<void()>* task = task_;
-      task_ = nullptr;
-      lock.unlock();
-      std::exception_ptr error;
-      try {
-        (*task)();
-      } catch (...) {
-        error = std::current_exception();
-      }
-      lock.lock();
-      error_ = error;
-      done_ = true;
-      wake_.notify_all();
-    }
-  }
-
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  const std::function<void()>* task_ = nullptr;
-  bool done_ = false;
-  bool quit_ = false;
-  std::exception_ptr error_;
-  std::thread thread_;  // last: started once the members above exist
-};
-
 // What the capture thread reports once it has finished.
 struct CaptureResult {
   int received = 0;
@@ -249,9 +181,20 @@ void Capture(StereoSource* source,
   bool consecutive = false;
   cv::Size size = options.image_size;
   int unreadable_in_a_row = 0;
-  CameraThread left_camera;
+  // The left camera's part of each read on a thread of its own, the right's on this one.
+  TaskThread left_camera;
   const BothSides both = [&](const std::function<void()>& left,
-                             const std::function<void()>& right) { left_camera.Both(left, right); };
+                             const std::function<void()>& right) {
+    std::future<void> there = left_camera.Run([&left] { left(); });
+    std::exception_ptr here_error;
+    try {
+      right();
+    } catch (...) {
+      here_error = std::current_exception();
+    }
+    there.get();  // waits for the left, rethrowing its error first
+    if (here_error) std::rethrow_exception(here_error);
+  };
   try {
     while (!Stopped(options.stop)) {
       QueuedFrame item;
