@@ -230,10 +230,17 @@ class FaultRun : public testing::Test {
     ASSERT_FALSE(csv_text.empty());
     EXPECT_EQ(csv_text.back(), '\n');
     const CsvTable table = CsvTable::Read(rows);
-    std::set<int> frames_written;  // planes: a row per plane
-    for (int row = 0; row < table.NumRows(); ++row)
-      frames_written.insert(table.Integer(row, "frame"));
-    EXPECT_EQ(static_cast<int>(frames_written.size()), runner["processed"].get<int>());
+    if (summary.contains("plane_rows")) {
+      // planes: a row per plane found, none for a pair without one.
+      EXPECT_EQ(table.NumRows(), summary["plane_rows"].get<int>());
+      std::set<int> frames_written;
+      for (int row = 0; row < table.NumRows(); ++row) {
+        frames_written.insert(table.Integer(row, "frame"));
+      }
+      EXPECT_EQ(static_cast<int>(frames_written.size()), summary["frames_with_planes"].get<int>());
+    } else {
+      EXPECT_EQ(table.NumRows(), runner["processed"].get<int>());
+    }
     EXPECT_GE(table.Number(table.NumRows() - 1, "time_s"), setup.stream_s);
     const std::vector<std::string> lines = Lines(jsonl);
     EXPECT_EQ(static_cast<int>(lines.size()), summary["outputs"]["lines"].get<int>());
