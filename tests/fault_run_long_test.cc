@@ -321,16 +321,14 @@ class FaultRun : public testing::Test {
 };
 
 TEST_F(FaultRun, BallThirtyMinutesAtTenTimes) {
-  FaultRunSetup setup;
-  setup.simulate = "simulate ball --shots 2 --seed 3";
-  setup.command = "ball --input SCENE";
-  setup.fps = 60;
-  setup.stream_s = 1800;
-  setup.speed = 10;
-  setup.each_fault = 12;
-  setup.stalls = 4;
-  setup.seed = 25;
-  Run(setup);
+  Run({.simulate = "simulate ball --shots 2 --seed 3",
+       .command = "ball --input SCENE",
+       .fps = 60,
+       .stream_s = 1800,
+       .speed = 10,
+       .each_fault = 12,
+       .stalls = 4,
+       .seed = 25});
   // A side missing is a row with found = 0, which the ball command counts and warns of.
   const int missing = Occurrences(log_, "(missing)");
   EXPECT_LE(summary_["bad_frames"].get<int>(), missing);
@@ -339,28 +337,26 @@ TEST_F(FaultRun, BallThirtyMinutesAtTenTimes) {
 }
 
 TEST_F(FaultRun, PenFourMinutesAtTwice) {
-  FaultRunSetup setup;
-  setup.simulate = "simulate pen --frames 60 --fps 30 --seed 4";
-  setup.fps = 30;
-  setup.stream_s = 240;
-  setup.speed = 2;
-  setup.seed = 26;
   // The desk known, so that each row goes out with its frame.
+  const FaultRunSetup setup{
+      .simulate = "simulate pen --frames 60 --fps 30 --seed 4",
+      .command = "pen --input SCENE --fps 30 --surface " + folder_ / "desk.csv",
+      .fps = 30,
+      .stream_s = 240,
+      .speed = 2,
+      .seed = 26};
   ASSERT_NO_FATAL_FAILURE(Scene(setup));
   ASSERT_TRUE(WriteDeskPose(folder_ / "scene", folder_ / "desk.csv"));
-  setup.command = "pen --input SCENE --fps 30 --surface " + folder_ / "desk.csv";
   Run(setup);
 }
 
 TEST_F(FaultRun, PlanesFourMinutesAtTwice) {
-  FaultRunSetup setup;
-  setup.simulate = "simulate planes --frames 30 --seed 4";
-  setup.command = "planes --input SCENE";
-  setup.fps = 30;
-  setup.stream_s = 240;
-  setup.speed = 2;
-  setup.seed = 27;
-  Run(setup);
+  Run({.simulate = "simulate planes --frames 30 --seed 4",
+       .command = "planes --input SCENE",
+       .fps = 30,
+       .stream_s = 240,
+       .speed = 2,
+       .seed = 27});
 }
 
 // A file-size limit (a full disk to the program): the run stops with exit 1 naming the file,
