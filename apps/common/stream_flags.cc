@@ -186,7 +186,10 @@ std::string RunnerText(const nlohmann::json& runner) {
       runner["dropped_queue_full"].get<int>(),
       runner["dropped_behind_schedule"].get<int>(),
       runner["stopped_by_signal"].get<bool>() ? "; stopped by a signal" : "");
-  if (runner.contains("faults")) text += "faults: " + FaultText(runner["faults"]) + "\n";
+  if (runner.contains("faults") &&
+      runner["faults"]["dropped"].get<int>() + runner["faults"]["stalls"].get<int>() > 0) {
+    text += "faults: " + FaultText(runner["faults"]) + "\n";
+  }
   auto line = [&](const std::string& name, const nlohmann::json& h) {
     text += fmt::format("  {:<28} median {:8.3f} ms   99% {:8.3f} ms   max {:8.3f} ms\n",
                         name,

@@ -40,15 +40,15 @@ void AddOutputFlags(CLI::App* command, LineOutputOptions* options, const std::st
 nlohmann::json RunnerJson(const RunnerStats& stats, bool timing);
 // What each output did (clients dropped, lines dropped, reconnects).
 nlohmann::json OutputsJson(const LineOutputs& outputs);
-// The --stats lines for people: frames received / processed / dropped, then one line per
-// histogram (median, 99 %, max).
+// The --stats lines for people: frames received / processed / dropped, the faults where there
+// were any, then one line per histogram (median, 99 %, max).
 std::string RunnerText(const nlohmann::json& runner);
 // The runner's fault counts (RunnerJson's "faults") in a line.
 std::string FaultText(const nlohmann::json& faults);
 // What every run's text summary says after its line (without --stats) when something went
 // wrong on the way: frames dropped (how many of how many, and --preload where a replay fell
-// behind its schedule and the frames were not preloaded), an output client that never
-// connected. Empty when nothing did.
+// behind its schedule and the frames were not preloaded), bad pairs dropped and stalls, an
+// output client that never connected. Empty when nothing did.
 std::string RunWarnings(const nlohmann::json& summary, bool preloaded);
 
 }  // namespace stereotrack::apps
