@@ -273,8 +273,8 @@ TEST(StreamRunner, BadOptionsAreUsageErrors) {
 
 TEST(StreamRunner, GstreamerTestSourceRunsAsALiveCamera) {
   const std::string camera =
-      "gst:videotestsrc num-buffers=40 pattern=ball is-live=true ! "
-      "video/x-raw,width=320,height=240,framerate=60/1";
+      "gst:videotestsrc num-buffers=60 pattern=ball is-live=true ! "
+      "video/x-raw,width=320,height=240,framerate=30/1";
   std::unique_ptr<StereoSource> source = OpenStereoSource(camera, camera);
   RunnerOptions options;
   options.live = true;
@@ -284,15 +284,16 @@ TEST(StreamRunner, GstreamerTestSourceRunsAsALiveCamera) {
         EXPECT_EQ(f.left.size(), cv::Size(320, 240));
         EXPECT_EQ(f.right.size(), cv::Size(320, 240));
         ++frames;
-        if (f.index % 10 == 5) SleepMs(100);  // now and then 6 frames behind the camera
+        if (f.index % 10 == 5) SleepMs(100);  // now and then 3 frames behind the camera
       });
   // Two live cameras are paired by their stamps: where one started enough before the other
-  // (opening a pipeline takes milliseconds, more under load), a frame of it is dropped to pair
-  // the rest; the side that dropped more ran out first.
+  // (opening a pipeline takes milliseconds here, 0.3 s under the sanitizers with the suite
+  // running beside: 17 frames at 60 fps once), its frames until then are dropped to pair the
+  // rest; the side that dropped more ran out first.
   int dropped[2] = {0, 0};
   for (const std::string& why : source->dropped()) ++dropped[why.rfind("right", 0) == 0];
-  const int paired = 40 - std::max(dropped[0], dropped[1]);
-  EXPECT_GE(paired, 35);
+  const int paired = 60 - std::max(dropped[0], dropped[1]);
+  EXPECT_GE(paired, 45);
   EXPECT_EQ(stats.received, paired);
   EXPECT_EQ(stats.processed, frames);
   EXPECT_EQ(stats.processed + stats.dropped(), paired);
