@@ -2,6 +2,8 @@
 // `stereotrack bench markerpen`): each iteration runs the method over all frames.
 //  - BM_DefaultTracking: the default method frame to frame (a window round the last pose);
 //  - BM_DefaultAcquisition: the default method searching every frame whole;
+//  - BM_DefaultTrackingWithoutStepEdges: tracking with the border lines through the gradient's
+//    peaks alone (MarkerPenOptions::step_edges off), what the step fit costs;
 //  - BM_Baseline: the reference's method with its dense refinement.
 // Run: build/bench/markerpen_bench. Compare ratios within one run (items/s = frames/s); a
 // profiler on BM_DefaultTracking shows where the tracking time goes.
@@ -48,13 +50,16 @@ const Take& RenderedTake() {
   return take;
 }
 
-void RunTake(benchmark::State& state, const std::string& method, bool acquire_every_frame) {
+void RunTake(benchmark::State& state,
+             const std::string& method,
+             bool acquire_every_frame,
+             const MarkerPenOptions& options = {}) {
   cv::setNumThreads(1);
   const Take& take = RenderedTake();
   int found = 0;
   for (auto _ : state) {
     std::unique_ptr<MarkerPenPipeline> pipeline =
-        CreateMarkerPenPipeline(method, take.camera, take.model, {});
+        CreateMarkerPenPipeline(method, take.camera, take.model, options);
     for (const Frame& frame : take.frames) {
       if (acquire_every_frame) pipeline->Reset();
       found += pipeline->Process(frame).found;
@@ -66,10 +71,16 @@ void RunTake(benchmark::State& state, const std::string& method, bool acquire_ev
 
 void BM_DefaultTracking(benchmark::State& state) { RunTake(state, "default", false); }
 void BM_DefaultAcquisition(benchmark::State& state) { RunTake(state, "default", true); }
+void BM_DefaultTrackingWithoutStepEdges(benchmark::State& state) {
+  MarkerPenOptions options;
+  options.step_edges = false;
+  RunTake(state, "default", false, options);
+}
 void BM_Baseline(benchmark::State& state) { RunTake(state, "baseline", false); }
 
 BENCHMARK(BM_DefaultTracking)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DefaultAcquisition)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DefaultTrackingWithoutStepEdges)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Baseline)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -10,7 +10,8 @@ stereotrack_add_library(markerpen
        stereotrack::io stereotrack::sim stereotrack::viz opencv_calib3d)
 
 stereotrack_add_test(markerpen_test
-  SRCS polyhedron_net_test.cc net_pages_test.cc markerpen_pipeline_test.cc marker_layout_adjustment_test.cc
+  SRCS polyhedron_net_test.cc net_pages_test.cc marker_edges_test.cc markerpen_pipeline_test.cc
+       marker_layout_adjustment_test.cc
        pose_pivot_test.cc hand_eye_test.cc teach_path_test.cc markerpen_scene_test.cc
        markerpen_overlay_test.cc
   DEPS stereotrack::markerpen)

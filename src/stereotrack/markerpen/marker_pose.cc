@@ -34,13 +34,17 @@ MarkerDetections DetectMarkers(const ArucoDetector& detector,
                                const cv::Rect& window,
                                const Camera& camera,
                                bool edge_refinement,
-                               int threshold_window_px) {
+                               int threshold_window_px,
+                               bool step_fit) {
   MarkerDetections found = detector.Detect(grey(window), threshold_window_px);
   MarkerDetections refined;
+  MarkerEdgeOptions edges;
+  edges.cells_per_side = detector.marker_bits() + 2;
+  edges.step_fit = step_fit;
   for (size_t k = 0; k < found.ids.size(); ++k) {
     for (cv::Point2f& p : found.corners[k]) p += cv::Point2f(window.x, window.y);
     if (!edge_refinement) continue;
-    if (const auto lines = RefineMarkerCorners(grey, camera, found.corners[k])) {
+    if (const auto lines = RefineMarkerCorners(grey, camera, found.corners[k], edges)) {
       refined.ids.push_back(found.ids[k]);
       refined.corners.push_back(*lines);
     }

@@ -25,13 +25,14 @@ struct MarkerCorrespondences {
 // marker's corners moved onto its border lines where they are clear (RefineMarkerCorners), and
 // where two or more markers are refined so, the others (seen too obliquely or too small for
 // clear lines, whose corners are the least exact) left out. `threshold_window_px` as
-// ArucoDetector::Detect takes it.
+// ArucoDetector::Detect takes it; `step_fit` as MarkerEdgeOptions has it.
 MarkerDetections DetectMarkers(const ArucoDetector& detector,
                                const cv::Mat& grey,
                                const cv::Rect& window,
                                const Camera& camera,
                                bool edge_refinement,
-                               int threshold_window_px = 0);
+                               int threshold_window_px = 0,
+                               bool step_fit = true);
 
 // The detections of markers the model carries (others ignored), shifted by `offset` (a window's
 // corner).

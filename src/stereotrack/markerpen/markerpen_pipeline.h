@@ -47,12 +47,18 @@ struct MarkerPenOptions {
   /// Corners farther than max(this x the median residual, min_outlier_px) off the first joint
   /// pose are dropped.
   double outlier_factor = 3;
-  double min_outlier_px = 1.0;
+  /// With corners from the step fit (0.02-0.05 px), 1 px let a newly seen, oblique marker's
+  /// corners 0.3-0.5 px off pull the pose (two cameras at 1 m, seed 3: 0.25 degrees in that
+  /// frame; over 20 frames 0.070 -> 0.042 degrees with 0.3).
+  double min_outlier_px = 0.3;
   /// The search window around the pen's last image extent: grown by this share on each side.
   double window_margin = 0.3;
   /// Corners from the markers' border lines (RefineMarkerCorners) rather than OpenCV's
   /// subpixel corners alone.
   bool edge_refinement = true;
+  /// Each border line refined on its pixels by a blurred step (MarkerEdgeOptions::step_fit;
+  /// the top README's "Border lines from their pixels" has the figures).
+  bool step_edges = true;
   /// While tracking, the window is thresholded at one size chosen from the markers' size at the
   /// last pose (1.5 cells, 5-23 px) instead of OpenCV's three; where that finds fewer than two
   /// markers the whole frame is searched at all three, as in acquisition.

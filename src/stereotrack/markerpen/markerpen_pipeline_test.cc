@@ -74,17 +74,15 @@ Frame RenderFrame(const sim::MarkerPenScene& scene,
   return frame;
 }
 
-// `frames` frames of the scene through `method`; the camera reads its rows out over
-// `readout_s` (0: a global shutter), the tracker told `told_readout_s`.
+// `frames` frames of the scene through `method` with `tracker_options`; the camera reads its
+// rows out over `readout_s` (0: a global shutter).
 PenRun RunMarkerPen(const std::string& method,
                     const sim::MarkerPenSceneOptions& options,
                     int frames,
                     double readout_s = 0,
-                    double told_readout_s = 0) {
+                    const MarkerPenOptions& tracker_options = {}) {
   const Camera camera = sim::MarkerPenCamera();
   const sim::MarkerPenScene scene(camera, options);
-  MarkerPenOptions tracker_options;
-  tracker_options.readout_s = told_readout_s;
   std::unique_ptr<MarkerPenPipeline> pipeline =
       CreateMarkerPenPipeline(method, camera, scene.glued().Model(), tracker_options);
   sim::RenderOptions render;
@@ -167,8 +165,10 @@ TEST(MarkerPenPipeline, FreeMotion) {
 TEST(MarkerPenPipeline, FreeMotionWithARollingShutter) {
   sim::MarkerPenSceneOptions options;
   options.motion = "free";
-  const PenRun told = RunMarkerPen("default", options, 15, 0.030, 0.030);
-  const PenRun blind = RunMarkerPen("default", options, 15, 0.030, 0);
+  MarkerPenOptions told_options;
+  told_options.readout_s = 0.030;
+  const PenRun told = RunMarkerPen("default", options, 15, 0.030, told_options);
+  const PenRun blind = RunMarkerPen("default", options, 15, 0.030);
   ASSERT_EQ(told.found, 14);
   EXPECT_LE(told.tip_rms, 0.5);
   EXPECT_LE(told.rotation_rms_deg, 0.1);
@@ -176,18 +176,40 @@ TEST(MarkerPenPipeline, FreeMotionWithARollingShutter) {
   EXPECT_GT(blind.rotation_rms_deg, 0.2);
 }
 
+// One camera at 1 m (markers 20-28 px a side): the targets, 0.1 degrees and 0.5 mm,
+// met with each border line fitted to its pixels as a blurred step, missed with the line
+// through the gradient's peaks (seeds 1-6, 30 frames each: 0.073-0.095 against 0.102-0.115
+// degrees, tip 0.27-0.37 against 0.40-0.44 mm).
+TEST(MarkerPenPipeline, FreeMotionAtOneMetreWithOneCamera) {
+  sim::MarkerPenSceneOptions options;
+  options.motion = "free";
+  options.distance_mm = 1000;
+  MarkerPenOptions peaks;
+  peaks.step_edges = false;
+  for (const int seed : {2, 5}) {
+    options.seed = seed;
+    const PenRun step = RunMarkerPen("default", options, 30);
+    const PenRun peak = RunMarkerPen("default", options, 30, 0, peaks);
+    ASSERT_EQ(step.found, 30);
+    EXPECT_LE(step.rotation_rms_deg, 0.1);
+    EXPECT_LE(step.tip_rms, 0.5);
+    EXPECT_LT(step.rotation_rms_deg, peak.rotation_rms_deg);
+    EXPECT_LT(step.tip_rms, peak.tip_rms);
+  }
+}
+
 TEST(MarkerPenPipeline, TwoCamerasAtOneMetre) {
-  // One camera misses the rotation target at 1 m (about 0.11 degrees RMS): the pen's turn
-  // about axes across the view is the weakly seen one; a second camera 250 mm to the side sees
-  // it as a shift.
+  // The pen's turn about axes across the view is the weakly seen one; a second camera 250 mm
+  // to the side sees it as a shift.
   sim::MarkerPenSceneOptions options;
   options.motion = "free";
   options.distance_mm = 1000;
   const auto [one, two] = RunRig(options, 250, 12);
   ASSERT_EQ(two.found, 12);
-  EXPECT_LE(two.rotation_rms_deg, 0.1);
+  // The two-camera targets (measured 0.035 degrees, 0.12 mm).
+  EXPECT_LE(two.rotation_rms_deg, 0.05);
+  EXPECT_LE(two.tip_rms, 0.25);
   EXPECT_LT(two.rotation_rms_deg, one.rotation_rms_deg);
-  EXPECT_LE(two.tip_rms, 0.5);
   EXPECT_LT(two.tip_rms, one.tip_rms);
 }
 

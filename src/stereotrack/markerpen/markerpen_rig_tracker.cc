@@ -218,10 +218,14 @@ MarkerCorrespondences MarkerPenRigTracker::See(int view, const cv::Mat& image, b
       cv::Mat target = grey(region);
       cv::cvtColor(image(region), target, cv::COLOR_BGR2GRAY);
     }
-    return Correspond(
-        DetectMarkers(
-            detector_, grey, window, camera, options_.edge_refinement, threshold_window_px),
-        model_);
+    return Correspond(DetectMarkers(detector_,
+                                    grey,
+                                    window,
+                                    camera,
+                                    options_.edge_refinement,
+                                    threshold_window_px,
+                                    options_.step_edges),
+                      model_);
   };
   MarkerCorrespondences c;
   if (previous_) {
