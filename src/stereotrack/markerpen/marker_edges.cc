@@ -109,6 +109,16 @@ Band BandPixels(const cv::Mat& grey,
   return band;
 }
 
+// The standard normal distribution at z from its density there (Abramowitz and Stegun 26.2.17,
+// absolute error under 7.5e-8): the fit needs both, and this costs a fifth of std::erfc.
+double NormalCdf(double z, double density) {
+  const double t = 1 / (1 + 0.2316419 * std::abs(z));
+  const double tail =
+      density * t *
+      (0.319381530 + t * (-0.356563782 + t * (1.781477937 + t * (-1.821255978 + t * 1.330274429))));
+  return z >= 0 ? 1 - tail : tail;
+}
+
 // `line` (raw pixels, as above) refined on the band's pixels: each is fitted by a blurred step,
 // level + contrast * Phi(distance / blur) (Gauss-Newton over the line's angle and offset, the
 // two levels and the blur). Nothing where the band is too small, the contrast faint, or the
@@ -138,7 +148,7 @@ std::optional<Eigen::Vector3d> FitStepEdge(const cv::Mat& grey,
   if (std::abs(contrast) < 20) return std::nullopt;
   // Beyond this many blurs from the edge a pixel's density is below 1e-6 (of the contrast).
   constexpr double kFlatZ = 5.5;
-  const double kInvSqrt2 = 1 / std::sqrt(2.0), kInvSqrt2Pi = 1 / std::sqrt(2 * M_PI);
+  const double kInvSqrt2Pi = 1 / std::sqrt(2 * M_PI);
   for (int iteration = 0; iteration < 6; ++iteration) {
     const Eigen::Vector2d normal(std::cos(angle), std::sin(angle));
     const Eigen::Vector2d tangent(-normal.y(), normal.x());
@@ -154,8 +164,9 @@ std::optional<Eigen::Vector3d> FitStepEdge(const cv::Mat& grey,
         jtr(2) += r, jtr(3) += cdf * r;
         continue;
       }
-      const double cdf = 0.5 * std::erfc(-z * kInvSqrt2);
-      const double slope = contrast * std::exp(-0.5 * z * z) * kInvSqrt2Pi / blur;
+      const double density = std::exp(-0.5 * z * z) * kInvSqrt2Pi;
+      const double cdf = NormalCdf(z, density);
+      const double slope = contrast * density / blur;
       const double r = band.values[i] - (level + contrast * cdf);
       const double j[5] = {slope * tangent.dot(band.offsets[i]), slope, 1.0, cdf, -slope * z};
       for (int a = 0; a < 5; ++a) {
