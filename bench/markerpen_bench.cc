@@ -4,6 +4,8 @@
 //  - BM_DefaultAcquisition: the default method searching every frame whole;
 //  - BM_DefaultTrackingWithoutStepEdges: tracking with the border lines through the gradient's
 //    peaks alone (MarkerPenOptions::step_edges off), what the step fit costs;
+//  - BM_DefaultAcquisitionAtThreeSizes: acquisition thresholding the whole frame at OpenCV's
+//    three sizes at once (MarkerPenOptions::acquisition_threshold_px 0), what one size saves;
 //  - BM_Baseline: the reference's method with its dense refinement.
 // Run: build/bench/markerpen_bench. Compare ratios within one run (items/s = frames/s); a
 // profiler on BM_DefaultTracking shows where the tracking time goes.
@@ -76,11 +78,17 @@ void BM_DefaultTrackingWithoutStepEdges(benchmark::State& state) {
   options.step_edges = false;
   RunTake(state, "default", false, options);
 }
+void BM_DefaultAcquisitionAtThreeSizes(benchmark::State& state) {
+  MarkerPenOptions options;
+  options.acquisition_threshold_px = 0;
+  RunTake(state, "default", true, options);
+}
 void BM_Baseline(benchmark::State& state) { RunTake(state, "baseline", false); }
 
 BENCHMARK(BM_DefaultTracking)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DefaultAcquisition)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DefaultTrackingWithoutStepEdges)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DefaultAcquisitionAtThreeSizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Baseline)->Unit(benchmark::kMillisecond);
 
 }  // namespace

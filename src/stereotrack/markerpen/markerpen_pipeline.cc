@@ -32,6 +32,10 @@ void MarkerPenOptions::Check() const {
   THROW_CHECK(readout_s >= 0 && readout_s < 1,
               "marker pen: the readout must be in [0, 1) s, got {}",
               readout_s);
+  THROW_CHECK(acquisition_threshold_px == 0 ||
+                  (acquisition_threshold_px >= 3 && acquisition_threshold_px % 2 == 1),
+              "marker pen: the acquisition threshold size must be 0 or odd from 3 px, got {}",
+              acquisition_threshold_px);
 }
 
 void CheckFrameSize(const Frame& frame, const Camera& camera) {

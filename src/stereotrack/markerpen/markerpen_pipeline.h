@@ -63,6 +63,12 @@ struct MarkerPenOptions {
   /// last pose (1.5 cells, 5-23 px) instead of OpenCV's three; where that finds fewer than two
   /// markers the whole frame is searched at all three, as in acquisition.
   bool one_threshold_while_tracking = true;
+  /// The whole frame (acquisition) is thresholded first at this one size (odd, px), and at
+  /// OpenCV's three (3, 13, 23) only where that finds fewer than two markers; 0: at the three
+  /// at once. 7 px suits cells of about 5 px, markers of 30 px (0.6 m with the default camera);
+  /// measured on the whole frame at 0.35-1 m, in dim light and in a hand, it finds 95-105 % of
+  /// the markers the three find, in a third of the time.
+  int acquisition_threshold_px = 7;
   /// The cameras' rolling-shutter readout, top row to bottom row (s; 0: global shutter). A
   /// corner in row v was seen v / height x readout after the frame's time; it is moved back
   /// along the pen's motion over the last two poses before the pose is fitted, so the pose holds

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <tuple>
 
 #include "stereotrack/markerpen/markerpen_rig_tracker.h"
 #include "stereotrack/markerpen/markerpen_scene.h"
@@ -211,6 +212,43 @@ TEST(MarkerPenPipeline, TwoCamerasAtOneMetre) {
   EXPECT_LE(two.tip_rms, 0.25);
   EXPECT_LT(two.rotation_rms_deg, one.rotation_rms_deg);
   EXPECT_LT(two.tip_rms, one.tip_rms);
+}
+
+// Acquisition (every frame searched whole) thresholds the frame at one size (7 px) before
+// OpenCV's three: in a near, a far and dim, and a held pen, it finds the pen in the same
+// frames, as well, at a third of the cost (`markerpen_bench`, BM_DefaultAcquisition*).
+TEST(MarkerPenPipeline, AcquisitionAtOneThresholdSizeFindsWhatThreeFind) {
+  const Camera camera = sim::MarkerPenCamera();
+  const sim::Renderer renderer(camera, sim::RenderOptions());
+  MarkerPenOptions three;
+  three.acquisition_threshold_px = 0;
+  for (const auto& [distance_mm, light, hand, seed] :
+       std::vector<std::tuple<double, double, bool, int>>{
+           {350, 1.0, false, 1}, {1000, 0.4, false, 4}, {600, 1.0, true, 5}}) {
+    sim::MarkerPenSceneOptions options;
+    options.distance_mm = distance_mm;
+    options.light = light;
+    options.hand = hand;
+    options.seed = seed;
+    const sim::MarkerPenScene scene(camera, options);
+    std::vector<Frame> frames;
+    for (int f = 0; f < 8; ++f) frames.push_back(RenderFrame(scene, renderer, {}, seed, f));
+    PenRun runs[2];
+    for (int k = 0; k < 2; ++k) {
+      std::unique_ptr<MarkerPenPipeline> pipeline = CreateMarkerPenPipeline(
+          "default", camera, scene.glued().Model(), k == 0 ? MarkerPenOptions() : three);
+      std::vector<MarkerPenResult> results;
+      for (const Frame& frame : frames) {
+        pipeline->Reset();
+        results.push_back(pipeline->Process(frame));
+      }
+      runs[k] =
+          Score(k == 0 ? "acquired at one size" : "acquired at three", scene, options, results);
+    }
+    EXPECT_EQ(runs[0].found, runs[1].found);
+    EXPECT_LE(runs[0].tip_rms, 1.25 * runs[1].tip_rms);
+    EXPECT_LE(runs[0].rotation_rms_deg, 1.25 * runs[1].rotation_rms_deg);
+  }
 }
 
 TEST(MarkerPenPipeline, BadInput) {

@@ -236,8 +236,11 @@ MarkerCorrespondences MarkerPenRigTracker::See(int view, const cv::Mat& image, b
   // further than the window's margin): one marker alone gives a weak pose.
   if (c.markers.size() < 2) {
     *whole = true;
-    MarkerCorrespondences all = detect(frame, 0);
-    if (all.markers.size() > c.markers.size()) c = std::move(all);
+    for (const int size : {options_.acquisition_threshold_px, 0}) {
+      MarkerCorrespondences all = detect(frame, size);
+      if (all.markers.size() > c.markers.size()) c = std::move(all);
+      if (c.markers.size() >= 2 || size == 0) break;
+    }
   }
   return c;
 }
