@@ -136,6 +136,22 @@ TEST(MarkerPenPipeline, StaticPenAtSixtyCentimetres) {
   EXPECT_LT(baseline.rotation_rms_deg, approximate.rotation_rms_deg);
 }
 
+// The static targets kept with the hand round the shaft (seeds 1-4 x 20 frames, CLI:
+// std at most 0.047 mm per axis, bias 0.025-0.121 mm; without the hand 0.028 mm, 0.019-0.135
+// mm). The hand of a still pen covers no marker in these seeds, only the shaft below the body.
+TEST(MarkerPenPipeline, StaticPenInAHandAtSixtyCentimetres) {
+  sim::MarkerPenSceneOptions options;
+  options.motion = "static";
+  options.hand = true;
+  for (const int seed : {1, 3}) {
+    options.seed = seed;
+    const PenRun d = RunMarkerPen("default", options, 12);
+    ASSERT_EQ(d.found, 12);
+    EXPECT_LE(d.tip_std.maxCoeff(), 0.05);
+    EXPECT_LE(d.tip_bias.norm(), 0.2);
+  }
+}
+
 TEST(MarkerPenPipeline, StaticPenAtOneMetreInDimLight) {
   sim::MarkerPenSceneOptions options;
   options.motion = "static";
