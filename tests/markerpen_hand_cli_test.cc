@@ -29,14 +29,14 @@ Eigen::Vector3d Tip(const CsvTable& table, int row) {
       table.Number(row, "tip_x_mm"), table.Number(row, "tip_y_mm"), table.Number(row, "tip_z_mm")};
 }
 
-// 40 frames of free motion at 0.6 m over 8 s (the grip turns once round the shaft): found in
-// at least 98 % of the frames that show two markers whole, tip RMS <= 0.5 mm, rotation RMS
-// <= 0.1 degrees, and no frame reported found more than 1 mm or 0.5 degrees off.
-TEST(MarkerPenHandCli, TracksThePenInAHand) {
+// 40 frames of free motion at 0.6 m over 8 s (the grip turns once round the shaft) with
+// `flags`: found in at least 98 % of the frames that show two markers whole, tip RMS <= 0.5 mm,
+// rotation RMS <= 0.1 degrees, and no frame reported found more than 1 mm or 0.5 degrees off.
+void TrackThePenInAHand(const std::string& flags) {
   TestFolder folder;
   const std::string scene = folder / "hand";
   const RunResult simulated = RunStereotrack(
-      "simulate markerpen --hand --motion free --frames 40 --fps 5 --seed 3 --out " + scene);
+      "simulate markerpen --hand --motion free --frames 40 --fps 5 " + flags + " --out " + scene);
   ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
   const std::string out = folder / "pose.csv";
   const RunResult tracked = RunStereotrack("markerpen track --input " + scene + " --out " + out);
@@ -61,7 +61,7 @@ TEST(MarkerPenHandCli, TracksThePenInAHand) {
   }
   ASSERT_GT(found, 0);
   const double tip_rms = std::sqrt(tip_sum / found), rotation_rms = std::sqrt(rotation_sum / found);
-  std::cout << "hand: " << partly_hidden << " of " << truth.NumRows()
+  std::cout << "hand (" << flags << "): " << partly_hidden << " of " << truth.NumRows()
             << " frames with a marker partly hidden; found " << found_eligible << " of " << eligible
             << " showing two markers whole; tip RMS " << tip_rms << " mm, rotation RMS "
             << rotation_rms << " deg; " << wrong << " found frames over 1 mm or 0.5 deg\n";
@@ -80,6 +80,16 @@ TEST(MarkerPenHandCli, TracksThePenInAHand) {
     partial_rows += share < 1;
   }
   EXPECT_GT(partial_rows, 0);
+}
+
+TEST(MarkerPenHandCli, TracksThePenInAHand) { TrackThePenInAHand("--seed 3"); }
+
+// The palm 60 mm further up over the body (seed 1): 6.9 of the 8.7 markers facing the camera
+// whole and 1.15 partly hidden per frame, against 8.6 and 0.10 with the palm beside the shaft.
+// Measured on seeds 1-3 at 60 mm: tip RMS 0.10-0.15 mm (0.10 for seed 1 without), worst frame
+// 0.42 mm, rotation 0.026-0.034 degrees.
+TEST(MarkerPenHandCli, TracksThePenWithThePalmOverTheBody) {
+  TrackThePenInAHand("--seed 1 --palm-over-body-mm 60");
 }
 
 }  // namespace

@@ -416,7 +416,8 @@ SceneRecipe MarkerPenRecipe(const MarkerPenSceneArgs& args, int frames, double f
     fs << "motion" << options.motion << "distance_mm" << options.distance_mm << "light"
        << options.light << "glue_offset_mm" << options.glue_offset_mm << "glue_angle_deg"
        << options.glue_angle_deg << "stereo_baseline_mm" << args.stereo_baseline_mm << "hand"
-       << static_cast<int>(options.hand) << "layouts"
+       << static_cast<int>(options.hand) << "palm_over_body_mm" << options.palm_over_body_mm
+       << "layouts"
        << "markerpen.yaml: as glued (the truth); markerpen_nominal.yaml: as designed";
   };
   recipe.description = fmt::format("{} motion at {:.0f} mm, truth = camera_from_pen and tip",

@@ -154,6 +154,12 @@ void AddSimulateFlags(CLI::App* command, SimulationJob* args) {
       "edges_visible_left/right; markerpen: the shaft below the body, truth gains "
       "markers_whole, markers_partial and visibility.csv)");
   command
+      ->add_option("--palm-over-body-mm",
+                   m.palm_over_body_mm,
+                   "With --hand: the palm this much further up over the body (markerpen; 0-60)")
+      ->check(CLI::Range(0.0, 60.0))
+      ->capture_default_str();
+  command
       ->add_option("--paper",
                    args->pen.options.paper,
                    "The sheet: white, lined (blue rules every 8 mm, a red margin), or pastel "

@@ -49,6 +49,9 @@ void MarkerPenSceneOptions::Check() const {
   THROW_CHECK(
       distance_mm > 100, "marker pen scene: distance must be > 100 mm, got {}", distance_mm);
   THROW_CHECK(light > 0 && light <= 2, "marker pen scene: light must be 0..2, got {}", light);
+  THROW_CHECK(palm_over_body_mm >= 0 && palm_over_body_mm <= 60,
+              "marker pen scene: the palm over the body must be 0..60 mm, got {}",
+              palm_over_body_mm);
 }
 
 MarkerPenModel MarkerLayout::Model() const {
@@ -118,6 +121,7 @@ MarkerPenScene::MarkerPenScene(const Camera& camera, const MarkerPenSceneOptions
   // The palm cups the body's side next to the shaft (its ball overlaps the body's, as a palm
   // pressed on it would).
   hand_ = RandomHand(options_.seed, 0.5 * options_.shaft_diameter_mm);
+  hand_.palm_centre_mm.z() -= options_.palm_over_body_mm;
   // The shaft points down and away from the camera, so most markers face it.
   const Eigen::Vector3d shaft_axis = body_.faces[glued_.shaft_face].normal;
   base_ = Rigid3d(
