@@ -19,7 +19,7 @@ add_dependencies(simulated_calibration_long_test stereotrack)
 
 stereotrack_add_test(pen_cli_test
   SRCS pen_cli_test.cc
-  DEPS stereotrack::io nlohmann_json::nlohmann_json)
+  DEPS stereotrack::calib stereotrack::io nlohmann_json::nlohmann_json)
 add_dependencies(pen_cli_test stereotrack)
 
 stereotrack_add_test(pen_long_test

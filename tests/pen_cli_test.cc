@@ -14,7 +14,9 @@
 
 #include "desk_pose.h"
 #include "run_binary.h"
+#include "stereotrack/calib/rig_refinement.h"
 #include "stereotrack/io/csv.h"
+#include "stereotrack/io/rig_file.h"
 
 namespace stereotrack {
 namespace {
@@ -83,6 +85,33 @@ TEST_F(PenCommand, WritesATraceThatEvalScoresWithinTheIssueFigures) {
   EXPECT_LE(score["angles"]["altitude_deg"]["rms"].get<double>(), 1.0);
   EXPECT_LE(score["angles"]["azimuth_deg"]["rms"].get<double>(), 1.0);
   EXPECT_GE(score["events"]["pen_down"]["f1"].get<double>(), 0.98);
+}
+
+// The tip as each image places it, against the rig's epipolar geometry: centred on the
+// true rig; the right camera knocked 0.3 degrees about x (the pen is then found in no frame:
+// its images disagree by millimetres) or about z, off and warned, with how far.
+TEST_F(PenCommand, SaysWhenTheRigNoLongerFitsTheImages) {
+  RunResult r =
+      RunStereotrack("pen --input " + folder_ + " --fps 10 --out " + folder_ + "/trace.csv --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json epipolar = nlohmann::json::parse(r.out)["epipolar"];
+  EXPECT_EQ(epipolar["matches"].get<int>(), 12);
+  EXPECT_LT(std::abs(epipolar["median_px"].get<double>()), 0.1);  // measured -0.02
+  EXPECT_LT(epipolar["rms_px"].get<double>(), 0.1);               // 0.03
+  EXPECT_FALSE(epipolar.contains("warning")) << epipolar;
+  // Measured: about x +4.08 px ("about 0.26 deg"), about z +1.00 px.
+  for (const auto& [turn, least_px] : {std::make_pair(Eigen::Vector3d(0.3, 0, 0), 3.0),
+                                       std::make_pair(Eigen::Vector3d(0, 0, 0.3), 0.6)}) {
+    WriteRig(folder_ + "/knocked.yaml", TurnRightCamera(ReadRig(folder_ + "/rig.yaml"), turn));
+    r = RunStereotrack("pen --input " + folder_ + " --rig " + folder_ +
+                       "/knocked.yaml --fps 10 --out " + folder_ + "/knocked.csv --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json knocked = nlohmann::json::parse(r.out)["epipolar"];
+    EXPECT_EQ(knocked["matches"].get<int>(), 12) << turn.transpose();
+    EXPECT_GT(knocked["median_px"].get<double>(), least_px) << turn.transpose();
+    EXPECT_TRUE(knocked.contains("warning")) << knocked;
+    EXPECT_NE(r.err.find("off their epipolar lines"), std::string::npos) << r.err;
+  }
 }
 
 TEST_F(PenCommand, AKnownSurfaceFromABoardPoseGivesTheAngles) {

@@ -264,15 +264,10 @@ nlohmann::json RunBall(const BallJob& given) {
                             {"output", job.out}};
   pictures.AddTo(&summary);
   if (health) {
-    summary["epipolar"] = HealthJson(health->Report());
-    const std::string warning = health->Warning();
-    if (!warning.empty()) {
-      spdlog::warn(
-          "ball: the ball's centres: {} (or the cameras do not expose together, which a moving "
-          "ball shows the same way: stereotrack calibrate-time)",
-          warning);
-      summary["epipolar"]["warning"] = warning;
-    }
+    summary["epipolar"] = HealthSummary(*health,
+                                        "ball: the ball's centres",
+                                        " (or the cameras do not expose together, which a moving "
+                                        "ball shows the same way: stereotrack calibrate-time)");
   } else {
     summary["epipolar"] = {{"skipped",
                             "the rig's cameras do not expose together (its timing keys): the "

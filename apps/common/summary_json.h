@@ -2,7 +2,10 @@
 
 // JSON pieces that several commands print.
 
+#include <spdlog/spdlog.h>
+
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "stereotrack/core/epipolar_health.h"
 #include "stereotrack/core/rectification.h"
@@ -25,6 +28,20 @@ inline nlohmann::json HealthJson(const EpipolarHealthReport& report) {
           {"regions", {report.cols, report.rows}},
           {"region_median_px", report.region_median_px},
           {"region_matches", report.region_matches}};
+}
+
+// The run's epipolar health for the summary, its warning (if any) logged as "`what`: warning
+// `aside`" and kept in the JSON.
+inline nlohmann::json HealthSummary(const EpipolarHealth& health,
+                                    const std::string& what,
+                                    const std::string& aside = "") {
+  nlohmann::json json = HealthJson(health.Report());
+  const std::string warning = health.Warning();
+  if (!warning.empty()) {
+    spdlog::warn("{}: {}{}", what, warning, aside);
+    json["warning"] = warning;
+  }
+  return json;
 }
 
 }  // namespace stereotrack::apps

@@ -11,6 +11,7 @@
 
 #include "common/overlay_sink.h"
 #include "common/stream_flags.h"
+#include "common/summary_json.h"
 #include "stereotrack/estimate/pivot.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/rig_file.h"
@@ -256,12 +257,17 @@ nlohmann::json RunPen(const PenJob& given) {
     if (pictures.Show(canvas, job.runner.stop) == ViewerAction::kResetTrack) pipeline->Reset();
   };
   LineOutputs outputs(job.outputs);
+  // Each frame's tip as the two images place it, against the rig's epipolar geometry.
+  EpipolarHealth health(rig);
   auto write = [&](const std::vector<HandwritingRow>& rows) {
     for (const HandwritingRow& row : rows) {
       trace.Row(TraceCells(row));
       outputs.Send(PenJsonLine(row));
       if (pictures.active()) draw(row);
       found += row.pen.found;
+      if (row.pen.measured_in_both) {
+        health.Add(row.pen.tip_px_by_view[0], row.pen.tip_px_by_view[1]);
+      }
       pen_down += row.pen_down;
       if (row.stroke < 0) continue;
       if (static_cast<int>(strokes.size()) <= row.stroke) strokes.resize(row.stroke + 1);
@@ -339,6 +345,7 @@ nlohmann::json RunPen(const PenJob& given) {
   }
   summary["runner"] = RunnerJson(stats, job.stats);
   summary["outputs"] = OutputsJson(outputs);
+  summary["epipolar"] = HealthSummary(health, "pen: the tip as the two images place it");
   pictures.AddTo(&summary);
   if (!job.svg.empty()) {
     WriteStrokesSvg(job.svg, strokes);

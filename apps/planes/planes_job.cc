@@ -438,14 +438,7 @@ nlohmann::json RunPlanes(const PlanesJob& given) {
                        {"per_disparity", mean(3)},
                        {"max_px", rows_max_px}};
   }
-  if (health) {
-    summary["epipolar"] = HealthJson(health->Report());
-    const std::string warning = health->Warning();
-    if (!warning.empty()) {
-      spdlog::warn("planes: {}", warning);
-      summary["epipolar"]["warning"] = warning;
-    }
-  }
+  if (health) summary["epipolar"] = HealthSummary(*health, "planes");
   if (options.self_calibrate && rig) {
     const StereoRig final_rig = refined_rig.value_or(*rig);
     summary["self_calibration"] = {{"updates", rig_updates},

@@ -30,6 +30,14 @@ struct PenResult {
   bool acquired = false;
   /// Where the pen was measured in each image (raw pixels), for overlays.
   std::array<PenImageSeed, 2> image_seeds;
+  /// Both images measured the one pen (found or not: two images that disagree by more than
+  /// the tracker accepts are not found, and a knocked rig makes them disagree). Then
+  /// `tip_px_by_view` holds the tip on the axis where each image's band edges alone put it,
+  /// projected into that image (raw pixels; left, right): a match whose distance from its
+  /// epipolar line is their disagreement across the epipolar lines (EpipolarHealth), 0 for a
+  /// rig that fits.
+  bool measured_in_both = false;
+  std::array<Eigen::Vector2d, 2> tip_px_by_view{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
 };
 
 }  // namespace stereotrack

@@ -17,6 +17,8 @@ struct PenTracker::Solution {
   int edges_used = 0;
   double disagreement_mm = 0;
   std::array<PenImageSeed, 2> seeds;
+  /// The tip where each image's edges alone put it (rig frame).
+  std::array<Eigen::Vector3d, 2> tip_by_view;
 };
 
 namespace {
@@ -155,7 +157,24 @@ std::optional<PenTracker::Solution> PenTracker::Solve(const PenImageMeasurement&
     sum[sides[i]] += estimates[i];
     ++count[sides[i]];
   }
-  if (count[0] == 0 || count[1] == 0) return std::nullopt;
+  Solution solution;
+  solution.axis = line.direction;
+  solution.seeds = {left.seed, right.seed};
+  if (count[0] == 0 || count[1] == 0) {
+    // The images disagree by more than an edge may (a knocked rig does that): no pen, but
+    // each image's own median for the epipolar health.
+    std::array<std::vector<double>, 2> own;
+    for (size_t i = 0; i < estimates.size(); ++i) own[sides[i]].push_back(estimates[i]);
+    if (own[0].empty() || own[1].empty()) return std::nullopt;
+    for (int side = 0; side < 2; ++side) {
+      solution.tip_by_view[side] =
+          line.point + (Median(own[side]) - pen_.tip_offset_mm) * line.direction;
+    }
+    solution.tip = 0.5 * (solution.tip_by_view[0] + solution.tip_by_view[1]);
+    solution.disagreement_mm = std::abs(Median(own[0]) - Median(own[1]));
+    solution.spread_mm = INFINITY;
+    return solution;
+  }
   const double tip_u = (sum[0] + sum[1]) / (count[0] + count[1]);
   double squares = 0;
   for (size_t i = 0; i < estimates.size(); ++i) {
@@ -163,21 +182,26 @@ std::optional<PenTracker::Solution> PenTracker::Solve(const PenImageMeasurement&
       squares += (estimates[i] - tip_u) * (estimates[i] - tip_u);
     }
   }
-  Solution solution;
-  solution.axis = line.direction;
   solution.tip = line.point + (tip_u - pen_.tip_offset_mm) * line.direction;
   solution.edges_used = count[0] + count[1];
   solution.spread_mm = std::sqrt(squares / solution.edges_used);
   solution.disagreement_mm = std::abs(sum[0] / count[0] - sum[1] / count[1]);
-  solution.seeds = {left.seed, right.seed};
-  if (solution.disagreement_mm > options_.max_stereo_disagreement_mm ||
-      solution.spread_mm > options_.max_tip_spread_mm) {
-    return std::nullopt;
-  }
-  if (solution.tip.z() < options_.min_depth_mm || solution.tip.z() > options_.max_depth_mm) {
-    return std::nullopt;
+  for (int side = 0; side < 2; ++side) {
+    solution.tip_by_view[side] =
+        line.point + (sum[side] / count[side] - pen_.tip_offset_mm) * line.direction;
   }
   return solution;
+}
+
+bool PenTracker::Plausible(const Solution& solution) const {
+  return solution.disagreement_mm <= options_.max_stereo_disagreement_mm &&
+         solution.spread_mm <= options_.max_tip_spread_mm &&
+         solution.tip.z() >= options_.min_depth_mm && solution.tip.z() <= options_.max_depth_mm;
+}
+
+std::array<Eigen::Vector2d, 2> PenTracker::TipPixels(const Solution& solution) const {
+  return {rig_.left().Project(solution.tip_by_view[0]),
+          rig_.right().Project(rig_.right_from_left() * solution.tip_by_view[1])};
 }
 
 PenImageSeed PenTracker::SeedFromPose(int side,
@@ -211,7 +235,9 @@ PenImageSeed PenTracker::SeedFromPose(int side,
   return seed;
 }
 
-std::optional<PenTracker::Solution> PenTracker::Track(const StereoFrame& frame, double time_s) {
+std::optional<PenTracker::Solution> PenTracker::Track(const StereoFrame& frame,
+                                                      double time_s,
+                                                      std::optional<Solution>* pair) {
   if (!last_) return std::nullopt;
   // Constant velocity of the tip and the axis from the last two frames.
   Eigen::Vector3d tip = last_->tip, axis = last_->axis;
@@ -249,7 +275,9 @@ std::optional<PenTracker::Solution> PenTracker::Track(const StereoFrame& frame, 
     if (measured[side].found && !together) Observe(frame, side, measured[side]);
   });
   if (!measured[0].found || !measured[1].found) return std::nullopt;
-  return Solve(AtFrameTime(frame, 0, measured[0]), AtFrameTime(frame, 1, measured[1]));
+  *pair = Solve(AtFrameTime(frame, 0, measured[0]), AtFrameTime(frame, 1, measured[1]));
+  if (*pair && Plausible(**pair)) return *pair;
+  return std::nullopt;
 }
 
 void PenTracker::ForEachCamera(const std::function<void(int)>& work) const {
@@ -266,7 +294,8 @@ void PenTracker::ForEachCamera(const std::function<void(int)>& work) const {
       2);
 }
 
-std::optional<PenTracker::Solution> PenTracker::Acquire(const StereoFrame& frame) {
+std::optional<PenTracker::Solution> PenTracker::Acquire(const StereoFrame& frame,
+                                                        std::optional<Solution>* pair) {
   std::array<std::vector<PenImageMeasurement>, 2> candidates;
   ForEachCamera([&](int side) {
     const cv::Mat& image = side == 0 ? frame.left : frame.right;
@@ -299,7 +328,8 @@ std::optional<PenTracker::Solution> PenTracker::Acquire(const StereoFrame& frame
     const PenImageMeasurement left = AtFrameTime(frame, 0, left_measured);
     for (const PenImageMeasurement& right_measured : candidates[1]) {
       const std::optional<Solution> s = Solve(left, AtFrameTime(frame, 1, right_measured));
-      if (!s) continue;
+      if (candidates[0].size() == 1 && candidates[1].size() == 1) *pair = s;
+      if (!s || !Plausible(*s)) continue;
       const double score = s->disagreement_mm + s->spread_mm;
       if (score < best_score) best_score = score, best = s;
     }
@@ -313,11 +343,18 @@ PenResult PenTracker::Process(const StereoFrame& frame) {
   result.time_s = frame.time_s;
   result.message = CheckFrame(frame, rig_.image_size());
   if (!result.message.empty()) return result;
-  std::optional<Solution> solution = Track(frame, frame.time_s);
+  std::optional<Solution> pair;
+  std::optional<Solution> solution = Track(frame, frame.time_s, &pair);
   if (!solution) {
     ForgetTrack();
-    solution = Acquire(frame);
+    std::optional<Solution> acquired_pair;
+    solution = Acquire(frame, &acquired_pair);
+    if (solution || acquired_pair) pair = solution ? solution : acquired_pair;
     result.acquired = true;
+  }
+  if (pair) {
+    result.measured_in_both = true;
+    result.tip_px_by_view = TipPixels(*pair);
   }
   if (!solution) {
     result.message = "pen not found";

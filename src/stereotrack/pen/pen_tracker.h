@@ -67,8 +67,14 @@ class PenTracker : public PenPipeline {
 
  private:
   struct Solution;
+  // The pen from both images' measurements; nothing where they do not make one (planes too
+  // close to parallel, too few edges on the axis). Plausible() then judges it.
   std::optional<Solution> Solve(const PenImageMeasurement& left,
                                 const PenImageMeasurement& right) const;
+  // Whether the two images agree and the tip lies in the working depth.
+  bool Plausible(const Solution& solution) const;
+  // The tip as each image places it, projected into that image (PenResult::tip_px_by_view).
+  std::array<Eigen::Vector2d, 2> TipPixels(const Solution& solution) const;
   // When `side` (0 left, 1 right) exposed image row `row` of `frame`.
   double SeenAt(const StereoFrame& frame, int side, double row) const;
   // A measurement of `side` moved along its image motion to the frame's time.
@@ -83,8 +89,12 @@ class PenTracker : public PenPipeline {
                             const Eigen::Vector3d& tip,
                             const Eigen::Vector3d& axis,
                             double half_width_px) const;
-  std::optional<Solution> Track(const StereoFrame& frame, double time_s);
-  std::optional<Solution> Acquire(const StereoFrame& frame);
+  // Track and Acquire set `pair` to the one pen both images measured, plausible or not (its
+  // disagreement is what the epipolar health gathers); Acquire only where each image shows one.
+  std::optional<Solution> Track(const StereoFrame& frame,
+                                double time_s,
+                                std::optional<Solution>* pair);
+  std::optional<Solution> Acquire(const StereoFrame& frame, std::optional<Solution>* pair);
   // work(0) and work(1), on two threads when options_.parallel_cameras.
   void ForEachCamera(const std::function<void(int)>& work) const;
 
