@@ -56,6 +56,16 @@ void BindPenResult(py::module_& m) {
                     &PenResult::stereo_disagreement_mm,
                     "Left/right disagreement of the tip along the axis.")
       .def_readonly("acquired", &PenResult::acquired, "The whole frame was searched.")
+      .def_readonly("measured_in_both",
+                    &PenResult::measured_in_both,
+                    "Both images measured the one pen (found or not): tip_px_by_view holds.")
+      .def_property_readonly(
+          "tip_px_by_view",
+          [](const PenResult& r) {
+            return py::make_tuple(r.tip_px_by_view[0], r.tip_px_by_view[1]);
+          },
+          "The tip where each image alone puts it, in that image (raw px; left, right): a match "
+          "for the rig's epipolar health.")
       .def("__repr__", [](const PenResult& r) {
         if (!r.found) return fmt::format("PenResult(frame={}, not found: {})", r.frame, r.message);
         return fmt::format("PenResult(frame={}, tip_mm=[{:.2f}, {:.2f}, {:.2f}])",

@@ -61,6 +61,12 @@ def test_tracks_as_the_command_line_does(scene, cli_trace):
                 number(cli[k]) for k in ("tip_spread_mm", "stereo_disagreement_mm")]
         assert row.pen.edges_used == int(cli["edges"])
         assert row.pen.acquired == (cli["acquired"] == "1")
+        if row.pen.found:
+            # Found: both images measured it, each its own tip (raw px).
+            assert row.pen.measured_in_both
+            left, right = row.pen.tip_px_by_view
+            assert left.shape == (2,) and right.shape == (2,)
+            assert np.all(np.isfinite(left)) and np.all(np.isfinite(right))
 
 
 def test_numpy_images_track_as_source_frames(scene):
