@@ -84,7 +84,7 @@ add_dependencies(planes_rows_cli_test stereotrack)
 
 stereotrack_add_test(markerpen_cli_test
   SRCS markerpen_cli_test.cc
-  DEPS stereotrack::detect stereotrack::io nlohmann_json::nlohmann_json opencv_imgcodecs)
+  DEPS stereotrack::calib stereotrack::detect stereotrack::io nlohmann_json::nlohmann_json opencv_imgcodecs)
 add_dependencies(markerpen_cli_test stereotrack)
 
 stereotrack_add_test(markerpen_hand_cli_test

@@ -16,9 +16,11 @@
 #include <sstream>
 
 #include "run_binary.h"
+#include "stereotrack/calib/rig_refinement.h"
 #include "stereotrack/core/rigid3.h"
 #include "stereotrack/detect/aruco.h"
 #include "stereotrack/io/csv.h"
+#include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/test_folder.h"
 
 namespace stereotrack {
@@ -117,6 +119,24 @@ TEST(MarkerPenCli, TracksWithTwoCamerasFromARigFolder) {
   const nlohmann::json summary = nlohmann::json::parse(tracked.out);
   EXPECT_EQ(summary["cameras"].get<int>(), 2);
   EXPECT_EQ(summary["found"].get<int>(), 4);
+  // The corners both cameras saw fit the true rig's epipolar geometry (measured: 112 corners
+  // a median 0.002 px off, RMS 0.06 px) ...
+  const nlohmann::json& epipolar = summary["epipolar"];
+  EXPECT_GE(epipolar["matches"].get<int>(), 40);
+  EXPECT_LT(std::abs(epipolar["median_px"].get<double>()), 0.1);
+  EXPECT_FALSE(epipolar.contains("warning")) << epipolar;
+  // ... and not the right camera's, turned 0.3 degrees about x: said, with how far (+7.13 px,
+  // "as if the right camera had turned about 0.30 deg").
+  WriteRig(folder / "knocked.yaml",
+           TurnRightCamera(ReadRig(scene + "/rig.yaml"), Eigen::Vector3d(0.3, 0, 0)));
+  const RunResult knocked = RunStereotrack(
+      "markerpen track --rig " + folder / "knocked.yaml" + " --left " + scene + "/left --right " +
+      scene + "/right --model " + scene + "/markerpen.yaml --out " + folder / "knocked.csv --json");
+  ASSERT_EQ(knocked.exit_code, 0) << knocked.err;
+  const nlohmann::json knocked_epipolar = nlohmann::json::parse(knocked.out)["epipolar"];
+  std::cout << "true rig: " << epipolar << "\nknocked: " << knocked_epipolar << "\n";
+  EXPECT_GT(std::abs(knocked_epipolar["median_px"].get<double>()), 3);
+  EXPECT_NE(knocked.err.find("off their epipolar lines"), std::string::npos) << knocked.err;
   const RunResult scored =
       RunStereotrack("eval --truth " + scene + "/truth.csv --estimate " + out + " --json");
   ASSERT_EQ(scored.exit_code, 0) << scored.err;

@@ -8,8 +8,10 @@
 #include <functional>
 #include <memory>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "common/overlay_sink.h"
+#include "common/summary_json.h"
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/frame_source.h"
 #include "stereotrack/io/rig_file.h"
@@ -123,6 +125,8 @@ struct TrackInput {
   std::function<bool(std::vector<Frame>*)> read;
   std::function<MarkerPenResult(const std::vector<Frame>&)> process;
   std::function<void()> reset;
+  /// Two cameras: their rig.
+  std::optional<StereoRig> rig;
 };
 
 // `command` (track, calibrate-geometry) names the command in messages.
@@ -152,6 +156,7 @@ TrackInput OpenTrackInput(MarkerPenJob* job, MarkerPenModel* model, const std::s
     }
     if (job->out.empty()) throw UsageError(fmt::format("markerpen {}: give --out FILE", command));
     const StereoRig rig = ReadRig(job->rig);
+    input.rig = rig;
     input.cameras = {rig.left(), rig.right()};
     input.cam_from_ref = {Rigid3d(), rig.right_from_left()};
     *model = ReadMarkerPenFile(job->model);
@@ -200,6 +205,9 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
   CsvWriter table(job.out, MarkerPenColumns());
   OverlaySink pictures("stereotrack markerpen", job.view, job.overlay, job.fps);
   RateMeter meter;
+  // Two cameras: the markers' corners both saw, against the rig's epipolar geometry.
+  std::optional<EpipolarHealth> health;
+  if (input.rig) health.emplace(*input.rig);
   int processed = 0, found = 0, acquisitions = 0;
   double track_seconds = 0;
   std::vector<Frame> frames;
@@ -211,6 +219,9 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
       track_seconds += SecondsSince(start);
       table.Row(Cells(result));
       outputs.Send(PoseLine(result));
+      if (health) {
+        for (const auto& [first, second] : result.corner_matches) health->Add(first, second);
+      }
       if (pictures.active()) {
         MarkerPenOverlay picture;
         picture.found = result.found;
@@ -252,6 +263,7 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
                             {"track_seconds", track_seconds},
                             {"fps", track_seconds > 0 ? processed / track_seconds : 0.0},
                             {"output", job.out}};
+  if (health) summary["epipolar"] = HealthSummary(*health, "markerpen: the markers' corners");
   pictures.AddTo(&summary);
   return summary;
 }

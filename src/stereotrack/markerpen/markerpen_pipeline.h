@@ -16,6 +16,8 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "stereotrack/core/camera.h"
 #include "stereotrack/core/frame.h"
@@ -41,6 +43,9 @@ struct MarkerPenResult {
   Eigen::Vector3d tip_sigma_mm = Eigen::Vector3d::Zero();
   /// The whole frame was searched.
   bool acquired = false;
+  /// Two cameras (MarkerPenRigTracker): the corners of each marker both saw, as each saw it at
+  /// the frame's time (raw pixels; first camera, second), for the rig's epipolar health.
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> corner_matches;
 };
 
 struct MarkerPenOptions {

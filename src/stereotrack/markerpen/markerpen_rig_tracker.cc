@@ -100,6 +100,18 @@ MarkerPenResult MarkerPenRigTracker::Process(const std::vector<Frame>& frames) {
     markers.insert(seen[v].markers.begin(), seen[v].markers.end());
   }
   result.markers = static_cast<int>(markers.size());
+  if (seen.size() >= 2) {
+    for (size_t a = 0; a < seen[0].markers.size(); ++a) {
+      for (size_t b = 0; b < seen[1].markers.size(); ++b) {
+        if (seen[0].markers[a] != seen[1].markers[b]) continue;
+        for (int c = 0; c < 4; ++c) {
+          const cv::Point2d& p = seen[0].image[4 * a + c];
+          const cv::Point2d& q = seen[1].image[4 * b + c];
+          result.corner_matches.emplace_back(Eigen::Vector2d(p.x, p.y), Eigen::Vector2d(q.x, q.y));
+        }
+      }
+    }
+  }
   if (markers.empty()) {
     previous_.reset();
     result.message = "no marker of the pen's dictionary and ids in view";
