@@ -133,6 +133,9 @@ void BindResult(py::module_& m) {
       .def_readonly("rms_px", &MarkerPenResult::rms_px)
       .def_readonly("tip_sigma_mm", &MarkerPenResult::tip_sigma_mm)
       .def_readonly("acquired", &MarkerPenResult::acquired)
+      .def_readonly("corner_matches",
+                    &MarkerPenResult::corner_matches,
+                    "Two cameras: the corners of each marker both saw (raw px; first, second).")
       .def("__repr__", [](const MarkerPenResult& r) {
         if (!r.found)
           return fmt::format("MarkerPenResult(frame={}, not found: {})", r.frame, r.message);

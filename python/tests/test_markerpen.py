@@ -40,7 +40,12 @@ def test_a_rig_and_bad_input(scenes):
     model = stereotrack.read_markerpen(str(scene / "markerpen.yaml"))
     tracker = stereotrack.MarkerPenTracker(rig, model)
     frames = list(stereotrack.open_stereo(str(scene / "left"), str(scene / "right")))
-    assert all(tracker.process(f.left, f.right, f.time_s).found for f in frames)
+    results = [tracker.process(f.left, f.right, f.time_s) for f in frames]
+    assert all(r.found for r in results)
+    # The corners both cameras saw, as pairs of raw pixels (the rig's epipolar health).
+    assert all(len(r.corner_matches) >= 8 for r in results)
+    first, second = results[0].corner_matches[0]
+    assert first.shape == (2,) and second.shape == (2,)
     with pytest.raises(stereotrack.UsageError, match="2 images"):
         tracker.process(frames[0].left, 0.0)
     with pytest.raises(stereotrack.UsageError, match="only the default"):
