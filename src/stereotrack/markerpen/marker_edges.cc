@@ -110,7 +110,8 @@ Band BandPixels(const cv::Mat& grey,
 }
 
 // The standard normal distribution at z from its density there (Abramowitz and Stegun 26.2.17,
-// absolute error under 7.5e-8): the fit needs both, and this costs a fifth of std::erfc.
+// absolute error under 7.5e-8): the fit needs both, and in place of std::erfc this took the
+// step fit's share of the tracking time from 18 % to 13 % (markerpen_bench, interleaved).
 double NormalCdf(double z, double density) {
   const double t = 1 / (1 + 0.2316419 * std::abs(z));
   const double tail =

@@ -52,6 +52,9 @@ void MarkerPenSceneOptions::Check() const {
   THROW_CHECK(palm_over_body_mm >= 0 && palm_over_body_mm <= 60,
               "marker pen scene: the palm over the body must be 0..60 mm, got {}",
               palm_over_body_mm);
+  THROW_CHECK(palm_over_body_mm == 0 || hand,
+              "marker pen scene: the palm over the body ({} mm) needs the hand (--hand)",
+              palm_over_body_mm);
 }
 
 MarkerPenModel MarkerLayout::Model() const {

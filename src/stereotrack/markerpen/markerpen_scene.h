@@ -62,8 +62,9 @@ struct MarkerPenSceneOptions {
   /// round the shaft, the palm beside it covering part of the body, the forearm beyond; the
   /// grip slides along the shaft and turns about it over time.
   bool hand = false;
-  /// With the hand: its palm this much further up the shaft over the body (mm): a heavier
-  /// occlusion, markers half covered by its rim (0: the palm beside the shaft).
+  /// With the hand: its palm this much further up the shaft over the body (mm, 0-60): a heavier
+  /// occlusion (at 60 mm, seed 1: 1.15 markers partly hidden per frame against 0.10, 6.9 of
+  /// 8.7 whole against 8.6; 0: the palm beside the shaft).
   double palm_over_body_mm = 0;
   uint64_t seed = 1;
 
