@@ -23,7 +23,8 @@ struct MarkerPenModel {
   // The index of marker `id`, if the pen carries it.
   std::optional<int> IndexOf(int id) const;
   // Throws Error (naming `source`) for no markers, duplicate or negative ids, a count of
-  // corners that differs from the ids, or a non-positive marker length.
+  // corners that differs from the ids, a non-positive marker length, or two markers that
+  // overlap in one plane.
   void Check(const std::string& source) const;
 };
 

@@ -4,6 +4,7 @@
 
 #include "stereotrack/markerpen/markerpen_pipeline.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -281,6 +282,19 @@ TEST(MarkerPenPipeline, BadInput) {
     const MarkerPenResult r = pipeline->Process(empty);
     EXPECT_FALSE(r.found);
     EXPECT_FALSE(r.message.empty());
+  }
+  // A marker glued over another, 5 mm along its side: named, both.
+  MarkerPenModel overlapping = model;
+  const Eigen::Vector3d along = 5 * (model.corners[0][1] - model.corners[0][0]).normalized();
+  for (int c = 0; c < 4; ++c) overlapping.corners[1][c] = model.corners[0][c] + along;
+  try {
+    CreateMarkerPenPipeline("default", camera, overlapping);
+    ADD_FAILURE() << "overlapping markers accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  fmt::format("markers {} and {} overlap", model.ids[0], model.ids[1])),
+              std::string::npos)
+        << e.what();
   }
   model.ids[1] = model.ids[0];
   EXPECT_THROW(CreateMarkerPenPipeline("default", camera, model), Error);
