@@ -36,20 +36,35 @@ std::optional<RigUpdate> OnlineRigRefinement::Observe(const cv::Mat& left,
   for (size_t i = 0; i < matches.size(); i += std::max<size_t>(step, 1)) {
     spread.push_back(matches[i]);
   }
-  kept_.push_back(std::move(spread));
+  return AddSample(std::move(spread), {}, rig);
+}
+
+std::optional<RigUpdate> OnlineRigRefinement::AddSample(std::vector<RigMatch> matches,
+                                                        std::vector<RigDistance> distances,
+                                                        const StereoRig& rig) {
+  kept_.push_back({std::move(matches), std::move(distances)});
   while (static_cast<int>(kept_.size()) > options_.window) kept_.pop_front();
   if (static_cast<int>(kept_.size()) < options_.refinement.min_views) return std::nullopt;
   if (settled_ && ++since_refit_ < options_.settled_every) return std::nullopt;
   since_refit_ = 0;
   std::vector<RigMatch> all;
-  for (const std::vector<RigMatch>& sample : kept_)
-    all.insert(all.end(), sample.begin(), sample.end());
-  const RigRefinement fit = RefineRig(rig, all, options_.refinement);
+  std::vector<RigDistance> known;
+  for (const Sample& kept : kept_) {
+    const int offset = static_cast<int>(all.size());
+    for (RigDistance d : kept.distances) {
+      d.first += offset;
+      d.second += offset;
+      known.push_back(d);
+    }
+    all.insert(all.end(), kept.matches.begin(), kept.matches.end());
+  }
+  const RigRefinement fit = RefineRig(rig, all, options_.refinement, known);
   const double turn = RightRotationDifferenceDeg(fit.rig, rig);
   const bool change =
       fit.refused.empty() && turn >= options_.min_turn_deg &&
       fit.epipolar_rms_after_px <= (1 - options_.min_gain) * fit.epipolar_rms_before_px;
-  settled_ = !change;
+  // A refused fit (too few matches yet) is tried again at the next sample.
+  settled_ = fit.refused.empty() && !change;
   if (!change) return std::nullopt;
   return RigUpdate{
       fit.rig, turn, fit.epipolar_rms_before_px, fit.epipolar_rms_after_px, fit.inliers};

@@ -55,6 +55,12 @@ class OnlineRigRefinement {
                                    const BinaryFeatures& left_corners,
                                    const BinaryFeatures& right_corners,
                                    const StereoRig& rig);
+  // One sample of matches found otherwise (a pen's band edges over some frames: `every`,
+  // `per_sample` and `matching` do not apply), with known distances between them (indices into
+  // this sample's matches), kept and refitted as Observe's are.
+  std::optional<RigUpdate> AddSample(std::vector<RigMatch> matches,
+                                     std::vector<RigDistance> distances,
+                                     const StereoRig& rig);
   void Reset();
 
  private:
@@ -63,7 +69,11 @@ class OnlineRigRefinement {
   int samples_ = 0;
   int since_refit_ = 0;
   bool settled_ = false;
-  std::deque<std::vector<RigMatch>> kept_;
+  struct Sample {
+    std::vector<RigMatch> matches;
+    std::vector<RigDistance> distances;
+  };
+  std::deque<Sample> kept_;
 };
 
 }  // namespace stereotrack

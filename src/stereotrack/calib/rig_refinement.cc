@@ -10,6 +10,8 @@
 #include <array>
 #include <cmath>
 
+#include "stereotrack/calib/rig_refinement_residuals.h"
+
 // glog's CHECK (through Ceres) gives way to ours; nothing here uses glog's.
 #undef CHECK
 #include "stereotrack/util/error.h"
@@ -18,93 +20,12 @@
 namespace stereotrack {
 namespace {
 
+using internal::DistanceResidual;
+using internal::RightPoint;
+using internal::RightPose;
+using internal::SampsonResidual;
+
 constexpr double kDeg = 180 / M_PI;
-
-// The rig's right camera as the fit moves it: right_from_left's rotation R, the right
-// camera's centre C in the left frame and two unit directions u, v across C.
-struct RightPose {
-  Eigen::Matrix3d rotation;
-  Eigen::Vector3d centre;
-  Eigen::Vector3d across_u, across_v;
-
-  explicit RightPose(const StereoRig& rig) {
-    const Rigid3d right_from_left = rig.right_from_left();
-    rotation = right_from_left.rotation.toRotationMatrix();
-    centre = rig.left_from_right().translation;
-    const Eigen::Vector3d direction = centre.normalized();
-    // Towards y (down) for a side-by-side rig, towards z for a vertical one.
-    const Eigen::Vector3d first =
-        std::abs(direction.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
-    across_u = (first - first.dot(direction) * direction).normalized();
-    across_v = direction.cross(across_u);
-  }
-};
-
-// A right pixel as the fit sees it: its undistorted normalised coordinates, its distorted
-// ones ((u - cx) / fx, (v - cy) / fy) and the undistortion's Jacobian there, so that a focal
-// length scaled by s moves the undistorted point by J * distorted * (1 / s - 1) (first order).
-struct RightPoint {
-  Eigen::Vector2d undistorted = Eigen::Vector2d::Zero();
-  Eigen::Vector2d distorted = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d jacobian = Eigen::Matrix2d::Identity();
-
-  RightPoint(const Camera& camera, const Eigen::Vector2d& pixel) {
-    undistorted = camera.UndistortPoint(pixel);
-    distorted = {(pixel.x() - camera.cx()) / camera.fx(), (pixel.y() - camera.cy()) / camera.fy()};
-    constexpr double kStep = 1e-4;
-    jacobian.col(0) =
-        (camera.UndistortPoint(pixel + Eigen::Vector2d(kStep * camera.fx(), 0)) - undistorted) /
-        kStep;
-    jacobian.col(1) =
-        (camera.UndistortPoint(pixel + Eigen::Vector2d(0, kStep * camera.fy())) - undistorted) /
-        kStep;
-  }
-};
-
-// A match's Sampson distance (right image px) under the right camera turned by `omega`
-// (rotation vector in its own frame), its centre moved by `turn` (radians towards u and v)
-// and its focal length scaled by `scale`.
-struct SampsonResidual {
-  SampsonResidual(const RightPose& pose,
-                  const Eigen::Vector2d& left,
-                  const RightPoint& right,
-                  double focal_px)
-      : pose_(pose), left_(left), right_(right), focal_px_(focal_px) {}
-
-  template <typename T>
-  bool operator()(const T* omega, const T* turn, const T* scale, T* residual) const {
-    using Vector3 = Eigen::Matrix<T, 3, 1>;
-    Eigen::Matrix<T, 3, 3> rotation;
-    for (int c = 0; c < 3; ++c) {
-      const Vector3 column = pose_.rotation.col(c).cast<T>();
-      Vector3 turned;
-      ceres::AngleAxisRotatePoint(omega, column.data(), turned.data());
-      rotation.col(c) = turned;
-    }
-    const Vector3 moved = pose_.centre.normalized().cast<T>() + turn[0] * pose_.across_u.cast<T>() +
-                          turn[1] * pose_.across_v.cast<T>();
-    const Vector3 translation = -(rotation * (moved.normalized() * T(pose_.centre.norm())));
-    Eigen::Matrix<T, 3, 3> cross;
-    cross << T(0), -translation.z(), translation.y(), translation.z(), T(0), -translation.x(),
-        -translation.y(), translation.x(), T(0);
-    const Eigen::Matrix<T, 3, 3> essential = cross * rotation;
-    const Vector3 l(T(left_.x()), T(left_.y()), T(1));
-    const Eigen::Matrix<T, 2, 1> moved_right =
-        right_.undistorted.cast<T>() +
-        right_.jacobian.cast<T>() * right_.distorted.cast<T>() * (T(1) / scale[0] - T(1));
-    const Vector3 r(moved_right.x(), moved_right.y(), T(1));
-    const Vector3 el = essential * l, er = essential.transpose() * r;
-    const T denominator =
-        sqrt(el.x() * el.x() + el.y() * el.y() + er.x() * er.x() + er.y() * er.y());
-    residual[0] = T(focal_px_) * r.dot(el) / denominator;
-    return true;
-  }
-
-  const RightPose& pose_;
-  Eigen::Vector2d left_;
-  const RightPoint& right_;
-  double focal_px_;
-};
 
 // The rig with the right camera moved by the fit's parameters.
 StereoRig Moved(const StereoRig& rig,
@@ -137,27 +58,102 @@ struct Fit {
   double scale = 1;
 };
 
-// Solves over `use` (indices into the undistorted pairs); `loss_px` > 0: under a Cauchy loss.
-// Returns the residuals of every pair and, where asked, the covariance of the free parameters.
-std::vector<double> Solve(const RightPose& pose,
-                          const std::vector<Eigen::Vector2d>& left,
-                          const std::vector<RightPoint>& right,
-                          const std::vector<int>& use,
-                          double focal_px,
-                          bool free_focal,
-                          double loss_px,
-                          Fit* fit,
-                          Eigen::MatrixXd* covariance) {
+// The fit's six parameters in order: the turn about x, y, z, the baseline's two, the focal
+// length's factor; `held` ones stay at the input rig's.
+using Held = std::array<bool, 6>;
+
+constexpr std::array<const char*, 6> kParameterNames = {"the rotation about x",
+                                                        "the rotation about y",
+                                                        "the rotation about z",
+                                                        "the baseline's turn down",
+                                                        "the baseline's turn forward",
+                                                        "the focal length"};
+
+// Holds the components of a `size`-long parameter block that `held` (its first `size` flags)
+// names; all of them: the block constant.
+void HoldComponents(ceres::Problem* problem, double* block, int size, const bool* held) {
+  std::vector<int> constant;
+  for (int k = 0; k < size; ++k) {
+    if (held[k]) constant.push_back(k);
+  }
+  if (static_cast<int>(constant.size()) == size) {
+    problem->SetParameterBlockConstant(block);
+  } else if (!constant.empty()) {
+    problem->SetManifold(block, new ceres::SubsetManifold(size, constant));
+  }
+}
+
+// What a fit sums: the matches' Sampson distances and the known distances' misfits, each
+// kind scaled by its weight (1 / its robust sigma, so that both count in units of their noise).
+struct Terms {
+  const RightPose& pose;
+  const std::vector<Eigen::Vector2d>& left;
+  const std::vector<RightPoint>& right;
+  const std::vector<RigDistance>& distances;
+  double focal_px = 1;
+  std::vector<int> matches;  // indices into left/right
+  std::vector<int> known;    // indices into distances
+  double match_weight = 1;
+  double distance_weight = 1;
+
+  // Every term's cost function.
+  std::vector<ceres::CostFunction*> Costs() const {
+    std::vector<ceres::CostFunction*> costs;
+    for (int i : matches) {
+      costs.push_back(new ceres::AutoDiffCostFunction<SampsonResidual, 1, 3, 2, 1>(
+          new SampsonResidual(pose, left[i], right[i], focal_px, match_weight)));
+    }
+    for (int i : known) {
+      const RigDistance& d = distances[i];
+      costs.push_back(new ceres::AutoDiffCostFunction<DistanceResidual, 1, 3, 2, 1>(
+          new DistanceResidual(pose,
+                               {&left[d.first], &left[d.second]},
+                               {&right[d.first], &right[d.second]},
+                               d.mm,
+                               distance_weight)));
+    }
+    return costs;
+  }
+};
+
+// Each match's Sampson distance (px, unweighted) at `fit`.
+std::vector<double> MatchResiduals(const Terms& terms, const Fit& fit) {
+  std::vector<double> residuals(terms.left.size());
+  for (size_t i = 0; i < residuals.size(); ++i) {
+    SampsonResidual(terms.pose, terms.left[i], terms.right[i], terms.focal_px)(
+        fit.omega.data(), fit.turn.data(), &fit.scale, &residuals[i]);
+  }
+  return residuals;
+}
+
+// Each known distance's misfit (mm, unweighted) at `fit`.
+std::vector<double> DistanceResiduals(const Terms& terms, const Fit& fit) {
+  std::vector<double> residuals(terms.distances.size());
+  for (size_t i = 0; i < residuals.size(); ++i) {
+    const RigDistance& d = terms.distances[i];
+    DistanceResidual(terms.pose,
+                     {&terms.left[d.first], &terms.left[d.second]},
+                     {&terms.right[d.first], &terms.right[d.second]},
+                     d.mm,
+                     1)(fit.omega.data(), fit.turn.data(), &fit.scale, &residuals[i]);
+  }
+  return residuals;
+}
+
+// Solves the terms, the `held` parameters kept; `loss` > 0: under a Cauchy loss of that scale
+// (in the weighted units).
+void Solve(const Terms& terms, const Held& held, double loss, Fit* fit) {
   ceres::Problem problem;
-  for (int i : use) {
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SampsonResidual, 1, 3, 2, 1>(
-                                 new SampsonResidual(pose, left[i], right[i], focal_px)),
-                             loss_px > 0 ? new ceres::CauchyLoss(loss_px) : nullptr,
+  for (ceres::CostFunction* cost : terms.Costs()) {
+    problem.AddResidualBlock(cost,
+                             loss > 0 ? new ceres::CauchyLoss(loss) : nullptr,
                              fit->omega.data(),
                              fit->turn.data(),
                              &fit->scale);
   }
-  if (!free_focal) problem.SetParameterBlockConstant(&fit->scale);
+  HoldComponents(&problem, fit->omega.data(), 3, &held[0]);
+  HoldComponents(&problem, fit->turn.data(), 2, &held[3]);
+  HoldComponents(&problem, &fit->scale, 1, &held[5]);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = 50;
@@ -166,35 +162,63 @@ std::vector<double> Solve(const RightPose& pose,
   options.num_threads = 1;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
-  std::vector<double> residuals(left.size());
-  for (size_t i = 0; i < left.size(); ++i) {
-    SampsonResidual(pose, left[i], right[i], focal_px)(
-        fit->omega.data(), fit->turn.data(), &fit->scale, &residuals[i]);
+}
+
+// The standard deviations of the parameters not `held` at `fit` (those of held ones: 0), from
+// the terms' scatter and Jacobian; infinite where the terms leave a direction of them
+// unconstrained.
+Eigen::Matrix<double, 6, 1> StandardDeviations(const Terms& terms,
+                                               const Held& held,
+                                               const Fit& fit) {
+  Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
+  double sum2 = 0;
+  int count = 0;
+  for (ceres::CostFunction* cost : terms.Costs()) {
+    const std::unique_ptr<ceres::CostFunction> owned(cost);
+    const double* parameters[] = {fit.omega.data(), fit.turn.data(), &fit.scale};
+    double residual = 0;
+    Eigen::Matrix<double, 1, 6> row;
+    double* jacobians[] = {row.data(), row.data() + 3, row.data() + 5};
+    owned->Evaluate(parameters, &residual, jacobians);
+    normal += row.transpose() * row;
+    sum2 += residual * residual;
+    ++count;
   }
-  if (covariance) {
-    std::vector<double> values;
-    ceres::CRSMatrix crs;
-    problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, &values, nullptr, &crs);
-    // The free parameters' columns (a constant block's are zero).
-    const int free = free_focal ? 6 : 5;
-    Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(crs.num_rows, free);
-    for (int row = 0; row < crs.num_rows; ++row) {
-      for (int k = crs.rows[row]; k < crs.rows[row + 1]; ++k) {
-        if (crs.cols[k] < free) jacobian(row, crs.cols[k]) = crs.values[k];
-      }
-    }
-    double sum2 = 0;
-    for (double v : values) sum2 += v * v;
-    const double sigma2 = sum2 / std::max<int>(1, static_cast<int>(values.size()) - free);
-    const Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
-    *covariance = sigma2 * normal.completeOrthogonalDecomposition().pseudoInverse();
-    // A direction the matches do not constrain at all: infinite.
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(normal);
-    if (svd.singularValues().minCoeff() <= 1e-12 * svd.singularValues().maxCoeff()) {
-      covariance->diagonal().setConstant(INFINITY);
-    }
+  std::vector<int> free;
+  for (int k = 0; k < 6; ++k) {
+    if (!held[k]) free.push_back(k);
   }
-  return residuals;
+  Eigen::Matrix<double, 6, 1> stddev = Eigen::Matrix<double, 6, 1>::Zero();
+  if (free.empty()) return stddev;
+  const int n = static_cast<int>(free.size());
+  Eigen::MatrixXd sub(n, n);
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) sub(a, b) = normal(free[a], free[b]);
+  }
+  const double sigma2 = sum2 / std::max(1, count - n);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(sub);
+  const bool singular = svd.singularValues().minCoeff() <= 1e-12 * svd.singularValues().maxCoeff();
+  const Eigen::MatrixXd covariance = sigma2 * sub.completeOrthogonalDecomposition().pseudoInverse();
+  for (int a = 0; a < n; ++a) {
+    stddev(free[a]) = singular ? INFINITY : std::sqrt(covariance(a, a));
+  }
+  return stddev;
+}
+
+// A robust sigma of `values` about their median (1.4826 MAD), at least `floor`, and the
+// indices of those within 3 of it.
+double RobustSigmaAboutMedian(const std::vector<double>& values,
+                              double floor,
+                              std::vector<int>* within) {
+  const double median = values.empty() ? 0 : Median(values);
+  std::vector<double> absolute(values.size());
+  for (size_t i = 0; i < values.size(); ++i) absolute[i] = std::abs(values[i] - median);
+  const double sigma = std::max(absolute.empty() ? 0 : 1.4826 * Median(absolute), floor);
+  within->clear();
+  for (size_t i = 0; i < absolute.size(); ++i) {
+    if (absolute[i] <= 3 * sigma) within->push_back(static_cast<int>(i));
+  }
+  return sigma;
 }
 
 // How many distinct views: a view whose matched left corners nearly all (80 %) sit within
@@ -238,16 +262,28 @@ double EpipolarRms(const StereoRig& rig,
 }  // namespace
 
 void RigRefinementOptions::Check() const {
-  THROW_CHECK(loss_px > 0 && min_views >= 1 && min_matches >= 10 && max_rotation_stddev_deg > 0 &&
-                  max_direction_stddev_deg > 0 && max_focal_stddev > 0,
+  THROW_CHECK(loss_px > 0 && distance_loss_mm > 0 && min_views >= 1 && min_matches >= 10 &&
+                  max_rotation_stddev_deg > 0 && max_direction_stddev_deg > 0 &&
+                  max_focal_stddev > 0,
               "rig refine: expected a positive loss, at least one view and ten matches, and "
               "positive limits on the standard deviations");
 }
 
 RigRefinement RefineRig(const StereoRig& rig,
                         const std::vector<RigMatch>& matches,
-                        const RigRefinementOptions& options) {
+                        const RigRefinementOptions& options,
+                        const std::vector<RigDistance>& distances) {
   options.Check();
+  for (const RigDistance& d : distances) {
+    THROW_CHECK(d.first >= 0 && d.second >= 0 && d.first < static_cast<int>(matches.size()) &&
+                    d.second < static_cast<int>(matches.size()) && d.first != d.second && d.mm > 0,
+                "rig refine: a known distance needs two different matches of the {} and a "
+                "positive length (got matches {} and {}, {} mm)",
+                matches.size(),
+                d.first,
+                d.second,
+                d.mm);
+  }
   RigRefinement result;
   result.rig = rig;
   result.matches = static_cast<int>(matches.size());
@@ -278,18 +314,48 @@ RigRefinement RefineRig(const StereoRig& rig,
   }
   const RightPose pose(rig);
   const double focal_px = 0.5 * (rig.right().fx() + rig.right().fy());
-  std::vector<int> all(matches.size());
-  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  Terms terms{pose, left, right, distances, focal_px};
+  terms.matches.resize(matches.size());
+  for (size_t i = 0; i < matches.size(); ++i) terms.matches[i] = static_cast<int>(i);
+  terms.known.resize(distances.size());
+  for (size_t i = 0; i < distances.size(); ++i) terms.known[i] = static_cast<int>(i);
+  // The robust fit in the matches' units: a distance's loss scale `distance_loss_mm` counts as
+  // the matches' `loss_px`.
+  terms.distance_weight = options.loss_px / options.distance_loss_mm;
+  Held held{};
+  held[3] = held[4] = !options.direction;
+  held[5] = !options.focal;
   Fit fit;
-  const std::vector<double> robust =
-      Solve(pose, left, right, all, focal_px, options.focal, options.loss_px, &fit, nullptr);
+  Solve(terms, held, options.loss_px, &fit);
+  const std::vector<double> robust = MatchResiduals(terms, fit);
   std::vector<double> absolute(robust.size());
   for (size_t i = 0; i < robust.size(); ++i) absolute[i] = std::abs(robust[i]);
   const double sigma = std::max(1.4826 * Median(absolute), 0.02);
   std::vector<int> inliers;
+  std::vector<bool> inlier(robust.size(), false);
   for (size_t i = 0; i < absolute.size(); ++i) {
-    if (absolute[i] <= 3 * sigma) inliers.push_back(static_cast<int>(i));
+    if (absolute[i] > 3 * sigma) continue;
+    inliers.push_back(static_cast<int>(i));
+    inlier[i] = true;
   }
+  // The known distances between inliers, within 3 robust sigmas of their median misfit (which
+  // is what the fit removes).
+  std::vector<double> misfits;
+  std::vector<int> candidates;
+  const std::vector<double> all_misfits = DistanceResiduals(terms, fit);
+  for (size_t i = 0; i < distances.size(); ++i) {
+    if (!inlier[distances[i].first] || !inlier[distances[i].second]) continue;
+    candidates.push_back(static_cast<int>(i));
+    misfits.push_back(all_misfits[i]);
+  }
+  std::vector<int> within;
+  const double distance_sigma = RobustSigmaAboutMedian(misfits, 0.005, &within);
+  terms.known.clear();
+  for (int i : within) terms.known.push_back(candidates[i]);
+  result.distances = static_cast<int>(terms.known.size());
+  terms.matches = inliers;
+  terms.match_weight = 1 / sigma;
+  terms.distance_weight = 1 / distance_sigma;
   result.inliers = static_cast<int>(inliers.size());
   if (result.inliers < options.min_matches) {
     result.refused =
@@ -299,9 +365,35 @@ RigRefinement RefineRig(const StereoRig& rig,
                     options.min_matches);
     return result;
   }
-  Eigen::MatrixXd covariance;
-  Solve(pose, left, right, inliers, focal_px, options.focal, 0, &fit, &covariance);
-  const Eigen::VectorXd stddev = covariance.diagonal().cwiseSqrt();
+  // Least squares over the inliers; with `only_determined`, the parameter furthest over its
+  // limit held at the input rig's and the rest fitted again, until the rest are determined.
+  const std::array<double, 6> limits = {options.max_rotation_stddev_deg / kDeg,
+                                        options.max_rotation_stddev_deg / kDeg,
+                                        options.max_rotation_stddev_deg / kDeg,
+                                        options.max_direction_stddev_deg / kDeg,
+                                        options.max_direction_stddev_deg / kDeg,
+                                        options.max_focal_stddev};
+  Eigen::Matrix<double, 6, 1> stddev;
+  Eigen::Matrix<double, 6, 1> held_stddev = Eigen::Matrix<double, 6, 1>::Zero();
+  int worst = -1;
+  while (true) {
+    Solve(terms, held, 0, &fit);
+    stddev = StandardDeviations(terms, held, fit);
+    worst = -1;
+    for (int k = 0; k < 6; ++k) {
+      if (held[k] || stddev(k) <= limits[k]) continue;
+      if (worst < 0 || stddev(k) / limits[k] > stddev(worst) / limits[worst]) worst = k;
+    }
+    if (worst < 0 || !options.only_determined) break;
+    held[worst] = true;
+    held_stddev(worst) = stddev(worst);
+    result.held.push_back(kParameterNames[worst]);
+    if (worst < 3) fit.omega[worst] = 0;
+    if (worst == 3 || worst == 4) fit.turn[worst - 3] = 0;
+    if (worst == 5) fit.scale = 1;
+    if (std::all_of(held.begin(), held.end(), [](bool h) { return h; })) break;
+  }
+  stddev += held_stddev;
   for (int k = 0; k < 3; ++k) {
     result.rotation_deg(k) = fit.omega[k] * kDeg;
     result.rotation_stddev_deg(k) = stddev(k) * kDeg;
@@ -315,12 +407,19 @@ RigRefinement RefineRig(const StereoRig& rig,
   const StereoRig refined = Moved(rig, pose, fit.omega, fit.turn, fit.scale);
   result.epipolar_rms_before_px = EpipolarRms(rig, matches, inliers);
   result.epipolar_rms_after_px = EpipolarRms(refined, matches, inliers);
+  auto distance_rms = [&](const Fit& at) {
+    const std::vector<double> misfit = DistanceResiduals(terms, at);
+    double sum2 = 0;
+    for (int i : terms.known) sum2 += misfit[i] * misfit[i];
+    return terms.known.empty() ? 0 : std::sqrt(sum2 / terms.known.size());
+  };
+  result.distance_rms_before_mm = distance_rms(Fit());
+  result.distance_rms_after_mm = distance_rms(fit);
   // What the matches cannot determine.
-  const double worst_rotation = result.rotation_stddev_deg.maxCoeff();
-  const double worst_direction = result.direction_stddev_deg.maxCoeff();
-  if (!(worst_rotation <= options.max_rotation_stddev_deg) ||
-      !(worst_direction <= options.max_direction_stddev_deg) ||
-      !(result.focal_scale_stddev <= options.max_focal_stddev)) {
+  const bool nothing_left = std::count(held.begin(), held.end(), false) == 0;
+  if ((worst >= 0 && !options.only_determined) || nothing_left) {
+    const double worst_rotation = result.rotation_stddev_deg.maxCoeff();
+    const double worst_direction = result.direction_stddev_deg.maxCoeff();
     result.refused = fmt::format(
         "the matches do not determine the rig: standard deviations {:.4f} deg for the right "
         "camera's rotation, {:.3f} deg for the baseline's direction{} (limits {} and {} deg): "

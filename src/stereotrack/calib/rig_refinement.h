@@ -10,7 +10,10 @@
 // image's pixels), first under a Cauchy loss, then by least squares over the matches within 3
 // robust sigmas; each parameter's standard deviation comes from that fit's Jacobian. Footage
 // that cannot determine the parameters (too few views or matches, everything at one depth or
-// far away, so a rotation and a move of the baseline look alike) is refused, with the reason.
+// far away, so a rotation and a move of the baseline look alike) is refused, with the reason;
+// or, where asked, the parameters it leaves undetermined are held and the rest refined (the
+// pen's band edges, in a small part of the image, say the turn about x and z well, the turn
+// about y hardly).
 
 #include <Eigen/Core>
 #include <string>
@@ -27,17 +30,35 @@ struct RigMatch {
   int view = 0;
 };
 
+// Two matches (indices) whose points are known to lie `mm` apart: the pen's band edges. The
+// epipolar lines hardly show a turn that moves the points in depth (about the y axis of a
+// side-by-side rig); a known length does, the baseline's length giving the scale.
+struct RigDistance {
+  int first = 0;
+  int second = 0;
+  double mm = 0;
+};
+
 struct RigRefinementOptions {
   /// Also the right camera's focal length (one scale for fx and fy).
   bool focal = false;
-  /// Scale of the first fit's Cauchy loss (px).
+  /// The baseline's direction too; false: the right camera's rotation alone (a knock turns a
+  /// camera far more than it moves one, and the band edges of a pen over a desk, all in a
+  /// small part of the view, tell a turn from a move only roughly).
+  bool direction = true;
+  /// Scale of the first fit's Cauchy loss (px), and of a known distance's (mm).
   double loss_px = 1;
+  double distance_loss_mm = 0.5;
   int min_views = 3;
   int min_matches = 200;
   /// Refused where a parameter's standard deviation exceeds these.
   double max_rotation_stddev_deg = 0.01;
   double max_direction_stddev_deg = 0.2;
   double max_focal_stddev = 0.001;
+  /// Where a parameter's standard deviation exceeds its limit: hold it at the input rig's and
+  /// fit the rest (the one furthest over first, until the rest are within), rather than
+  /// refuse. Refused only where nothing is left.
+  bool only_determined = false;
 
   void Check() const;
 };
@@ -47,6 +68,9 @@ struct RigRefinement {
   /// the input rig).
   std::string refused;
   StereoRig rig;
+  /// The parameters held at the input rig's (only_determined), e.g. "the rotation about y";
+  /// their standard deviations below are those that the matches left them.
+  std::vector<std::string> held;
   /// The right camera's turn about its own x, y, z axes (deg) and its standard deviations.
   Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();
   Eigen::Vector3d rotation_stddev_deg = Eigen::Vector3d::Zero();
@@ -65,11 +89,18 @@ struct RigRefinement {
   int views = 0;
   int matches = 0;
   int inliers = 0;
+  /// The known distances used (between inliers, their misfit within 3 robust sigmas) and the
+  /// RMS of their misfits (mm) under the input rig and the refined one.
+  int distances = 0;
+  double distance_rms_before_mm = 0;
+  double distance_rms_after_mm = 0;
 };
 
+// Throws Error for a distance that names a match not given.
 RigRefinement RefineRig(const StereoRig& rig,
                         const std::vector<RigMatch>& matches,
-                        const RigRefinementOptions& options = {});
+                        const RigRefinementOptions& options = {},
+                        const std::vector<RigDistance>& distances = {});
 
 // The rig with its right camera turned about its own centre by `turn_deg` (a rotation vector
 // in the right camera's frame, deg) and its focal length scaled by `focal_scale`: a knocked

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <array>
+#include <iostream>
 
+#include "stereotrack/util/error.h"
 #include "stereotrack/util/random.h"
 
 namespace stereotrack {
@@ -97,6 +100,90 @@ TEST(RigRefinement, RefusesAStaticSceneAndAFarPlane) {
   const RigRefinement far = RefineRig(knocked, Matches(truth, 5, 29000, 31000, 9));
   EXPECT_NE(far.refused.find("do not determine"), std::string::npos) << far.refused;
   EXPECT_NEAR(RightRotationDifferenceDeg(far.rig, knocked), 0, 1e-12);
+}
+
+TEST(RigRefinement, HoldsWhatTheFootageLeavesOpenWhereAsked) {
+  const StereoRig truth = TrueRig();
+  const StereoRig knocked = TurnRightCamera(truth, Eigen::Vector3d(0.3, 0, 0));
+  // Everything 30 m away: the rotation is seen, the baseline's direction not.
+  RigRefinementOptions options;
+  options.only_determined = true;
+  const RigRefinement far = RefineRig(knocked, Matches(truth, 5, 29000, 31000, 9), options);
+  ASSERT_TRUE(far.refused.empty()) << far.refused;
+  ASSERT_EQ(far.held.size(), 2u);
+  EXPECT_NE(far.held[0].find("baseline"), std::string::npos) << far.held[0];
+  EXPECT_NE(far.held[1].find("baseline"), std::string::npos) << far.held[1];
+  EXPECT_EQ(far.direction_deg, Eigen::Vector2d::Zero());
+  EXPECT_LT(RightRotationDifferenceDeg(far.rig, truth), 0.02);
+}
+
+// A pen's band edges: four points on a segment at 0, 15, 23 and 38 mm from a tip in a 100 mm by
+// 60 mm patch 320-380 mm from the rig (a small part of the view, as handwriting is), 0.08 px of
+// noise; the distances between neighbours as RigDistance.
+std::vector<RigMatch> BandEdges(const StereoRig& rig,
+                                int views,
+                                int seed,
+                                std::vector<RigDistance>* distances) {
+  Random random(seed);
+  std::vector<RigMatch> matches;
+  const std::array<double, 4> along = {0, 15, 23, 38};
+  for (int view = 0; view < views; ++view) {
+    const Eigen::Vector3d tip(
+        random.Uniform(-50, 50), random.Uniform(-30, 30), random.Uniform(320, 380));
+    const Eigen::Vector3d axis =
+        Eigen::Vector3d(random.Uniform(-1, 1), random.Uniform(-1, -0.3), random.Uniform(-1, 0))
+            .normalized();
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d x = tip + along[k] * axis;
+      const Eigen::Vector2d noise_left(random.Gaussian(), random.Gaussian());
+      const Eigen::Vector2d noise_right(random.Gaussian(), random.Gaussian());
+      if (k > 0) {
+        const int at = static_cast<int>(matches.size());
+        distances->push_back({at - 1, at, along[k] - along[k - 1]});
+      }
+      matches.push_back({rig.left().Project(x) + 0.08 * noise_left,
+                         rig.right().Project(rig.right_from_left() * x) + 0.08 * noise_right,
+                         view});
+    }
+  }
+  return matches;
+}
+
+TEST(RigRefinement, KnownDistancesGiveTheTurnTheEpipolarLinesHardlyShow) {
+  const StereoRig truth = TrueRig();
+  std::vector<RigDistance> distances;
+  const std::vector<RigMatch> matches = BandEdges(truth, 150, 11, &distances);
+  RigRefinementOptions options;
+  options.direction = false;
+  options.only_determined = true;
+  for (int axis = 0; axis < 3; ++axis) {
+    const StereoRig knocked = TurnRightCamera(truth, 0.3 * Eigen::Vector3d::Unit(axis));
+    // The band edges alone: the turn about y is not determined (held); about x and z it is.
+    const RigRefinement alone = RefineRig(knocked, matches, options);
+    ASSERT_TRUE(alone.refused.empty()) << alone.refused;
+    ASSERT_EQ(alone.held, std::vector<std::string>{"the rotation about y"})
+        << axis << ": " << alone.rotation_stddev_deg.transpose();
+    // With their spacing: all three, the turn undone.
+    const RigRefinement spaced = RefineRig(knocked, matches, options, distances);
+    ASSERT_TRUE(spaced.refused.empty()) << spaced.refused;
+    EXPECT_TRUE(spaced.held.empty()) << axis;
+    const double error = RightRotationDifferenceDeg(spaced.rig, truth);
+    std::cout << "turned about "
+              << "xyz"[axis] << ": alone " << RightRotationDifferenceDeg(alone.rig, truth)
+              << " deg off, with the spacing " << error << " deg; spacing misfit "
+              << spaced.distance_rms_before_mm << " -> " << spaced.distance_rms_after_mm << " mm\n";
+    EXPECT_LT(error, 0.02) << axis;
+    // Some are cut as outliers: a spacing along the line of sight is the noisiest.
+    EXPECT_GT(spaced.distances, 0.9 * distances.size());
+    if (axis == 1) {
+      // Turned about y, the rig misplaces the points in depth: their spacing is off.
+      EXPECT_GT(spaced.distance_rms_before_mm, 3 * spaced.distance_rms_after_mm);
+      EXPECT_GT(RightRotationDifferenceDeg(alone.rig, truth), 0.25);
+    }
+  }
+  // A distance naming a match not given.
+  EXPECT_THROW(RefineRig(truth, matches, options, {{0, static_cast<int>(matches.size()), 15}}),
+               Error);
 }
 
 }  // namespace
