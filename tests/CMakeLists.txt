@@ -77,6 +77,11 @@ stereotrack_add_test(rig_refine_cli_test
   DEPS stereotrack::calib stereotrack::io nlohmann_json::nlohmann_json)
 add_dependencies(rig_refine_cli_test stereotrack)
 
+stereotrack_add_test(pen_rig_cli_test
+  SRCS pen_rig_cli_test.cc
+  DEPS stereotrack::calib stereotrack::io nlohmann_json::nlohmann_json)
+add_dependencies(pen_rig_cli_test stereotrack)
+
 stereotrack_add_test(planes_rows_cli_test
   SRCS planes_rows_cli_test.cc
   DEPS stereotrack::estimate stereotrack::io nlohmann_json::nlohmann_json opencv_imgcodecs)

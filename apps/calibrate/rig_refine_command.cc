@@ -15,6 +15,9 @@
 #include "stereotrack/calib/rig_matches.h"
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/stereo_source.h"
+#include "stereotrack/pen/pen_file.h"
+#include "stereotrack/pen/pen_pipeline.h"
+#include "stereotrack/pen/pen_rig_matches.h"
 #include "stereotrack/util/error.h"
 
 namespace stereotrack::apps {
@@ -28,6 +31,7 @@ struct RigRefineArgs {
   std::string left;
   std::string right;
   std::string out;
+  std::string pen;
   int frames = 20;
   bool json = false;
   RigMatchOptions matching;
@@ -59,9 +63,51 @@ std::vector<RigMatch> Matches(const RigRefineArgs& args,
   return matches;
 }
 
-nlohmann::json Json(const RigRefinement& r, int frames) {
+// Appends the pen's band edges in every frame of the footage and the distances between them
+// (pen/pen_rig_matches.h), their views after those already there; returns in how many frames
+// both images measured the pen.
+int AddPenMatches(const RigRefineArgs& args,
+                  const StereoRig& rig,
+                  std::vector<RigMatch>* matches,
+                  std::vector<RigDistance>* distances) {
+  const PenDescription pen = ReadPenFile(args.pen);
+  const std::unique_ptr<PenPipeline> tracker = CreatePenPipeline("default", rig, pen);
+  std::unique_ptr<StereoSource> source = OpenStereoSource(args.left, args.right);
+  int first_view = 0;
+  for (const RigMatch& m : *matches) first_view = std::max(first_view, m.view + 1);
+  const size_t before = matches->size();
+  StereoFrame frame;
+  int frames = 0;
+  while (source->Read(&frame)) {
+    const PenResult result = tracker->Process(frame);
+    AppendPenRigMatches(result, pen, matches, distances);
+    frames += result.measured_in_both;
+  }
+  for (size_t i = before; i < matches->size(); ++i) (*matches)[i].view += first_view;
+  return frames;
+}
+
+// Two refinements in turn (`second` from `first`'s rig) as one from the input rig: the
+// parameters' changes added (turns of hundredths of a degree compose as sums), the second's
+// standard deviations, fit and counts, the first's figures before.
+RigRefinement Compose(const RigRefinement& first, const RigRefinement& second) {
+  RigRefinement both = second;
+  both.rotation_deg += first.rotation_deg;
+  both.direction_deg += first.direction_deg;
+  both.focal_scale *= first.focal_scale;
+  both.epipolar_rms_before_px = first.epipolar_rms_before_px;
+  both.distance_rms_before_mm = first.distance_rms_before_mm;
+  return both;
+}
+
+nlohmann::json Json(const RigRefinement& r, int frames, int pen_frames) {
   auto vector = [](const auto& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
   return {{"frames", frames},
+          {"pen_frames", pen_frames},
+          {"distances", r.distances},
+          {"distance_rms_before_mm", r.distance_rms_before_mm},
+          {"distance_rms_after_mm", r.distance_rms_after_mm},
+          {"held", r.held},
           {"views", r.views},
           {"matches", r.matches},
           {"inliers", r.inliers},
@@ -75,13 +121,11 @@ nlohmann::json Json(const RigRefinement& r, int frames) {
           {"epipolar_rms_after_px", r.epipolar_rms_after_px}};
 }
 
-std::string Text(const RigRefinement& r, int frames, const RigRefineArgs& args) {
+std::string Text(const RigRefinement& r, int frames, int pen_frames, const RigRefineArgs& args) {
   std::string text = fmt::format(
       "rig refine: {} frames ({} distinct views), {} matches, {} kept\n"
       "  right camera turned {:+.4f} +- {:.4f} deg about its x axis, {:+.4f} +- {:.4f} about y, "
-      "{:+.4f} +- {:.4f} about z\n"
-      "  baseline turned {:+.4f} +- {:.4f} deg down, {:+.4f} +- {:.4f} forward; its length kept "
-      "({:.3f} mm)\n",
+      "{:+.4f} +- {:.4f} about z\n",
       frames,
       r.views,
       r.matches,
@@ -91,12 +135,29 @@ std::string Text(const RigRefinement& r, int frames, const RigRefineArgs& args) 
       r.rotation_deg.y(),
       r.rotation_stddev_deg.y(),
       r.rotation_deg.z(),
-      r.rotation_stddev_deg.z(),
-      r.direction_deg.x(),
-      r.direction_stddev_deg.x(),
-      r.direction_deg.y(),
-      r.direction_stddev_deg.y(),
-      r.rig.BaselineMm());
+      r.rotation_stddev_deg.z());
+  text += args.options.direction
+              ? fmt::format(
+                    "  baseline turned {:+.4f} +- {:.4f} deg down, {:+.4f} +- {:.4f} "
+                    "forward; its length kept ({:.3f} mm)\n",
+                    r.direction_deg.x(),
+                    r.direction_stddev_deg.x(),
+                    r.direction_deg.y(),
+                    r.direction_stddev_deg.y(),
+                    r.rig.BaselineMm())
+              : fmt::format("  baseline kept (--rotation-only; {:.3f} mm)\n", r.rig.BaselineMm());
+  if (!args.pen.empty()) {
+    text += fmt::format(
+        "  the pen measured in both images in {} frames: {} band-edge spacings, their misfit RMS "
+        "{:.3f} mm -> {:.3f} mm\n",
+        pen_frames,
+        r.distances,
+        r.distance_rms_before_mm,
+        r.distance_rms_after_mm);
+  }
+  for (const std::string& held : r.held) {
+    text += fmt::format("  {} held at the input rig's: the footage does not determine it\n", held);
+  }
   if (args.options.focal) {
     text += fmt::format(
         "  right focal length x {:.5f} +- {:.5f}\n", r.focal_scale, r.focal_scale_stddev);
@@ -129,8 +190,21 @@ void RunRigRefine(RigRefineArgs args) {
   const StereoRig rig = ReadRig(args.rig);
   std::unique_ptr<StereoSource> source = OpenStereoSource(args.left, args.right);
   int frames = 0;
-  const std::vector<RigMatch> matches = Matches(args, source.get(), rig, &frames);
-  const RigRefinement refined = RefineRig(rig, matches, args.options);
+  const std::vector<RigMatch> corners = Matches(args, source.get(), rig, &frames);
+  std::vector<RigMatch> matches = corners;
+  std::vector<RigDistance> distances;
+  int pen_frames = args.pen.empty() ? 0 : AddPenMatches(args, rig, &matches, &distances);
+  RigRefinement refined = RefineRig(rig, matches, args.options, distances);
+  if (!args.pen.empty() && refined.refused.empty()) {
+    // The band edges are placed on the axis through the rig in use, so those of a knocked rig
+    // lean its way (the first pass leaves about a tenth of a turn): tracked again with the
+    // refined rig, and refined once more from there.
+    matches = corners;
+    distances.clear();
+    pen_frames = AddPenMatches(args, refined.rig, &matches, &distances);
+    const RigRefinement again = RefineRig(refined.rig, matches, args.options, distances);
+    if (again.refused.empty()) refined = Compose(refined, again);
+  }
   if (!refined.refused.empty()) {
     throw Error(fmt::format("rig refine: {} ({} frames of {}, {} matches): {}; {} not written",
                             args.rig,
@@ -142,12 +216,12 @@ void RunRigRefine(RigRefineArgs args) {
   }
   WriteRig(args.out, refined.rig);
   if (args.json) {
-    nlohmann::json summary = Json(refined, frames);
+    nlohmann::json summary = Json(refined, frames, pen_frames);
     summary["written"] = args.out;
     std::cout << summary.dump(2) << std::endl;
     return;
   }
-  std::cout << Text(refined, frames, args);
+  std::cout << Text(refined, frames, pen_frames, args);
 }
 
 }  // namespace
@@ -167,6 +241,19 @@ void AddRigRefineCommand(CLI::App* rig) {
       ->check(kPositive)
       ->capture_default_str();
   command->add_flag("--focal", args->options.focal, "Also the right camera's focal length");
+  command->add_option("--pen",
+                      args->pen,
+                      "Also the band edges of this pen (pen.yaml), tracked through every frame: "
+                      "points off a desk whose own features lie on one plane, at known "
+                      "distances apart");
+  command->add_flag("--hold-undetermined",
+                    args->options.only_determined,
+                    "Hold what the footage does not determine at the input rig's and refine the "
+                    "rest, rather than refuse");
+  command->add_flag(
+      "--rotation-only",
+      [args](std::int64_t) { args->options.direction = false; },
+      "Refine the right camera's rotation alone (keep the baseline's direction)");
   command
       ->add_option("--band-px",
                    args->matching.band_px,

@@ -53,6 +53,12 @@ void AddPenCommand(CLI::App& app) {
                       job->surface,
                       "Writing surface from a board on the desk: a pose CSV (calibrate --poses); "
                       "default: fitted to the tips");
+  command->add_flag("--self-calibrate",
+                    job->self_calibrate,
+                    "Refine the right camera's rotation from the pen's band edges as the frames "
+                    "come (a knocked rig)");
+  command->add_option(
+      "--save-rig", job->save_rig, "With --self-calibrate: the rig as refined, written at the end");
   command->add_flag("--json", *json_output, "Print the summary as JSON on stdout");
 
   auto tune = std::make_shared<PenJob>();

@@ -20,6 +20,7 @@
 #include "stereotrack/pen/pen_file.h"
 #include "stereotrack/pen/pen_overlay.h"
 #include "stereotrack/pen/pen_pipeline.h"
+#include "stereotrack/pen/pen_self_calibration.h"
 #include "stereotrack/pen/stroke_files.h"
 #include "stereotrack/pen/writing_surface.h"
 #include "stereotrack/util/error.h"
@@ -67,6 +68,19 @@ PenJob ResolveInput(const PenJob& given) {
     throw UsageError("pen: give --input DIR, or --rig, --left and --right");
   }
   if (job.out.empty()) throw UsageError("pen: give --out FILE");
+  if (!job.save_rig.empty() && !job.self_calibrate) {
+    throw UsageError("pen: --save-rig needs --self-calibrate");
+  }
+  if (!job.save_rig.empty() && std::filesystem::exists(job.save_rig) &&
+      std::filesystem::equivalent(job.save_rig, job.rig)) {
+    throw UsageError("pen: --save-rig may not be the input rig (it is never overwritten)");
+  }
+  if (job.self_calibrate && job.method != "default") {
+    throw UsageError(fmt::format(
+        "pen: --self-calibrate needs --method default (the {} method measures no band edges in "
+        "both images)",
+        job.method));
+  }
   return job;
 }
 
@@ -222,6 +236,10 @@ nlohmann::json RunPen(const PenJob& given) {
   const PenDescription pen = ReadPenOrDefault(job);
   std::unique_ptr<PenPipeline> pipeline = CreatePenPipeline(job.method, rig, pen);
   std::unique_ptr<StereoSource> source = OpenFrames(job, rig);
+  std::optional<PenSelfCalibration> self_calibration;
+  if (job.self_calibrate) self_calibration.emplace(pen);
+  StereoRig rig_in_use = rig;
+  int rig_updates = 0;
 
   WritingSurfaceOptions surface_options;
   if (!job.surface.empty()) surface_options.fixed_plane = SurfaceFromBoard(job.surface);
@@ -306,6 +324,22 @@ nlohmann::json RunPen(const PenJob& given) {
     }
     const PenResult result = pipeline->Process(frame);
     clock->Lap("track");
+    if (self_calibration) {
+      if (const std::optional<RigUpdate> update = self_calibration->Observe(result, rig_in_use)) {
+        spdlog::info(
+            "frame {}: the rig refined: the right camera turned {:.4f} deg, the epipolar RMS of "
+            "{} recent band edges {:.3f} -> {:.3f} px",
+            frame.index,
+            update->turn_deg,
+            update->matches,
+            update->epipolar_rms_before_px,
+            update->epipolar_rms_after_px);
+        rig_in_use = update->rig;
+        pipeline = CreatePenPipeline(job.method, rig_in_use, pen);
+        ++rig_updates;
+      }
+      clock->Lap("self-calibrate");
+    }
     latency_ms = clock->MsSinceArrival();
     if (!result.found && result.message != "pen not found") {
       spdlog::warn("frame {}: {}", frame.index, result.message);
@@ -346,6 +380,14 @@ nlohmann::json RunPen(const PenJob& given) {
   summary["runner"] = RunnerJson(stats, job.stats);
   summary["outputs"] = OutputsJson(outputs);
   summary["epipolar"] = HealthSummary(health, "pen: the tip as the two images place it");
+  if (self_calibration) {
+    summary["self_calibration"] = {{"updates", rig_updates},
+                                   {"turned_deg", RightRotationDifferenceDeg(rig_in_use, rig)}};
+    if (!job.save_rig.empty()) {
+      WriteRig(job.save_rig, rig_in_use);
+      summary["self_calibration"]["saved"] = job.save_rig;
+    }
+  }
   pictures.AddTo(&summary);
   if (!job.svg.empty()) {
     WriteStrokesSvg(job.svg, strokes);

@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "common/stream_flags.h"
 #include "stereotrack/io/line_outputs.h"
 #include "stereotrack/pen/writing_surface.h"
-#include "common/stream_flags.h"
 #include "stereotrack/runner/runner.h"
 
 namespace stereotrack::apps {
@@ -38,6 +38,10 @@ struct PenJob {
   ReplayOptions replay;
   /// Report frame counts, latency and per-stage percentiles.
   bool stats = false;
+  /// Refine the right camera's rotation from the pen's band edges as the frames come
+  /// (pen/pen_self_calibration.h); the rig as refined written to `save_rig` at the end.
+  bool self_calibrate = false;
+  std::string save_rig;
 };
 
 // The JSON line a row is streamed as (README shows an example).

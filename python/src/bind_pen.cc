@@ -66,6 +66,19 @@ void BindPenResult(py::module_& m) {
           },
           "The tip where each image alone puts it, in that image (raw px; left, right): a match "
           "for the rig's epipolar health.")
+      .def_property_readonly(
+          "edge_px_by_view",
+          [](const PenResult& r) {
+            py::list edges;
+            for (const PenEdgePixels& e : r.edge_px_by_view) {
+              edges.append(py::make_tuple(e.edge, e.left_px, e.right_px));
+            }
+            return edges;
+          },
+          "Each band edge both images measured, on the axis where each image alone puts it "
+          "(list of (edge, left, right): edge 0-3 from the tip, raw px): matches for refine_rig "
+          "off "
+          "the writing surface.")
       .def("__repr__", [](const PenResult& r) {
         if (!r.found) return fmt::format("PenResult(frame={}, not found: {})", r.frame, r.message);
         return fmt::format("PenResult(frame={}, tip_mm=[{:.2f}, {:.2f}, {:.2f}])",

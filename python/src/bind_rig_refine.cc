@@ -36,6 +36,13 @@ void BindRigRefine(py::module_& m) {
       .def_readonly("views", &RigRefinement::views)
       .def_readonly("matches", &RigRefinement::matches)
       .def_readonly("inliers", &RigRefinement::inliers)
+      .def_readonly("distances", &RigRefinement::distances)
+      .def_readonly("distance_rms_before_mm", &RigRefinement::distance_rms_before_mm)
+      .def_readonly("distance_rms_after_mm", &RigRefinement::distance_rms_after_mm)
+      .def_readonly("held",
+                    &RigRefinement::held,
+                    "The parameters held at the input rig's (only_determined), as named in "
+                    "`rig refine`'s output.")
       .def("__repr__", [](const RigRefinement& r) {
         return r.refused.empty()
                    ? fmt::format("RigRefinement({} matches, epipolar RMS {:.3f} -> {:.3f} px)",
@@ -67,7 +74,10 @@ void BindRigRefine(py::module_& m) {
          const py::object& left,
          const py::object& right,
          const std::vector<int>& views,
-         bool focal) {
+         bool focal,
+         bool direction,
+         bool only_determined,
+         const std::vector<std::tuple<int, int, double>>& distances) {
         const std::vector<Eigen::VectorXd> l = PointsFromArray(left, 2, "left_pixels");
         const std::vector<Eigen::VectorXd> r = PointsFromArray(right, 2, "right_pixels");
         if (l.size() != r.size() || l.size() != views.size()) {
@@ -81,7 +91,11 @@ void BindRigRefine(py::module_& m) {
         for (size_t i = 0; i < l.size(); ++i) matches.push_back({l[i], r[i], views[i]});
         RigRefinementOptions options;
         options.focal = focal;
-        return RefineRig(rig, matches, options);
+        options.direction = direction;
+        options.only_determined = only_determined;
+        std::vector<RigDistance> known;
+        for (const auto& [first, second, mm] : distances) known.push_back({first, second, mm});
+        return RefineRig(rig, matches, options, known);
       },
       py::arg("rig"),
       py::arg("left_pixels"),
@@ -89,9 +103,16 @@ void BindRigRefine(py::module_& m) {
       py::arg("views"),
       py::kw_only(),
       py::arg("focal") = false,
+      py::arg("direction") = true,
+      py::arg("only_determined") = false,
+      py::arg("distances") = std::vector<std::tuple<int, int, double>>(),
       "The rig's right camera rotation and baseline direction (and with focal its focal length) "
       "re-estimated from raw pixel matches (Nx2 each) and the view (pair) each came from, as "
-      "`stereotrack rig refine` does. Refusals come back in `refused`.");
+      "`stereotrack rig refine` does (direction=False: the rotation alone). Refusals come back in "
+      "`refused`; with only_determined, "
+      "the parameters the matches leave undetermined are held at the input's (`held`) and the "
+      "rest refined. distances: (i, j, mm), matches i and j known to lie mm apart (a pen's band "
+      "edges), which give the turn that moves points in depth.");
   m.def("turn_right_camera",
         &TurnRightCamera,
         py::arg("rig"),

@@ -6,10 +6,19 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include <vector>
 
 #include "stereotrack/pen/pen_image.h"
 
 namespace stereotrack {
+
+// A band edge both images measured (PenResult::edge_px_by_view).
+struct PenEdgePixels {
+  /// Which edge: 0 the tip side of the green band, 1 its far side, 2 and 3 the yellow's.
+  int edge = 0;
+  Eigen::Vector2d left_px = Eigen::Vector2d::Zero();
+  Eigen::Vector2d right_px = Eigen::Vector2d::Zero();
+};
 
 struct PenResult {
   int frame = 0;
@@ -38,6 +47,11 @@ struct PenResult {
   /// rig that fits.
   bool measured_in_both = false;
   std::array<Eigen::Vector2d, 2> tip_px_by_view{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  /// The same for each band edge both images measured: its point on the axis where that
+  /// image's pixels of it put it. Points off the writing surface at known distances apart,
+  /// matched in both images, that refine a rig where the desk's own features lie on one plane
+  /// (pen_rig_matches.h).
+  std::vector<PenEdgePixels> edge_px_by_view;
 };
 
 }  // namespace stereotrack

@@ -19,6 +19,10 @@ struct PenTracker::Solution {
   std::array<PenImageSeed, 2> seeds;
   /// The tip where each image's edges alone put it (rig frame).
   std::array<Eigen::Vector3d, 2> tip_by_view;
+  /// Each band edge's axis point where each image's pixels of it alone put it (rig frame), for
+  /// the edges that image measured (`edge_seen`).
+  std::array<std::array<Eigen::Vector3d, 4>, 2> edge_by_view;
+  std::array<std::array<bool, 4>, 2> edge_seen{};
 };
 
 namespace {
@@ -132,6 +136,7 @@ std::optional<PenTracker::Solution> PenTracker::Solve(const PenImageMeasurement&
   const std::array<double, 4> edges_mm = pen_.Edges();
   std::vector<double> estimates;
   std::vector<int> sides;
+  std::array<std::array<std::vector<double>, 4>, 2> along;  // u of each side's edge pixels
   for (int side = 0; side < 2; ++side) {
     const PenImageMeasurement& m = side == 0 ? left : right;
     const Camera& camera = side == 0 ? rig_.left() : rig_.right();
@@ -145,6 +150,7 @@ std::optional<PenTracker::Solution> PenTracker::Solve(const PenImageMeasurement&
         if (!u) continue;
         estimates.push_back(*u - edges_mm[k]);
         sides.push_back(side);
+        along[side][k].push_back(*u);
       }
     }
   }
@@ -160,6 +166,13 @@ std::optional<PenTracker::Solution> PenTracker::Solve(const PenImageMeasurement&
   Solution solution;
   solution.axis = line.direction;
   solution.seeds = {left.seed, right.seed};
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < 4; ++k) {
+      if (along[side][k].empty()) continue;
+      solution.edge_seen[side][k] = true;
+      solution.edge_by_view[side][k] = line.point + Median(along[side][k]) * line.direction;
+    }
+  }
   if (count[0] == 0 || count[1] == 0) {
     // The images disagree by more than an edge may (a knocked rig does that): no pen, but
     // each image's own median for the epipolar health.
@@ -199,9 +212,10 @@ bool PenTracker::Plausible(const Solution& solution) const {
          solution.tip.z() >= options_.min_depth_mm && solution.tip.z() <= options_.max_depth_mm;
 }
 
-std::array<Eigen::Vector2d, 2> PenTracker::TipPixels(const Solution& solution) const {
-  return {rig_.left().Project(solution.tip_by_view[0]),
-          rig_.right().Project(rig_.right_from_left() * solution.tip_by_view[1])};
+std::array<Eigen::Vector2d, 2> PenTracker::InEachView(
+    const std::array<Eigen::Vector3d, 2>& by_view) const {
+  return {rig_.left().Project(by_view[0]),
+          rig_.right().Project(rig_.right_from_left() * by_view[1])};
 }
 
 PenImageSeed PenTracker::SeedFromPose(int side,
@@ -354,7 +368,13 @@ PenResult PenTracker::Process(const StereoFrame& frame) {
   }
   if (pair) {
     result.measured_in_both = true;
-    result.tip_px_by_view = TipPixels(*pair);
+    result.tip_px_by_view = InEachView(pair->tip_by_view);
+    for (int k = 0; k < 4; ++k) {
+      if (!pair->edge_seen[0][k] || !pair->edge_seen[1][k]) continue;
+      const std::array<Eigen::Vector2d, 2> px =
+          InEachView({pair->edge_by_view[0][k], pair->edge_by_view[1][k]});
+      result.edge_px_by_view.push_back({k, px[0], px[1]});
+    }
   }
   if (!solution) {
     result.message = "pen not found";

@@ -73,8 +73,9 @@ class PenTracker : public PenPipeline {
                                 const PenImageMeasurement& right) const;
   // Whether the two images agree and the tip lies in the working depth.
   bool Plausible(const Solution& solution) const;
-  // The tip as each image places it, projected into that image (PenResult::tip_px_by_view).
-  std::array<Eigen::Vector2d, 2> TipPixels(const Solution& solution) const;
+  // A point as each image places it (rig frame; left, right), projected into that image
+  // (PenResult::tip_px_by_view, edge_px_by_view).
+  std::array<Eigen::Vector2d, 2> InEachView(const std::array<Eigen::Vector3d, 2>& by_view) const;
   // When `side` (0 left, 1 right) exposed image row `row` of `frame`.
   double SeenAt(const StereoFrame& frame, int side, double row) const;
   // A measurement of `side` moved along its image motion to the frame's time.
