@@ -69,6 +69,38 @@ def test_tracks_as_the_command_line_does(scene, cli_trace):
             assert np.all(np.isfinite(left)) and np.all(np.isfinite(right))
 
 
+def test_band_edges_refine_a_rig_turned_about_y(scene):
+    # The band edges both images measured, and their known spacing, as `rig refine --pen` takes
+    # them: the spacing gives the turn about y, which the epipolar lines hardly show.
+    truth = stereotrack.read_rig(str(scene / "rig.yaml"))
+    knocked = stereotrack.turn_right_camera(truth, [0, 0.3, 0])
+    pen = stereotrack.read_pen(str(scene / "pen.yaml"))
+    along = [pen.green_start_mm, pen.green_end_mm, pen.yellow_start_mm, pen.yellow_end_mm]
+    tracker = stereotrack.PenTracker(knocked, pen)
+    left, right, views, distances = [], [], [], []
+    for frame in stereotrack.open_stereo(str(scene / "left"), str(scene / "right")):
+        result = tracker.process(frame)
+        before = None
+        for edge, l, r in result.edge_px_by_view:
+            if before is not None:
+                distances.append((len(left) - 1, len(left), along[edge] - along[before]))
+            left.append(l)
+            right.append(r)
+            views.append(result.frame)
+            before = edge
+    assert len(left) >= 300
+    left, right = np.array(left), np.array(right)
+    alone = stereotrack.refine_rig(knocked, left, right, views, direction=False,
+                                   only_determined=True)
+    assert alone.held == ["the rotation about y"]
+    spaced = stereotrack.refine_rig(knocked, left, right, views, direction=False,
+                                    only_determined=True, distances=distances)
+    assert spaced.refused == "" and spaced.held == []
+    assert abs(spaced.rotation_deg[1] + 0.3) < 0.03
+    assert spaced.distance_rms_before_mm > 3 * spaced.distance_rms_after_mm
+    assert stereotrack.right_rotation_difference_deg(spaced.rig, truth) < 0.03
+
+
 def test_numpy_images_track_as_source_frames(scene):
     tracker, frames = track(scene)
     from_frames = [tracker.process(f) for f in frames[:30]]

@@ -91,8 +91,8 @@ std::string EpipolarHealth::Warning(double limit_px) const {
   return fmt::format(
       "the matches lie off their epipolar lines: median {:+.2f} px, {:+.2f} to {:+.2f} px by "
       "region of the image (RMS {:.2f} px over {}); as if the right camera had turned about "
-      "{:.2f} deg since the calibration: `stereotrack rig refine` (or planes --self-calibrate) "
-      "re-estimates it",
+      "{:.2f} deg since the calibration: `stereotrack rig refine` (or planes and pen "
+      "--self-calibrate) re-estimates it",
       report.median_px,
       low,
       high,
