@@ -2,10 +2,11 @@
 // a rig knocked 0.3 degrees about x back as it runs (the pen, lost in every frame before, found
 // from then on, no tip over 1 mm off) and leaves the true rig where it is; `rig refine --pen`
 // undoes a turn about y, which the epipolar lines hardly show and which puts every tip
-// millimetres off.
+// millimetres off (the band spacing in `pen`'s summary says so).
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -76,15 +77,26 @@ TEST(PenRigCli, RefinesARigTurnedAboutYFromTheBandSpacing) {
   const std::string knocked = folder / "knocked.yaml", out = folder / "trace.csv";
   WriteRig(knocked, TurnRightCamera(truth, Eigen::Vector3d(0, 0.3, 0)));
   nlohmann::json on_truth, unrefined, refined_scored;
-  Pen(scene, scene + "/rig.yaml", out, "", &on_truth);
-  Pen(scene, knocked, out, "", &unrefined);
+  const nlohmann::json true_summary = Pen(scene, scene + "/rig.yaml", out, "", &on_truth);
+  const nlohmann::json knocked_summary = Pen(scene, knocked, out, "", &unrefined);
+  // The epipolar lines hardly show the turn; the bands' spacing does, and says how much.
+  EXPECT_FALSE(true_summary["band_spacing"].contains("warning")) << true_summary["band_spacing"];
+  const std::string warning = knocked_summary["band_spacing"].value("warning", "");
+  std::cout << "the knocked rig's band spacing: " << knocked_summary["band_spacing"] << "\n";
+  EXPECT_NE(warning.find("closer together"), std::string::npos) << warning;
+  const double said_deg =
+      std::abs(knocked_summary["band_spacing"]["median_scale_error"].get<double>() /
+               knocked_summary["band_spacing"]["scale_error_per_deg"].get<double>());
+  EXPECT_NEAR(said_deg, 0.3, 0.06);
   const std::string refined = folder / "refined.yaml";
   const RunResult run =
       RunStereotrack("rig refine --input " + scene + " --rig " + knocked + " --pen " + scene +
                      "/pen.yaml --rotation-only --out " + refined + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json r = nlohmann::json::parse(run.out);
-  Pen(scene, refined, out, "", &refined_scored);
+  const nlohmann::json refined_summary = Pen(scene, refined, out, "", &refined_scored);
+  EXPECT_FALSE(refined_summary["band_spacing"].contains("warning"))
+      << refined_summary["band_spacing"];
   const double error = RightRotationDifferenceDeg(ReadRig(refined), truth);
   const double true_rms = on_truth["position_mm"]["rms"].get<double>();
   const double refined_rms = refined_scored["position_mm"]["rms"].get<double>();

@@ -16,6 +16,7 @@
 #include "stereotrack/io/csv.h"
 #include "stereotrack/io/rig_file.h"
 #include "stereotrack/io/stereo_source.h"
+#include "stereotrack/pen/band_spacing_health.h"
 #include "stereotrack/pen/pen_colour_tuning.h"
 #include "stereotrack/pen/pen_file.h"
 #include "stereotrack/pen/pen_overlay.h"
@@ -125,6 +126,20 @@ Plane SurfaceFromBoard(const std::string& path) {
     return plane;
   }
   throw Error(fmt::format("--surface {}: no row with found = 1", path));
+}
+
+// The run's band spacing against pen.yaml for the summary, its warning (if any) logged.
+nlohmann::json SpacingSummary(const BandSpacingHealth& spacing) {
+  const BandSpacingReport report = spacing.Report();
+  nlohmann::json json = {{"frames", report.frames},
+                         {"median_scale_error", report.median_scale_error},
+                         {"scale_error_per_deg", report.scale_error_per_deg}};
+  const std::string warning = spacing.Warning();
+  if (!warning.empty()) {
+    spdlog::warn("pen: {}", warning);
+    json["warning"] = warning;
+  }
+  return json;
 }
 
 }  // namespace
@@ -277,6 +292,8 @@ nlohmann::json RunPen(const PenJob& given) {
   LineOutputs outputs(job.outputs);
   // Each frame's tip as the two images place it, against the rig's epipolar geometry.
   EpipolarHealth health(rig);
+  // And how far apart it places the bands: a turn about y, which the epipolar lines hardly show.
+  BandSpacingHealth spacing(rig, pen);
   auto write = [&](const std::vector<HandwritingRow>& rows) {
     for (const HandwritingRow& row : rows) {
       trace.Row(TraceCells(row));
@@ -285,6 +302,7 @@ nlohmann::json RunPen(const PenJob& given) {
       found += row.pen.found;
       if (row.pen.measured_in_both) {
         health.Add(row.pen.tip_px_by_view[0], row.pen.tip_px_by_view[1]);
+        spacing.Add(row.pen);
       }
       pen_down += row.pen_down;
       if (row.stroke < 0) continue;
@@ -380,6 +398,7 @@ nlohmann::json RunPen(const PenJob& given) {
   summary["runner"] = RunnerJson(stats, job.stats);
   summary["outputs"] = OutputsJson(outputs);
   summary["epipolar"] = HealthSummary(health, "pen: the tip as the two images place it");
+  summary["band_spacing"] = SpacingSummary(spacing);
   if (self_calibration) {
     summary["self_calibration"] = {{"updates", rig_updates},
                                    {"turned_deg", RightRotationDifferenceDeg(rig_in_use, rig)}};

@@ -3,7 +3,7 @@
 # and plots.
 stereotrack_add_library(pen
   SRCS pen_description.cc pen_file.cc pen_image.cc pen_image_motion.cc pen_acquisition.cc
-       pen_tracker.cc pen_rig_matches.cc pen_self_calibration.cc
+       pen_tracker.cc pen_rig_matches.cc pen_self_calibration.cc band_spacing_health.cc
        pen_time_calibration.cc pen_baseline.cc pen_pipeline.cc
        pen_colour_tuning.cc colour_clashes.cc writing_surface.cc stroke_files.cc svc_file.cc hershey_font.cc
        text_handwriting.cc pen_scene.cc pen_overlay.cc handwriting_plot.cc
