@@ -37,13 +37,28 @@ nlohmann::json Pen(const std::string& scene,
   return nlohmann::json::parse(run.out);
 }
 
+// A pen scene rendered in `folder` (its true rig `truth`) and its rig with the right camera
+// turned by `turn_deg` written to `knocked`; `out` for traces.
+struct KnockedScene {
+  std::string scene, knocked, out;
+  StereoRig truth;
+
+  KnockedScene(const TestFolder& folder, int seed, int frames, const Eigen::Vector3d& turn_deg)
+      : scene(folder / "pen"), knocked(folder / "knocked.yaml"), out(folder / "trace.csv") {
+    EXPECT_EQ(RunStereotrack("simulate pen --seed " + std::to_string(seed) + " --frames " +
+                             std::to_string(frames) + " --out " + scene)
+                  .exit_code,
+              0);
+    truth = ReadRig(scene + "/rig.yaml");
+    WriteRig(knocked, TurnRightCamera(truth, turn_deg));
+  }
+};
+
 TEST(PenRigCli, SelfCalibratesARigKnockedAboutX) {
   TestFolder folder;
-  const std::string scene = folder / "pen";
-  ASSERT_EQ(RunStereotrack("simulate pen --seed 5 --frames 150 --out " + scene).exit_code, 0);
-  const StereoRig truth = ReadRig(scene + "/rig.yaml");
-  const std::string knocked = folder / "knocked.yaml", out = folder / "trace.csv";
-  WriteRig(knocked, TurnRightCamera(truth, Eigen::Vector3d(0.3, 0, 0)));
+  const KnockedScene s(folder, 5, 150, Eigen::Vector3d(0.3, 0, 0));
+  const std::string &scene = s.scene, &knocked = s.knocked, &out = s.out;
+  const StereoRig& truth = s.truth;
   nlohmann::json scored;
   // Without: the images disagree along the axis in every frame, and the summary says why.
   nlohmann::json summary = Pen(scene, knocked, out, "", &scored);
@@ -71,11 +86,9 @@ TEST(PenRigCli, SelfCalibratesARigKnockedAboutX) {
 
 TEST(PenRigCli, RefinesARigTurnedAboutYFromTheBandSpacing) {
   TestFolder folder;
-  const std::string scene = folder / "pen";
-  ASSERT_EQ(RunStereotrack("simulate pen --seed 6 --frames 90 --out " + scene).exit_code, 0);
-  const StereoRig truth = ReadRig(scene + "/rig.yaml");
-  const std::string knocked = folder / "knocked.yaml", out = folder / "trace.csv";
-  WriteRig(knocked, TurnRightCamera(truth, Eigen::Vector3d(0, 0.3, 0)));
+  const KnockedScene s(folder, 6, 90, Eigen::Vector3d(0, 0.3, 0));
+  const std::string &scene = s.scene, &knocked = s.knocked, &out = s.out;
+  const StereoRig& truth = s.truth;
   nlohmann::json on_truth, unrefined, refined_scored;
   const nlohmann::json true_summary = Pen(scene, scene + "/rig.yaml", out, "", &on_truth);
   const nlohmann::json knocked_summary = Pen(scene, knocked, out, "", &unrefined);

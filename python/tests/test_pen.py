@@ -97,6 +97,7 @@ def test_band_edges_refine_a_rig_turned_about_y(scene):
                                     only_determined=True, distances=distances)
     assert spaced.refused == "" and spaced.held == []
     assert abs(spaced.rotation_deg[1] + 0.3) < 0.03
+    assert spaced.distances > 0.9 * len(distances)
     assert spaced.distance_rms_before_mm > 3 * spaced.distance_rms_after_mm
     assert stereotrack.right_rotation_difference_deg(spaced.rig, truth) < 0.03
 

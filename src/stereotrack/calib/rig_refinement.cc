@@ -314,7 +314,7 @@ RigRefinement RefineRig(const StereoRig& rig,
   }
   const RightPose pose(rig);
   const double focal_px = 0.5 * (rig.right().fx() + rig.right().fy());
-  Terms terms{pose, left, right, distances, focal_px};
+  Terms terms{pose, left, right, distances, focal_px, {}, {}};
   terms.matches.resize(matches.size());
   for (size_t i = 0; i < matches.size(); ++i) terms.matches[i] = static_cast<int>(i);
   terms.known.resize(distances.size());

@@ -61,22 +61,23 @@ struct RightPoint {
 // camera, the baseline's length kept). `rotation` is right_from_left's, `centre` the right
 // camera's centre in the left frame.
 template <typename T>
-void MovedRight(const RightPose& pose,
-                const T* omega,
-                const T* turn,
-                Eigen::Matrix<T, 3, 3>* rotation,
-                Eigen::Matrix<T, 3, 1>* centre) {
-  using Vector3 = Eigen::Matrix<T, 3, 1>;
-  for (int c = 0; c < 3; ++c) {
-    const Vector3 column = pose.rotation.col(c).cast<T>();
-    Vector3 turned;
-    ceres::AngleAxisRotatePoint(omega, column.data(), turned.data());
-    rotation->col(c) = turned;
+struct MovedRight {
+  Eigen::Matrix<T, 3, 3> rotation;
+  Eigen::Matrix<T, 3, 1> centre;
+
+  MovedRight(const RightPose& pose, const T* omega, const T* turn) {
+    using Vector3 = Eigen::Matrix<T, 3, 1>;
+    for (int c = 0; c < 3; ++c) {
+      const Vector3 column = pose.rotation.col(c).cast<T>();
+      Vector3 turned;
+      ceres::AngleAxisRotatePoint(omega, column.data(), turned.data());
+      rotation.col(c) = turned;
+    }
+    const Vector3 moved = pose.centre.normalized().cast<T>() + turn[0] * pose.across_u.cast<T>() +
+                          turn[1] * pose.across_v.cast<T>();
+    centre = moved.normalized() * T(pose.centre.norm());
   }
-  const Vector3 moved = pose.centre.normalized().cast<T>() + turn[0] * pose.across_u.cast<T>() +
-                        turn[1] * pose.across_v.cast<T>();
-  *centre = moved.normalized() * T(pose.centre.norm());
-}
+};
 
 // A right point's undistorted normalised coordinates, homogeneous, under a focal length scaled
 // by `scale`.
@@ -101,10 +102,9 @@ struct SampsonResidual {
   template <typename T>
   bool operator()(const T* omega, const T* turn, const T* scale, T* residual) const {
     using Vector3 = Eigen::Matrix<T, 3, 1>;
-    Eigen::Matrix<T, 3, 3> rotation;
-    Vector3 centre;
-    MovedRight(pose_, omega, turn, &rotation, &centre);
-    const Vector3 translation = -(rotation * centre);
+    const MovedRight<T> moved(pose_, omega, turn);
+    const Eigen::Matrix<T, 3, 3>& rotation = moved.rotation;
+    const Vector3 translation = -(rotation * moved.centre);
     Eigen::Matrix<T, 3, 3> cross;
     cross << T(0), -translation.z(), translation.y(), translation.z(), T(0), -translation.x(),
         -translation.y(), translation.x(), T(0);
@@ -140,13 +140,12 @@ struct DistanceResidual {
   template <typename T>
   bool operator()(const T* omega, const T* turn, const T* scale, T* residual) const {
     using Vector3 = Eigen::Matrix<T, 3, 1>;
-    Eigen::Matrix<T, 3, 3> rotation;
-    Vector3 centre;
-    MovedRight(pose_, omega, turn, &rotation, &centre);
+    const MovedRight<T> moved(pose_, omega, turn);
+    const Vector3& centre = moved.centre;
     std::array<Vector3, 2> points;
     for (int k = 0; k < 2; ++k) {
       const Vector3 a(T(left_[k]->x()), T(left_[k]->y()), T(1));
-      const Vector3 b = rotation.transpose() * RightRay(*right_[k], scale[0]);
+      const Vector3 b = moved.rotation.transpose() * RightRay(*right_[k], scale[0]);
       // s a = centre + t b, in the least-squares sense.
       const T aa = a.dot(a), ab = a.dot(b), bb = b.dot(b), ac = a.dot(centre), bc = b.dot(centre);
       const T det = ab * ab - aa * bb;

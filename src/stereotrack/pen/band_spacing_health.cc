@@ -15,6 +15,8 @@ namespace {
 
 // The turn about y by which the spacing's response to a turn is measured (deg).
 constexpr double kTurnDeg = 0.1;
+// Of the frames where both images measured two band edges or more, one in this many is taken.
+constexpr int kEvery = 4;
 
 }  // namespace
 
@@ -26,6 +28,9 @@ BandSpacingHealth::BandSpacingHealth(const StereoRig& rig, const PenDescription&
 
 void BandSpacingHealth::Add(const PenResult& result) {
   if (!result.measured_in_both || result.edge_px_by_view.size() < 2) return;
+  // One frame in kEvery: a median over a run needs no more, and the pen tracks a frame in
+  // 40 us, of which four triangulations each time would be 5 %.
+  if (seen_++ % kEvery != 0) return;
   const PenEdgePixels &first = result.edge_px_by_view.front(),
                       &last = result.edge_px_by_view.back();
   const double known = edges_mm_[last.edge] - edges_mm_[first.edge];

@@ -17,7 +17,7 @@
 namespace stereotrack {
 
 struct BandSpacingReport {
-  /// Frames with two band edges or more in both images.
+  /// Frames taken: one in four of those with two band edges or more in both images.
   int frames = 0;
   /// The median over those frames of the triangulated spacing over pen.yaml's, minus 1.
   double median_scale_error = 0;
@@ -49,6 +49,7 @@ class BandSpacingHealth {
   int keep_;
   std::vector<double> scale_errors_, per_deg_;
   size_t next_ = 0;
+  long seen_ = 0;
   int frames_ = 0;
 };
 
