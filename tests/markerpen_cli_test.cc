@@ -119,6 +119,8 @@ TEST(MarkerPenCli, TracksWithTwoCamerasFromARigFolder) {
   const nlohmann::json summary = nlohmann::json::parse(tracked.out);
   EXPECT_EQ(summary["cameras"].get<int>(), 2);
   EXPECT_EQ(summary["found"].get<int>(), 4);
+  EXPECT_EQ(summary["frames_seen_by_both"].get<int>(), 4);
+  EXPECT_FALSE(summary.contains("warning")) << summary;
   // The corners both cameras saw fit the true rig's epipolar geometry (measured: 112 corners
   // a median 0.002 px off, RMS 0.06 px) ...
   const nlohmann::json& epipolar = summary["epipolar"];
@@ -155,6 +157,30 @@ TEST(MarkerPenCli, TracksWithTwoCamerasFromARigFolder) {
   EXPECT_EQ(baseline.exit_code, 2);
   EXPECT_NE(baseline.err.find("only the default method uses two cameras"), std::string::npos)
       << baseline.err;
+  // A right camera that never sees the pen (its frames a blank wall): the left's poses, and a
+  // warning that says so, from track and calibrate-geometry alike.
+  const std::string blank = folder / "blank";
+  std::filesystem::create_directories(blank);
+  for (int k = 0; k < 4; ++k) {
+    const std::string name = "/00000" + std::to_string(k) + ".png";
+    const cv::Mat image = cv::imread(scene + "/right" + name);
+    ASSERT_FALSE(image.empty());
+    cv::imwrite(blank + name, cv::Mat(image.size(), image.type(), cv::Scalar::all(90)));
+  }
+  std::filesystem::copy_file(scene + "/right/timestamps.csv", blank + "/timestamps.csv");
+  const std::string apart = " --rig " + scene + "/rig.yaml --left " + scene + "/left --right " +
+                            blank + " --model " + scene + "/markerpen.yaml --json --out ";
+  const RunResult alone = RunStereotrack("markerpen track" + apart + folder / "alone.csv");
+  ASSERT_EQ(alone.exit_code, 0) << alone.err;
+  const nlohmann::json alone_summary = nlohmann::json::parse(alone.out);
+  EXPECT_EQ(alone_summary["found"].get<int>(), 4);
+  EXPECT_EQ(alone_summary["frames_seen_by_both"].get<int>(), 0);
+  EXPECT_NE(alone.err.find("never saw the pen together"), std::string::npos) << alone.err;
+  const RunResult layout =
+      RunStereotrack("markerpen calibrate-geometry" + apart + folder / "layout.yaml");
+  ASSERT_EQ(layout.exit_code, 0) << layout.err;
+  EXPECT_EQ(nlohmann::json::parse(layout.out)["frames_seen_by_both"].get<int>(), 0);
+  EXPECT_NE(layout.err.find("never saw the pen together"), std::string::npos) << layout.err;
 }
 
 // The tip by pivoting: 24 frames over 6 s of the pen turning about its tip, seen by one camera

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -194,6 +195,23 @@ TrackInput OpenTrackInput(MarkerPenJob* job, MarkerPenModel* model, const std::s
   return input;
 }
 
+// With two cameras: how many of the `found` frames both cameras saw the pen in (`together`),
+// in the summary, and a warning where they never did (each pose is then one camera's alone).
+void SayWhetherSeenTogether(const std::string& command,
+                            int found,
+                            int together,
+                            nlohmann::json* summary) {
+  (*summary)["frames_seen_by_both"] = together;
+  if (found == 0 || together > 0) return;
+  const std::string warning = fmt::format(
+      "the two cameras never saw the pen together (in none of the {} frames it was found in): "
+      "each pose is one camera's alone; check that both face the pen and that --left and "
+      "--right are the rig's cameras",
+      found);
+  spdlog::warn("markerpen {}: {}", command, warning);
+  (*summary)["warning"] = warning;
+}
+
 }  // namespace
 
 nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
@@ -208,7 +226,7 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
   // Two cameras: the markers' corners both saw, against the rig's epipolar geometry.
   std::optional<EpipolarHealth> health;
   if (input.rig) health.emplace(*input.rig);
-  int processed = 0, found = 0, acquisitions = 0;
+  int processed = 0, found = 0, acquisitions = 0, together = 0;
   double track_seconds = 0;
   std::vector<Frame> frames;
   try {
@@ -238,6 +256,7 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
       }
       ++processed;
       found += result.found;
+      together += result.found && !result.corner_matches.empty();
       acquisitions += result.acquired;
     }
   } catch (const Error&) {
@@ -264,6 +283,7 @@ nlohmann::json RunMarkerPenTrack(const MarkerPenJob& given) {
                             {"fps", track_seconds > 0 ? processed / track_seconds : 0.0},
                             {"output", job.out}};
   if (health) summary["epipolar"] = HealthSummary(*health, "markerpen: the markers' corners");
+  if (input.rig) SayWhetherSeenTogether("track", found, together, &summary);
   pictures.AddTo(&summary);
   return summary;
 }
@@ -277,13 +297,14 @@ nlohmann::json RunMarkerPenGeometry(const MarkerPenJob& given) {
   const ArucoDetector detector(model.dictionary, true);
   std::vector<Rigid3d> poses;
   std::vector<LayoutObservation> observations;
-  int processed = 0;
+  int processed = 0, together = 0;
   std::vector<Frame> views;
   while (input.read(&views)) {
     ++processed;
     input.reset();  // every frame on its own: the layout's errors must not carry over
     const MarkerPenResult result = input.process(views);
     if (!result.found || result.markers < 2) continue;
+    std::vector<bool> seen(views.size(), false);
     for (size_t c = 0; c < views.size(); ++c) {
       cv::Mat grey = views[c].image;
       if (grey.channels() == 3) cv::cvtColor(views[c].image, grey, cv::COLOR_BGR2GRAY);
@@ -300,8 +321,10 @@ nlohmann::json RunMarkerPenGeometry(const MarkerPenJob& given) {
           o.corners_px[k] = {found.corners[d][k].x, found.corners[d][k].y};
         }
         observations.push_back(o);
+        seen[c] = true;
       }
     }
+    together += std::all_of(seen.begin(), seen.end(), [](bool b) { return b; });
     poses.push_back(result.cam_from_pen);
   }
   const LayoutAdjustmentResult r =
@@ -310,16 +333,21 @@ nlohmann::json RunMarkerPenGeometry(const MarkerPenJob& given) {
   WriteMarkerPenFile(job.out, r.model);
   int kept_nominal = 0;
   for (int n : r.frames_per_marker) kept_nominal += n < 3;
-  return {{"frames", processed},
-          {"cameras", input.cameras.size()},
-          {"frames_used", poses.size()},
-          {"marker_views", r.observations},
-          {"oblique_views", r.oblique_views},
-          {"rms_px_before", r.rms_px_before},
-          {"rms_px_after", r.rms_px_after},
-          {"markers_kept_nominal", kept_nominal},
-          {"frames_per_marker", r.frames_per_marker},
-          {"output", job.out}};
+  nlohmann::json summary = {{"frames", processed},
+                            {"cameras", input.cameras.size()},
+                            {"frames_used", poses.size()},
+                            {"marker_views", r.observations},
+                            {"oblique_views", r.oblique_views},
+                            {"rms_px_before", r.rms_px_before},
+                            {"rms_px_after", r.rms_px_after},
+                            {"markers_kept_nominal", kept_nominal},
+                            {"frames_per_marker", r.frames_per_marker},
+                            {"output", job.out}};
+  if (input.rig) {
+    SayWhetherSeenTogether(
+        "calibrate-geometry", static_cast<int>(poses.size()), together, &summary);
+  }
+  return summary;
 }
 
 nlohmann::json RunMarkerPenReadout(const MarkerPenJob& given) {
