@@ -1,8 +1,10 @@
 #include "stereotrack/io/stereo_source.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
@@ -159,9 +161,12 @@ TEST(StereoSource, TwoLiveCamerasGiveEachItsOwnStampOnOneClock) {
   EXPECT_EQ(frames, 5);
 }
 
-// Two free-running live cameras at 30 and 29 fps: paired by their stamps, each right frame with
-// a left one taken within about half a period of it (in step they would drift a whole period
-// apart in a second), the left frame left without a partner dropped and counted.
+// Two free-running live cameras at 30 and 29 fps for 2 s: paired by their stamps, each right
+// frame with a left one taken within about half a period of it (in step they would drift a whole
+// period apart in a second), the left frames left without a partner dropped and counted. One
+// left frame a second has none; over 1 s it fell in the middle or at the end as the cameras'
+// phase had it (a CI run on a busy machine saw "right ended first" and no drop): over 2 s the
+// first always falls in the middle.
 TEST(StereoSource, TwoFreeRunningLiveCamerasPairByStamps) {
   auto camera = [](int fps, int frames) {
     return fmt::format(
@@ -170,7 +175,7 @@ TEST(StereoSource, TwoFreeRunningLiveCamerasPairByStamps) {
         frames,
         fps);
   };
-  std::unique_ptr<StereoSource> source = OpenStereoSource(camera(30, 30), camera(29, 29));
+  std::unique_ptr<StereoSource> source = OpenStereoSource(camera(30, 60), camera(29, 58));
   StereoFrame frame;
   int pairs = 0;
   double worst = 0;
@@ -179,12 +184,16 @@ TEST(StereoSource, TwoFreeRunningLiveCamerasPairByStamps) {
     if (pairs > 0) worst = std::max(worst, std::abs(*frame.right_time_s - frame.time_s));
     ++pairs;
   }
-  EXPECT_GE(pairs, 25);
+  EXPECT_GE(pairs, 50);
   EXPECT_LT(worst, 0.5 / 30 + 0.01);
-  ASSERT_FALSE(source->unpaired().empty());
-  EXPECT_NE(source->unpaired().back().find("had no partner within half a frame period"),
-            std::string::npos)
-      << source->unpaired().back();
+  // Counted in one message ("N left and M right frames ... had no partner within half a frame
+  // period").
+  const std::vector<std::string>& unpaired = source->unpaired();
+  const auto dropped = std::find_if(unpaired.begin(), unpaired.end(), [](const std::string& m) {
+    return m.find("had no partner within half a frame period") != std::string::npos;
+  });
+  ASSERT_NE(dropped, unpaired.end()) << fmt::format("{}", fmt::join(unpaired, "; "));
+  EXPECT_GE(std::stoi(*dropped), 1) << *dropped;
 }
 
 // A V4L2 driver's capture stamp (ms of the monotonic clock) goes onto the live clock; one that
